@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(anticipate VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ANTICIPATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANTICIPATE_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(ANTICIPATE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# Includes are written from the repository root: #include "sim/polytope.h".
+add_subdirectory(sim)
+add_subdirectory(learning)
+add_subdirectory(scenes)
+add_subdirectory(app)
+
+if(ANTICIPATE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

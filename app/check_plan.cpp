@@ -1,0 +1,74 @@
+// `anticipate check` and `anticipate plan`.
+#include <boost/program_options.hpp>
+
+#include <iomanip>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/report.h"
+#include "learning/subgoal_automaton.h"
+#include "learning/value_iteration.h"
+#include "scenes/scene_loader.h"
+
+namespace po = boost::program_options;
+
+namespace anticipate::app {
+namespace {
+
+// Parses "SCENE [options]"; returns false (after printing help) for --help.
+bool ParseSceneCommand(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
+                       po::options_description& options, po::variables_map& vm) {
+  options.add_options()("help,h", "show this help")("scene", po::value<std::string>(), "scene file (YAML)");
+  po::positional_options_description positional;
+  positional.add("scene", 1);
+  po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << "usage: anticipate " << name << " SCENE [options]\n" << summary << "\n\n" << options;
+    return false;
+  }
+  if (!vm.count("scene")) throw po::error("missing the SCENE argument (see --help)");
+  return true;
+}
+
+}  // namespace
+
+bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
+                po::options_description& options, po::variables_map& vm) {
+  return ParseSceneCommand(name, summary, args, options, vm);
+}
+
+int RunCheck(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  po::variables_map vm;
+  if (!ParseSceneCommand("check", "Validates a scene file and prints its hybrid automaton and subgoal automaton.",
+                         args, options, vm))
+    return 0;
+  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  PrintAutomaton(std::cout, scene.automaton);
+  PrintSubgoalAutomaton(std::cout, learning::BuildSubgoalAutomaton(scene.automaton));
+  std::cout << "ok: " << scene.path << "\n";
+  return 0;
+}
+
+int RunPlan(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("config", po::value<std::string>()->default_value("default"),
+                        "learner configuration whose initial reward is used: paper | default");
+  po::variables_map vm;
+  if (!ParseSceneCommand("plan", "Runs the first value iteration (Alg. 1) with every SGA reward at its initial value.",
+                         args, options, vm))
+    return 0;
+  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto& config = scene.Config(vm["config"].as<std::string>());
+  const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
+  const std::vector<double> rewards(sga.edges.size(), config.initial_reward);
+  const auto result = learning::RunValueIteration(sga, rewards);
+  std::cout << "value iteration: " << result.sweeps << " sweeps, " << (result.converged ? "converged" : "NOT converged")
+            << ", every reward " << config.initial_reward << "\n";
+  PrintValueTable(std::cout, sga, {result.values}, {result.sequence}, {"W^0"});
+  std::cout << "sequence: " << SequenceText(sga, result.sequence) << "\n";
+  return result.sequence.empty() ? 1 : 0;
+}
+
+}  // namespace anticipate::app

@@ -1,0 +1,53 @@
+// anticipate: the command-line program. Commands: check, plan, solve.
+#include <boost/program_options.hpp>
+
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+
+namespace po = boost::program_options;
+
+namespace {
+
+void PrintUsage() {
+  std::cout << "usage: anticipate COMMAND [options]\n\n"
+               "commands:\n"
+               "  check SCENE   validate a scene file; print its automaton and subgoal automaton\n"
+               "  plan SCENE    first value iteration with every SGA reward at its initial value\n"
+               "  solve SCENE   run the hierarchical learner (Alg. 3) and report the result\n\n"
+               "Run 'anticipate COMMAND --help' for a command's options.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    PrintUsage();
+    return 2;
+  }
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    PrintUsage();
+    return 0;
+  }
+  std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "check") return anticipate::app::RunCheck(args);
+    if (command == "plan") return anticipate::app::RunPlan(args);
+    if (command == "solve") return anticipate::app::RunSolve(args);
+    std::cerr << "anticipate: unknown command '" << command << "'\n";
+    PrintUsage();
+    return 2;
+  } catch (const po::error& e) {
+    std::cerr << "anticipate " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "anticipate " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

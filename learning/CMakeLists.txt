@@ -1,0 +1,7 @@
+# Subgoal automaton, value iteration, RBF value functions, TD learning, Alg. 3.
+# Sees plants only through sim/plant.h; never links Bullet.
+add_library(anticipate_learning
+  learner_config.cpp
+  subgoal_automaton.cpp
+  value_iteration.cpp)
+target_link_libraries(anticipate_learning PUBLIC anticipate_sim)

@@ -1,0 +1,50 @@
+# The 1-DOF robot arm of Rungger, Ding, Stursberg (2009), Sec. 2.4: a carriage of
+# mass m_a pushed by a force u grabs a ball of mass m_b at p0 and releases it at p1.
+# The ball's position x_B is a state variable, so "the ball ends at p1" is a task.
+name: paper_arm1dof
+description: >
+  Grab the ball at p0 = 0.3 m, carry it to p1 = 0.8 m, release it there and come to
+  rest: z1 xdd = u/m_a (free arm), z2 xdd = u/(m_a + m_b) (arm with ball).
+
+parameters: {m_a: 1.0, m_b: 0.5, p0: 0.3, p1: 0.8}
+
+variables:
+  - {name: x, unit: m}     # arm position
+  - {name: v, unit: m/s}   # arm velocity
+  - {name: x_B, unit: m}   # ball position
+
+inputs:
+  - {name: u, unit: N, max: 1}   # force on the arm
+
+invariant: {x: [0, 1], v: [-1, 1], x_B: [0, 1]}
+
+locations:
+  - name: z1
+    description: free arm movement
+    flow: {x: v, v: {u: 1/m_a}}
+  - name: z2
+    description: arm movement with the ball
+    flow: {x: v, v: {u: 1/(m_a + m_b)}, x_B: v}
+    constraints: [{terms: {x: 1, x_B: -1}, equals: 0, tolerance: 0.01}]
+
+transitions:
+  - from: z1          # g12 = {x = p0}: grab the ball (which lies at p0)
+    to: z2
+    guard:
+      - {variable: x, equals: p0, tolerance: 0.01}
+      - {terms: {x: 1, x_B: -1}, equals: 0, tolerance: 0.01}
+    reset: {actions: [{attach: ball}]}
+  - from: z2          # g21 = {x = p1}: release the ball
+    to: z1
+    guard: [{variable: x, equals: p1, tolerance: 0.01}]
+    reset: {actions: [{detach: ball}]}
+
+task:
+  initial: {location: z1, state: {x: 0, v: 0, x_B: p0}}
+  final:
+    location: z1
+    state: {x: p1, v: 0, x_B: p1}
+    tolerance: {x: 0.02, v: 0.05, x_B: 0.02}
+
+learning:
+  initial_reward: -0.1

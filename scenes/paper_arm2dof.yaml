@@ -1,0 +1,75 @@
+# The 2-DOF robot arm of Rungger, Ding, Stursberg (2009), Sec. 5, read as
+# ../DESIGN.md says: x = (l, phi, l_B, phi_B), the end effector and the ball in polar
+# coordinates; z3 rotates *with* the ball, z4 without (the printed flows are swapped).
+name: paper_arm2dof
+description: >
+  Move the ball from (l_B, phi_B) = (1.1, 0) to (0.8, pi/3) with a prismatic joint
+  (l) on a revolute base (phi), moving linearly or rotationally, never both at once.
+
+variables:
+  - {name: l, unit: m}        # end effector: distance from the base axis
+  - {name: phi, unit: rad}    # end effector: base angle
+  - {name: l_B, unit: m}      # ball: distance from the base axis
+  - {name: phi_B, unit: rad}  # ball: angle
+
+inputs:
+  - {name: u1, unit: m/s, max: 1}    # linear speed
+  - {name: u2, unit: rad/s, max: 1}  # angular speed
+
+# inv(z) = [0.5, 1.2] x [-pi, pi] x [0.5, 1.2] x [-pi, pi] for every location.
+invariant: {l: [0.5, 1.2], phi: [-pi, pi], l_B: [0.5, 1.2], phi_B: [-pi, pi]}
+
+locations:
+  - name: z1
+    description: linear motion without ball
+    flow: {l: u1}
+  - name: z2
+    description: linear motion with ball
+    flow: {l: u1, l_B: u1}
+    constraints: &holding        # the ball is in the gripper
+      - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.01}
+      - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.01}
+  - name: z3
+    description: rotational motion with ball
+    flow: {phi: u2, phi_B: u2}
+    constraints: *holding
+  - name: z4
+    description: rotational motion without ball
+    flow: {phi: u2}
+
+# Listed in the order of the SGA states s12, s14, s21, s23, s32, s34, s41, s43.
+transitions:
+  - from: z1          # grab: the gripper at the ball, in both coordinates
+    to: z2
+    guard: *holding
+    reset: {actions: [{attach: ball}]}
+  - from: z1          # start rotating, anywhere
+    to: z4
+  - from: z2          # release, anywhere
+    to: z1
+    reset: {actions: [{detach: ball}]}
+  - from: z2          # start rotating with the ball, anywhere
+    to: z3
+  - from: z3          # back to linear motion, only at phi = 0
+    to: z2
+    guard: [{variable: phi, equals: 0, tolerance: 0.01}]
+  - from: z3          # release while rotating, anywhere
+    to: z4
+    reset: {actions: [{detach: ball}]}
+  - from: z4          # back to linear motion, only at phi = 0
+    to: z1
+    guard: [{variable: phi, equals: 0, tolerance: 0.01}]
+  - from: z4          # grab while rotating
+    to: z3
+    guard: *holding
+    reset: {actions: [{attach: ball}]}
+
+task:
+  initial: {location: z1, state: {l: 0.5, phi: 0, l_B: 1.1, phi_B: 0}}
+  final:
+    location: z4
+    state: {l: 0.8, phi: 0, l_B: 0.8, phi_B: pi/3}
+    tolerance: {l: 0.01, phi: 0.02, l_B: 0.01, phi_B: 0.02}
+
+learning:
+  initial_reward: -0.1   # Sec. 5: SGA rewards start at -0.1
