@@ -33,9 +33,7 @@ class Field {
   bool Present() const { return node_ && !node_.IsNull(); }
   bool IsList() const { return node_ && node_.IsSequence(); }
   bool IsMap() const { return node_ && node_.IsMap(); }
-  const YAML::Node& node() const { return node_; }
   const std::string& path() const { return path_; }
-  int line() const { return line_; }
 
   Field Child(const std::string& key) const {
     return Field(node_ ? node_[key] : YAML::Node(), Join(key), origin_, line_);
@@ -398,7 +396,7 @@ class Loader {
   }
 
   void ParseConfig(const Field& f, learning::LearnerConfig& c) {
-    f.Keys({"initial_reward", "max_iterations", "max_sim_seconds", "failure_penalty", "subgoal_samples",
+    f.Keys({"paper", "default", "initial_reward", "max_iterations", "max_sim_seconds", "failure_penalty", "subgoal_samples",
             "subgoal_refine_steps", "trials", "trial_seconds", "time_step", "tau", "eta", "nu", "rbf_centres",
             "rbf_width", "rbf_cutoff", "rbf_normalised", "reach_tolerance", "model_prior", "unremovable_weight",
             "random_starts", "train_until_reached", "max_trials", "reachable_candidates", "per_edge"});
@@ -411,6 +409,8 @@ class Loader {
     auto flag = [&](const char* key, bool& out) {
       if (f.Child(key).Present()) out = f.Child(key).Bool();
     };
+    if (f.path() != "learning" && (f.Child("paper").Present() || f.Child("default").Present()))
+      f.Fail("configurations do not nest");
     num("initial_reward", c.initial_reward);
     integer("max_iterations", c.max_iterations);
     num("max_sim_seconds", c.max_sim_seconds);
@@ -446,15 +446,8 @@ class Loader {
   // learning: {<shared settings>, paper: {...}, default: {...}}; shared settings apply
   // to both configurations, the nested ones to one.
   void ParseLearning(const Field& f, Scene& scene) {
-    f.RequireMap();
-    YAML::Node shared = YAML::Clone(f.node());
-    shared.remove("paper");
-    shared.remove("default");
-    const Field shared_field(shared, f.path(), &origin_, f.line());
-    if (shared.size() > 0) {
-      ParseConfig(shared_field, scene.paper_config);
-      ParseConfig(shared_field, scene.default_config);
-    }
+    ParseConfig(f, scene.paper_config);
+    ParseConfig(f, scene.default_config);
     if (f.Child("paper").Present()) ParseConfig(f.Child("paper"), scene.paper_config);
     if (f.Child("default").Present()) ParseConfig(f.Child("default"), scene.default_config);
   }
