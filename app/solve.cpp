@@ -1,11 +1,198 @@
-// `anticipate solve`.
+// `anticipate solve`: Alg. 3 on a scene, printed as the paper's Table 1, with
+// machine-readable results under --out.
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "app/commands.h"
+#include "app/report.h"
+#include "learning/hierarchical_learner.h"
+#include "scenes/scene_loader.h"
+#include "sim/analytic_plant.h"
+
+namespace po = boost::program_options;
+using nlohmann::json;
 
 namespace anticipate::app {
-int RunSolve(const std::vector<std::string>&) {
-  std::cerr << "anticipate solve: not built yet\n";
-  return 1;
+
+bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
+                po::options_description& options, po::variables_map& vm);
+
+namespace {
+
+json ToJson(const sim::Vector& x) {
+  json a = json::array();
+  for (int i = 0; i < x.size(); ++i) a.push_back(x[i]);
+  return a;
 }
+
+std::string Hash(const std::string& text) {  // FNV-1a, 64 bit
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream out;
+  out << std::hex << std::setw(16) << std::setfill('0') << h;
+  return out.str();
+}
+
+// Writes via a temporary file and rename, so a reader never sees half a file.
+void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string TraceText(const learning::SubgoalAutomaton& sga, const learning::SolveResult& r) {
+  std::string text;
+  for (const auto& it : r.trace) {
+    json line;
+    line["iteration"] = it.iteration;
+    json rewards = json::object(), values = json::object(), subgoals = json::object();
+    for (std::size_t e = 0; e < sga.edges.size(); ++e)
+      rewards[sga.states[sga.edges[e].from].name + "->" + sga.states[sga.edges[e].to].name] = it.rewards[e];
+    for (std::size_t s = 0; s < sga.states.size(); ++s)
+      values[sga.states[s].name] = std::isinf(it.values[s]) ? json(nullptr) : json(it.values[s]);
+    for (const auto& [s, x] : it.subgoals) subgoals[sga.states[s].name] = ToJson(x);
+    line["rewards"] = rewards;
+    line["values"] = values;
+    json seq = json::array();
+    for (int s : it.sequence) seq.push_back(sga.states[s].name);
+    line["sequence"] = seq;
+    line["subgoals"] = subgoals;
+    json subtasks = json::array();
+    for (const auto& sub : it.subtasks) {
+      const auto& e = sga.edges[sub.edge];
+      subtasks.push_back({{"edge", sga.states[e.from].name + "->" + sga.states[e.to].name},
+                          {"outcome", sub.outcome},
+                          {"trials", sub.trials},
+                          {"steps", sub.steps},
+                          {"sim_seconds", sub.seconds},
+                          {"entry", ToJson(sub.entry)},
+                          {"target", sub.target.size() ? ToJson(sub.target) : json(nullptr)},
+                          {"end", ToJson(sub.end)}});
+    }
+    line["subtasks"] = subtasks;
+    text += line.dump() + "\n";
+  }
+  return text;
+}
+
+std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::SolveResult& r) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "t,location";
+  for (const auto& v : ha.variables) out << "," << v.name;
+  for (const auto& u : ha.inputs) out << "," << u.name;
+  out << "\n";
+  for (const auto& p : r.trajectory) {
+    out << p.t << "," << ha.locations[p.location].name;
+    for (int i = 0; i < p.x.size(); ++i) out << "," << p.x[i];
+    for (int i = 0; i < p.u.size(); ++i) out << "," << p.u[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+int RunSolve(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("backend", po::value<std::string>()->default_value("analytic"), "plant: analytic")(
+      "seed", po::value<long long>()->default_value(1), "random seed (>= 0) of the run")(
+      "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | default")(
+      "out", po::value<std::string>(), "write summary.json, trace.jsonl and trajectory.csv into this folder")(
+      "quiet,q", "print only the summary line");
+  po::variables_map vm;
+  if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene.", args, options, vm)) return 0;
+  const long long seed = vm["seed"].as<long long>();
+  if (seed < 0) throw po::error("--seed must be >= 0, got " + std::to_string(seed));
+  const std::string backend = vm["backend"].as<std::string>();
+  if (backend != "analytic") throw po::error("unknown --backend '" + backend + "' (available: analytic)");
+  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const learning::LearnerConfig& config = scene.Config(vm["config"].as<std::string>());
+  const bool quiet = vm.count("quiet") > 0;
+  std::filesystem::path out_dir;
+  if (vm.count("out")) {
+    out_dir = vm["out"].as<std::string>();
+    std::filesystem::create_directories(out_dir);
+  }
+
+  const auto& ha = scene.automaton;
+  const auto sga = learning::BuildSubgoalAutomaton(ha);
+  sim::AnalyticPlant plant(ha);
+  learning::HierarchicalLearner learner(ha, sga, config, static_cast<std::uint64_t>(seed));
+  const bool tty = isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  const auto result = learner.Solve(plant, [&](const learning::IterationRecord& it) {
+    if (!quiet) {
+      std::cout << "iteration " << it.iteration << ": sequence " << SequenceText(sga, it.sequence) << "\n";
+      PrintValueTable(std::cout, sga, {it.values}, {it.sequence}, {"W^" + std::to_string(it.iteration - 1)});
+      for (const auto& sub : it.subtasks)
+        std::cout << "  " << sga.states[sga.edges[sub.edge].from].name << " -> " << sga.states[sga.edges[sub.edge].to].name
+                  << ": " << sub.outcome << " (" << sub.trials << " trials, " << sub.steps << " steps), target "
+                  << (sub.target.size() ? VectorText(sub.target) : "-") << ", end " << VectorText(sub.end) << "\n";
+    } else if (tty) {
+      std::cerr << "\riteration " << it.iteration << "/" << config.max_iterations << std::flush;
+    }
+  });
+  if (quiet && tty) std::cerr << "\r" << std::string(30, ' ') << "\r";
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::string trace = TraceText(sga, result);
+  const std::string trajectory = TrajectoryText(ha, result);
+  const std::string hash = Hash(trace + trajectory);
+  std::cout << std::setprecision(4) << (result.solved ? "SOLVED" : "NOT SOLVED") << ": " << ToString(result.status)
+            << "; seed " << seed << ", config " << config.name << ", backend " << backend << ", "
+            << result.iterations << " iterations, sequence " << SequenceText(sga, result.sequence)
+            << ", final state " << VectorText(result.final_state) << " (error " << result.final_error << "), "
+            << result.sim_steps << " steps, " << result.sim_seconds << " s simulated, " << wall << " s wall, "
+            << std::fixed << std::setprecision(0) << (wall > 0 ? result.sim_steps / wall : 0.0)
+            << " steps/s, trace " << hash << "\n";
+
+  if (!out_dir.empty()) {
+    json summary;
+    summary["scene"] = scene.path;
+    summary["solved"] = result.solved;
+    summary["status"] = ToString(result.status);
+    summary["seed"] = seed;
+    summary["config"] = config.name;
+    summary["backend"] = backend;
+    summary["iterations"] = result.iterations;
+    json first = json::array(), seq = json::array(), subgoals = json::object();
+    for (int s : result.first_sequence) first.push_back(sga.states[s].name);
+    for (int s : result.sequence) seq.push_back(sga.states[s].name);
+    for (const auto& [s, x] : result.subgoals) subgoals[sga.states[s].name] = ToJson(x);
+    summary["first_sequence"] = first;
+    summary["sequence"] = seq;
+    summary["subgoals"] = subgoals;
+    summary["final_location"] = result.final_location >= 0 ? ha.locations[result.final_location].name : "";
+    summary["final_state"] = ToJson(result.final_state);
+    summary["final_error"] = result.final_error;
+    summary["sim_steps"] = result.sim_steps;
+    summary["sim_seconds"] = result.sim_seconds;
+    summary["wall_seconds"] = wall;
+    summary["steps_per_second"] = wall > 0 ? result.sim_steps / wall : 0.0;
+    summary["trace_hash"] = hash;
+    WriteAtomically(out_dir / "trace.jsonl", trace);
+    WriteAtomically(out_dir / "trajectory.csv", trajectory);
+    WriteAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
+  }
+  return result.solved ? 0 : 3;
+}
+
 }  // namespace anticipate::app

@@ -3,5 +3,11 @@
 add_library(anticipate_learning
   learner_config.cpp
   subgoal_automaton.cpp
-  value_iteration.cpp)
+  value_iteration.cpp
+  rbf.cpp
+  linear_model.cpp
+  value_function.cpp
+  td_learner.cpp
+  subgoal_selection.cpp
+  hierarchical_learner.cpp)
 target_link_libraries(anticipate_learning PUBLIC anticipate_sim)

@@ -56,6 +56,8 @@ LearnerConfig DefaultConfig() {
   c.train_until_reached = true;
   c.reachable_candidates = true;
   c.per_edge = true;
+  c.skip_unreachable = true;
+  c.reach_tolerance = 0.002;
   return c;
 }
 

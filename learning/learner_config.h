@@ -23,7 +23,7 @@ struct LearnerConfig {
   double trial_seconds = 10.0;    // P, s
   double time_step = 0.01;        // dt, s (Euler TD and the plant step)
   double tau = 5.0;               // discount time constant, s
-  double eta = 0.5;               // learning rate (normalised by |dV/dw|^2, so unitless)
+  double eta = 0.02;              // learning rate: fraction of the TD error removed per step (Eq. 6 normalised by |dDelta/dw|^2)
   double nu = 0.01;               // control cost (Sec. 5)
   int rbf_centres = 8;            // Gaussian centres per state dimension of the invariant box
   double rbf_width = 1.0;         // sigma / centre spacing
@@ -46,6 +46,9 @@ struct LearnerConfig {
   // Eq. 9 candidates: guard ∩ {entry + span of what the location can move}, and the
   // subgoals of a new sequence are first set from its end backwards.
   bool reachable_candidates = false;
+  // Skip learning a subtask whose subgoal the model says is out of reach from the
+  // entry (farther than reach_tolerance from entry + reachable directions).
+  bool skip_unreachable = false;
   // V and x_s kept per SGA edge (predecessor, state) rather than per state.
   bool per_edge = false;
 

@@ -1,0 +1,149 @@
+#include "learning/td_learner.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "learning/linear_model.h"
+
+namespace anticipate::learning {
+
+bool SubtaskGoal::Reached(const Vector& x) const {
+  return ((x - target).cwiseAbs().array() <= tolerance.array()).all() && set.Contains(x);
+}
+
+const char* ToString(TrialEnd end) {
+  switch (end) {
+    case TrialEnd::kReached: return "reached";
+    case TrialEnd::kLeftInvariant: return "left invariant";
+    case TrialEnd::kTimeOut: return "time out";
+  }
+  return "?";
+}
+
+namespace {
+
+// Residual-gradient step on the sparse gradient g = ((1 - dt/tau) phi(x) - phi(x_prev)) / dt,
+// normalised by |g|^2 so that eta is the fraction of delta removed (Eq. 6).
+class SparseUpdate {
+ public:
+  explicit SparseUpdate(int size) : acc_(size, 0.0) {}
+  void Apply(Vector& w, double delta, double eta, double now_scale, const RbfFeatures* now, double prev_scale,
+             const RbfFeatures& prev) {
+    touched_.clear();
+    auto add = [&](const RbfFeatures& f, double scale) {
+      for (std::size_t k = 0; k < f.index.size(); ++k) {
+        const int i = f.index[k];
+        if (acc_[i] == 0.0) touched_.push_back(i);
+        acc_[i] += scale * f.value[k];
+      }
+    };
+    add(prev, prev_scale);
+    if (now) add(*now, now_scale);
+    double norm2 = 0;
+    for (int i : touched_) norm2 += acc_[i] * acc_[i];
+    if (norm2 > 1e-300) {
+      const double step = -eta * delta / norm2;
+      for (int i : touched_) w[i] += step * acc_[i];
+    }
+    for (int i : touched_) acc_[i] = 0.0;
+  }
+
+ private:
+  std::vector<double> acc_;
+  std::vector<int> touched_;
+};
+
+}  // namespace
+
+TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
+                     const LearnerConfig& config, const TrialOptions& options) {
+  const int z = value.location();
+  const double dt = config.time_step;
+  const double keep = 1.0 - dt / config.tau;
+  const sim::Polytope invariant = value.automaton().locations[z].InvariantSet();
+  SparseUpdate update(value.RbfSize());
+  RbfFeatures prev_features, features;
+  RbfFeatures* want = options.learn ? &features : nullptr;
+
+  TrialResult result;
+  plant.SetState(z, x0);
+  Vector x = plant.State();
+  result.state = x;
+  if (goal.Reached(x)) {
+    result.end = TrialEnd::kReached;
+    return result;
+  }
+  const long max_steps = std::lround(std::ceil(options.max_seconds / dt - 1e-9));
+  double td_sum = 0;
+  Vector gradient;
+  for (long k = 0; k < max_steps; ++k) {
+    // V, dV/dx and dV/dw at x with the current weights.
+    const double v_prev = value.Value(x, &gradient, options.learn ? &prev_features : nullptr);
+    const Vector u = value.ControlFromGradient(gradient);  // Eq. 7
+    if (options.record) options.record->push_back({options.time_offset + k * dt, z, x, u});
+    const double r = value.Reward(x, u);
+    plant.Step(u, dt);
+    const Vector next = plant.State();
+    ++result.steps;
+    result.seconds += dt;
+    const bool reached = goal.Reached(next);
+    const bool left = !reached && !invariant.Contains(next, 1e-9);
+    double v_next = 0;  // V = 0 at the subgoal
+    if (left) {
+      // Stuck at the boundary: the discounted cost of staying there.
+      v_next = -config.tau * (next - goal.target).squaredNorm();
+    } else if (!reached) {
+      v_next = value.Value(next, nullptr, want);
+    }
+    const double delta = r + (keep * v_next - v_prev) / dt;  // Eq. 5
+    td_sum += std::abs(delta);
+    if (options.learn) {
+      const bool terminal = reached || left;
+      update.Apply(value.weights(), delta, config.eta, terminal ? 0.0 : keep / dt, terminal ? nullptr : &features,
+                   -1.0 / dt, prev_features);  // Eq. 6
+    }
+    x = next;
+    if (reached || left) {
+      result.end = reached ? TrialEnd::kReached : TrialEnd::kLeftInvariant;
+      break;
+    }
+  }
+  if (options.record) options.record->push_back({options.time_offset + result.seconds, z, x, Vector::Zero(value.automaton().InputDimension())});
+  result.state = x;
+  result.mean_abs_td = result.steps ? td_sum / result.steps : 0.0;
+  return result;
+}
+
+TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
+                            const LearnerConfig& config, sim::Rng& rng, double& seconds_left) {
+  TrainingResult out;
+  const sim::Location& z = value.automaton().locations[value.location()];
+  std::vector<Vector> starts;
+  if (config.random_starts)
+    starts = sim::SampleUniform(z.InvariantSet(), entry, ReachableBasis(z), config.max_trials, rng);
+  auto account = [&](const TrialResult& r) {
+    out.steps += r.steps;
+    out.seconds += r.seconds;
+    seconds_left -= r.seconds;
+  };
+  TrialOptions learn;
+  learn.max_seconds = config.trial_seconds;
+  TrialOptions greedy = learn;
+  greedy.learn = false;
+  for (;;) {
+    for (int j = 0; j < config.trials && seconds_left > 0; ++j, ++out.trials) {
+      // The first trial of each batch, and every other one, from the entry itself.
+      const bool from_entry = starts.empty() || out.trials % 2 == 0;
+      const Vector& x0 = from_entry ? entry : starts[out.trials % starts.size()];
+      account(RunTrial(plant, value, goal, x0, config, learn));
+    }
+    out.rollout = RunTrial(plant, value, goal, entry, config, greedy);
+    account(out.rollout);
+    out.reached = out.rollout.end == TrialEnd::kReached;
+    if (out.reached || !config.train_until_reached || out.trials + config.trials > config.max_trials ||
+        seconds_left <= 0)
+      return out;
+  }
+}
+
+}  // namespace anticipate::learning

@@ -1,0 +1,69 @@
+#pragma once
+// Continuous-time TD learning within one location (paper Sec. 3.2, Alg. 2, after
+// Doya 2000): Euler-discretised TD error (Eq. 5), residual-gradient weight update
+// (Eq. 6), value-gradient policy (Eq. 7). Runs on any sim::Plant.
+#include <vector>
+
+#include "learning/value_function.h"
+#include "sim/plant.h"
+
+namespace anticipate::learning {
+
+// Where a subtask ends: within `tolerance` of the target x_s in every coordinate and inside
+// `set` (the guard of the transition it leads to, or the final set).
+struct SubtaskGoal {
+  Vector target;
+  sim::Polytope set;
+  Vector tolerance;  // per coordinate, state units
+
+  bool Reached(const Vector& x) const;
+};
+
+enum class TrialEnd { kReached, kLeftInvariant, kTimeOut };
+const char* ToString(TrialEnd end);
+
+struct TrajectoryPoint {
+  double t;      // s since the start of the run
+  int location;
+  Vector x;
+  Vector u;
+};
+
+struct TrialResult {
+  TrialEnd end = TrialEnd::kTimeOut;
+  double seconds = 0;  // simulated
+  long steps = 0;
+  Vector state;        // last state (before any reset)
+  double mean_abs_td = 0;  // mean |delta| over the trial
+};
+
+struct TrialOptions {
+  bool learn = true;
+  double max_seconds = 10;
+  double time_offset = 0;                    // added to recorded times
+  std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
+};
+
+// One trial from x0 in V's location: steps the plant with the control law of V until
+// the goal is reached, the invariant is left or time runs out, updating V's weights
+// when options.learn.
+TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
+                     const LearnerConfig& config, const TrialOptions& options);
+
+struct TrainingResult {
+  bool reached = false;   // by the final greedy rollout from the entry
+  int trials = 0;         // learning trials run
+  long steps = 0;         // plant steps, learning and rollouts
+  double seconds = 0;     // simulated seconds, learning and rollouts
+  TrialResult rollout;    // the final greedy rollout (no learning) from the entry
+};
+
+// Alg. 2: config.trials trials of config.trial_seconds from `entry` (and, with
+// config.random_starts, from uniform states the location can reach from it), then a
+// greedy rollout. With config.train_until_reached, more batches follow until the
+// rollout reaches or config.max_trials is spent. Stops early once `seconds_left`
+// (simulated seconds of budget, decremented) runs out.
+TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
+                            const LearnerConfig& config, sim::Rng& rng, double& seconds_left);
+
+}  // namespace anticipate::learning

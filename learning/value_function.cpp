@@ -1,0 +1,88 @@
+#include "learning/value_function.h"
+
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "learning/linear_model.h"
+
+namespace anticipate::learning {
+namespace {
+
+std::vector<int> RbfDimensions(const sim::Location& z, const LearnerConfig& config, int n) {
+  if (config.model_prior) {
+    std::vector<int> dims = MovableCoordinates(z);
+    if (!dims.empty()) return dims;
+  }
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  return all;
+}
+
+RbfGridConfig GridOf(const LearnerConfig& c) { return {c.rbf_centres, c.rbf_width, c.rbf_cutoff, c.rbf_normalised}; }
+
+}  // namespace
+
+ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const LearnerConfig& config)
+    : automaton_(ha),
+      location_(location),
+      config_(config),
+      network_(ha.locations.at(location).invariant, RbfDimensions(ha.locations.at(location), config, ha.StateDimension()),
+               GridOf(config)),
+      weights_(Vector::Zero(network_.Size())),
+      limits_(ha.InputLimits()) {
+  const int n = ha.StateDimension();
+  prior_ = Matrix::Zero(n, n);
+  if (config.model_prior) {
+    const sim::Location& z = ha.locations[location];
+    // The control cost's quadratic part: int_0^u nu tan(pi v / (2 umax)) dv ~ nu pi u^2 / (4 umax).
+    Matrix R = Matrix::Zero(ha.InputDimension(), ha.InputDimension());
+    for (int i = 0; i < ha.InputDimension(); ++i) R(i, i) = config.nu * std::numbers::pi / (4.0 * limits_[i]);
+    prior_ = DiscountedLqr(z.A, z.B, Matrix::Identity(n, n), R, config.tau);
+    // Scale the part of the cost that lies outside the reachable directions.
+    const Matrix basis = ReachableBasis(z);
+    const Matrix stuck = Matrix::Identity(n, n) - basis * basis.transpose();
+    prior_ += (config.unremovable_weight - 1.0) * stuck * prior_ * stuck;
+  }
+}
+
+void ValueFunction::SetTarget(const Vector& target) {
+  target_ = target;
+  has_target_ = true;
+}
+
+double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* features) const {
+  double value = network_.Evaluate(weights_, x, gradient, features);
+  if (config_.model_prior && has_target_) {
+    const Vector e = x - target_;
+    const Vector pe = prior_ * e;
+    value -= e.dot(pe);
+    if (gradient) *gradient -= 2.0 * pe;
+  }
+  return value;
+}
+
+Vector ValueFunction::Control(const Vector& x) const {
+  Value(x, &scratch_gradient_, nullptr);
+  return ControlFromGradient(scratch_gradient_);
+}
+
+Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {
+  const Vector drive = automaton_.locations[location_].B.transpose() * gradient;
+  Vector u(drive.size());
+  for (int i = 0; i < u.size(); ++i) u[i] = (2.0 / std::numbers::pi) * limits_[i] * std::atan(drive[i] / config_.nu);
+  return u;
+}
+
+double ValueFunction::Reward(const Vector& x, const Vector& u) const {
+  double control_cost = 0;
+  for (int i = 0; i < u.size(); ++i) {
+    // int_0^u nu tan(a v) dv = -nu ln(cos(a u)) / a, a = pi / (2 umax).
+    const double a = std::numbers::pi / (2.0 * limits_[i]);
+    const double c = std::cos(std::min(std::abs(u[i]) * a, 0.5 * std::numbers::pi - 1e-9));
+    control_cost += -config_.nu * std::log(c) / a;
+  }
+  return -(x - target_).squaredNorm() - control_cost;
+}
+
+}  // namespace anticipate::learning

@@ -1,0 +1,52 @@
+#pragma once
+// The value function V of one subtask (reach target x_s in one location), the
+// paper's reward (Sec. 5) and its value-gradient control law (Eq. 7):
+//   r(x, u) = -|x - x_s|^2 - sum_i int_0^{u_i} nu tan(pi/2 v/umax_i) dv
+//   u_i     = (2/pi) umax_i arctan((1/nu) (B^T dV/dx)_i)
+// V = V_model + RBF. V_model (only with config.model_prior) is the discounted LQR
+// value of the location's linear model, -(x - x_s)' P (x - x_s), with the cost of
+// error the location cannot remove scaled by config.unremovable_weight; the RBF is
+// then laid over the movable coordinates only (the others are constant in a trial).
+// Without the prior, V is the RBF over all coordinates, as in the paper.
+#include "learning/learner_config.h"
+#include "learning/rbf.h"
+#include "sim/hybrid_automaton.h"
+
+namespace anticipate::learning {
+
+class ValueFunction {
+ public:
+  // Keeps a reference to `automaton`, which must outlive this object.
+  ValueFunction(const sim::HybridAutomaton& automaton, int location, const LearnerConfig& config);
+
+  void SetTarget(const Vector& target);  // x_s; V_model follows at once, weights are kept
+  bool HasTarget() const { return has_target_; }
+  const Vector& target() const { return target_; }
+  int location() const { return location_; }
+  const sim::HybridAutomaton& automaton() const { return automaton_; }
+  int RbfSize() const { return network_.Size(); }
+
+  // V(x); dV/dx and the RBF features (dV/dw) where asked for.
+  double Value(const Vector& x, Vector* gradient = nullptr, RbfFeatures* features = nullptr) const;
+  Vector Control(const Vector& x) const;                 // Eq. 7, within the input limits
+  Vector ControlFromGradient(const Vector& gradient) const;  // Eq. 7 given dV/dx
+  double Reward(const Vector& x, const Vector& u) const;  // r(x, u) (needs a target)
+
+  Vector& weights() { return weights_; }
+  const Vector& weights() const { return weights_; }
+  void ResetWeights() { weights_.setZero(); }
+
+ private:
+  const sim::HybridAutomaton& automaton_;
+  int location_;
+  LearnerConfig config_;
+  RbfNetwork network_;
+  Vector weights_;
+  Matrix prior_;  // P of V_model (zero without the prior)
+  Vector limits_;
+  Vector target_;
+  bool has_target_ = false;
+  mutable Vector scratch_gradient_;
+};
+
+}  // namespace anticipate::learning
