@@ -46,6 +46,8 @@ SubtaskGoal HierarchicalLearner::GoalOf(int edge, const Vector& target) const {
   SubtaskGoal goal;
   goal.target = target;
   goal.tolerance = Vector::Constant(target.size(), config_.reach_tolerance);
+  for (int d = 0; d < goal.tolerance.size(); ++d)
+    if (automaton_.variables[d].reach_tolerance > 0) goal.tolerance[d] = automaton_.variables[d].reach_tolerance;
   if (e.transition >= 0) {
     goal.set = automaton_.Guard(e.transition);
   } else {  // into sF: anywhere in the final set

@@ -8,10 +8,12 @@ description: >
 
 parameters: {m_a: 1.0, m_b: 0.5, p0: 0.3, p1: 0.8}
 
+# reach_tolerance: how close a subgoal must be met in that coordinate (the learner's
+# default is 0.002 in every coordinate, too tight for a velocity under a force input).
 variables:
-  - {name: x, unit: m}     # arm position
-  - {name: v, unit: m/s}   # arm velocity
-  - {name: x_B, unit: m}   # ball position
+  - {name: x, unit: m, reach_tolerance: 0.005}     # arm position
+  - {name: v, unit: m/s, reach_tolerance: 0.05}    # arm velocity
+  - {name: x_B, unit: m, reach_tolerance: 0.005}   # ball position
 
 inputs:
   - {name: u, unit: N, max: 1}   # force on the arm

@@ -171,9 +171,14 @@ class Loader {
 
   void ParseVariables(const Field& list, sim::HybridAutomaton& ha) {
     for (const Field& item : list.Items()) {
-      item.Keys({"name", "unit"});
-      sim::StateVariable v{item.Required("name").String(), ""};
+      item.Keys({"name", "unit", "reach_tolerance"});
+      sim::StateVariable v{item.Required("name").String(), "", 0.0};
       if (item.Child("unit").Present()) v.unit = item.Child("unit").String();
+      if (item.Child("reach_tolerance").Present()) {
+        v.reach_tolerance = item.Child("reach_tolerance").Number(parameters_);
+        if (v.reach_tolerance <= 0)
+          item.Child("reach_tolerance").Fail("must be > 0, got " + Str(v.reach_tolerance));
+      }
       if (variables_.count(v.name)) item.Child("name").Fail("duplicate variable '" + v.name + "'");
       variables_[v.name] = static_cast<int>(ha.variables.size());
       ha.variables.push_back(v);

@@ -12,6 +12,9 @@ namespace anticipate::sim {
 struct StateVariable {
   std::string name;
   std::string unit;
+  // How close a subgoal must be reached in this coordinate (state units); 0: the
+  // learner's reach_tolerance.
+  double reach_tolerance = 0.0;
 };
 
 // A continuous input with |u| <= max.

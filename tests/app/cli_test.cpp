@@ -68,3 +68,53 @@ TEST(Cli, EveryCommandHasHelp) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::string text;
+  if (FILE* f = fopen(path.c_str(), "rb")) {
+    std::array<char, 4096> buffer{};
+    std::size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0) text.append(buffer.data(), n);
+    fclose(f);
+  }
+  return text;
+}
+
+TEST(Cli, SolveWritesIdenticalFilesForTheSameSeed) {
+  const std::string dir = ::testing::TempDir() + "/anticipate_solve_";
+  const CommandRun a = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --seed 5 -q --out " + dir + "a");
+  const CommandRun b = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --seed 5 -q --out " + dir + "b");
+  ASSERT_EQ(a.code, 0) << a.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  EXPECT_NE(a.output.find("SOLVED: solved; seed 5, config default, backend analytic"), std::string::npos) << a.output;
+  for (const char* file : {"/trace.jsonl", "/trajectory.csv"}) {
+    const std::string fa = ReadFile(dir + "a" + file);
+    EXPECT_FALSE(fa.empty()) << file;
+    EXPECT_EQ(fa, ReadFile(dir + "b" + file)) << file;
+  }
+  const std::string summary = ReadFile(dir + "a/summary.json");
+  for (const char* key : {"\"solved\": true", "\"status\"", "\"seed\": 5", "\"config\": \"default\"", "\"backend\"",
+                          "\"iterations\"", "\"first_sequence\"", "\"sequence\"", "\"subgoals\"", "\"final_state\"",
+                          "\"final_error\"", "\"sim_steps\"", "\"sim_seconds\"", "\"wall_seconds\"", "\"trace_hash\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
+  const auto hash_of = [](const std::string& s) { return s.substr(s.find("\"trace_hash\""), 32); };
+  EXPECT_EQ(hash_of(summary), hash_of(ReadFile(dir + "b/summary.json")));
+  EXPECT_TRUE(ReadFile(dir + "a/summary.json.tmp").empty());  // no temporary left behind
+}
+
+TEST(Cli, SolveRejectsBadOptions) {
+  CommandRun run = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --config fancy");
+  EXPECT_NE(run.code, 0);
+  EXPECT_NE(run.output.find("unknown configuration 'fancy'"), std::string::npos) << run.output;
+  run = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --backend warp");
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.output.find("unknown --backend 'warp'"), std::string::npos) << run.output;
+  run = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --seed -4");
+  EXPECT_EQ(run.code, 2);
+  run = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --seed many");
+  EXPECT_EQ(run.code, 2);
+}
+
+}  // namespace
