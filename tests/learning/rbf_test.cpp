@@ -33,7 +33,9 @@ TEST_P(RbfGradient, MatchesFiniteDifferences) {
     sum += f.value[k];
   }
   EXPECT_NEAR(from_features, v, 1e-12);
-  if (GetParam()) EXPECT_NEAR(sum, 1.0, 1e-12);
+  if (GetParam()) {
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(NormalisedOrNot, RbfGradient, ::testing::Bool());

@@ -91,7 +91,9 @@ TEST_P(SingleLocation, ReachingTaskIsLearned) {
   // Before learning (paper: w = 0) the arm does not move.
   TrialOptions greedy;
   greedy.learn = false;
-  if (!GetParam()) EXPECT_NE(RunTrial(plant, v, goal, Vector::Constant(1, 0.1), config, greedy).end, TrialEnd::kReached);
+  if (!GetParam()) {
+    EXPECT_NE(RunTrial(plant, v, goal, Vector::Constant(1, 0.1), config, greedy).end, TrialEnd::kReached);
+  }
   const auto result = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
   EXPECT_TRUE(result.reached) << ToString(result.rollout.end) << " at " << result.rollout.state[0];
   EXPECT_NEAR(result.rollout.state[0], 0.8, 0.01);

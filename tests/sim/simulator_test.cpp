@@ -78,7 +78,9 @@ TEST(Rk4, FourthOrderConvergenceOnALinearFlow) {
     Vector x = x0;
     for (int i = 0; i < steps; ++i) x = Rk4Step(z, x, Vector::Zero(1), T / steps);
     const double error = (x - exact).norm();
-    if (k > 0) EXPECT_NEAR(std::log2(previous / error), 4.0, 0.15) << "steps " << steps;
+    if (k > 0) {
+      EXPECT_NEAR(std::log2(previous / error), 4.0, 0.15) << "steps " << steps;
+    }
     previous = error;
   }
 }
