@@ -51,5 +51,5 @@ task:
 learning:
   initial_reward: -0.1
   # The TD residual destabilises the double integrator's value-gradient policy at the
-  # 2-DOF scene's eta = 0.02 (12 of 20 seeds fail); 0.001 solves 19 of 20.
+  # 2-DOF scene's eta = 0.02 (9 of 20 seeds fail); 0.001 solves 19 of 20.
   default: {eta: 0.001}
