@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app/commands.h"
@@ -17,6 +18,7 @@
 #include "learning/hierarchical_learner.h"
 #include "scenes/scene_loader.h"
 #include "sim/analytic_plant.h"
+#include "sim/bullet_plant.h"
 
 namespace po = boost::program_options;
 using nlohmann::json;
@@ -112,7 +114,7 @@ std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::Solve
 
 int RunSolve(const std::vector<std::string>& args) {
   po::options_description options("options");
-  options.add_options()("backend", po::value<std::string>()->default_value("analytic"), "plant: analytic")(
+  options.add_options()("backend", po::value<std::string>()->default_value("bullet"), "plant: bullet | analytic")(
       "seed", po::value<long long>()->default_value(1), "random seed (>= 0) of the run")(
       "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | default")(
       "out", po::value<std::string>(), "write summary.json, trace.jsonl and trajectory.csv into this folder")(
@@ -122,7 +124,8 @@ int RunSolve(const std::vector<std::string>& args) {
   const long long seed = vm["seed"].as<long long>();
   if (seed < 0) throw po::error("--seed must be >= 0, got " + std::to_string(seed));
   const std::string backend = vm["backend"].as<std::string>();
-  if (backend != "analytic") throw po::error("unknown --backend '" + backend + "' (available: analytic)");
+  if (backend != "analytic" && backend != "bullet")
+    throw po::error("unknown --backend '" + backend + "' (available: bullet, analytic)");
   const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
   const learning::LearnerConfig& config = scene.Config(vm["config"].as<std::string>());
   const bool quiet = vm.count("quiet") > 0;
@@ -134,7 +137,17 @@ int RunSolve(const std::vector<std::string>& args) {
 
   const auto& ha = scene.automaton;
   const auto sga = learning::BuildSubgoalAutomaton(ha);
-  sim::AnalyticPlant plant(ha);
+  // A fresh world per run.
+  std::unique_ptr<sim::Plant> plant_owner;
+  sim::BulletPlant* bullet = nullptr;
+  if (backend == "bullet") {
+    auto p = std::make_unique<sim::BulletPlant>(ha, scene.world);
+    bullet = p.get();
+    plant_owner = std::move(p);
+  } else {
+    plant_owner = std::make_unique<sim::AnalyticPlant>(ha);
+  }
+  sim::Plant& plant = *plant_owner;
   learning::HierarchicalLearner learner(ha, sga, config, static_cast<std::uint64_t>(seed));
   const bool tty = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
@@ -188,6 +201,18 @@ int RunSolve(const std::vector<std::string>& args) {
     summary["wall_seconds"] = wall;
     summary["steps_per_second"] = wall > 0 ? result.sim_steps / wall : 0.0;
     summary["trace_hash"] = hash;
+    if (bullet) {
+      summary["physics_steps"] = bullet->PhysicsSteps();
+      json bodies = json::object();
+      const auto poses = bullet->Poses();
+      for (std::size_t b = 0; b < poses.size(); ++b) {
+        const auto& p = poses[b];
+        bodies[scene.world.bodies[b].name] = {{"position", {p.position.x(), p.position.y(), p.position.z()}},
+                                               {"orientation", {p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()}},
+                                               {"held", bullet->Holding(static_cast<int>(b))}};
+      }
+      summary["bodies"] = bodies;
+    }
     WriteAtomically(out_dir / "trace.jsonl", trace);
     WriteAtomically(out_dir / "trajectory.csv", trajectory);
     WriteAtomically(out_dir / "summary.json", summary.dump(2) + "\n");

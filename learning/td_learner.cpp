@@ -77,11 +77,12 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   double td_sum = 0;
   Vector gradient;
   for (long k = 0; k < max_steps; ++k) {
-    // V, dV/dx and dV/dw at x with the current weights.
-    const double v_prev = value.Value(x, &gradient, options.learn ? &prev_features : nullptr);
+    // dV/dx for the policy; the learned part of V and dV/dw for TD, current weights.
+    value.Value(x, &gradient, nullptr);
     const Vector u = value.ControlFromGradient(gradient);  // Eq. 7
     if (options.record) options.record->push_back({options.time_offset + k * dt, z, x, u});
-    const double r = value.Reward(x, u);
+    const double v_prev = value.LearnedValue(x, options.learn ? &prev_features : nullptr);
+    const double r = value.LearnedReward(x, u);
     plant.Step(u, dt);
     const Vector next = plant.State();
     ++result.steps;
@@ -91,9 +92,9 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     double v_next = 0;  // V = 0 at the subgoal
     if (left) {
       // Stuck at the boundary: the discounted cost of staying there.
-      v_next = -config.tau * (next - goal.target).squaredNorm();
+      v_next = config.tau * value.LearnedReward(next, Vector::Zero(u.size()));
     } else if (!reached) {
-      v_next = value.Value(next, nullptr, want);
+      v_next = value.LearnedValue(next, want);
     }
     const double delta = r + (keep * v_next - v_prev) / dt;  // Eq. 5
     td_sum += std::abs(delta);

@@ -33,16 +33,22 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
       limits_(ha.InputLimits()) {
   const int n = ha.StateDimension();
   prior_ = Matrix::Zero(n, n);
+  prior_stuck_ = Matrix::Zero(n, n);
+  {
+    const Matrix basis = ReachableBasis(ha.locations[location]);
+    stuck_ = Matrix::Identity(n, n) - basis * basis.transpose();
+  }
   if (config.model_prior) {
     const sim::Location& z = ha.locations[location];
     // The control cost's quadratic part: int_0^u nu tan(pi v / (2 umax)) dv ~ nu pi u^2 / (4 umax).
     Matrix R = Matrix::Zero(ha.InputDimension(), ha.InputDimension());
     for (int i = 0; i < ha.InputDimension(); ++i) R(i, i) = config.nu * std::numbers::pi / (4.0 * limits_[i]);
     prior_ = DiscountedLqr(z.A, z.B, Matrix::Identity(n, n), R, config.tau);
-    // Scale the part of the cost that lies outside the reachable directions.
-    const Matrix basis = ReachableBasis(z);
-    const Matrix stuck = Matrix::Identity(n, n) - basis * basis.transpose();
-    prior_ += (config.unremovable_weight - 1.0) * stuck * prior_ * stuck;
+    // Split off (and weight) the cost of error outside the reachable directions; the
+    // split is exact where A = 0, as in every paper location.
+    prior_stuck_ = stuck_ * prior_ * stuck_;
+    prior_ -= prior_stuck_;
+    prior_stuck_ *= config.unremovable_weight;
   }
 }
 
@@ -55,11 +61,25 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
   double value = network_.Evaluate(weights_, x, gradient, features);
   if (config_.model_prior && has_target_) {
     const Vector e = x - target_;
-    const Vector pe = prior_ * e;
+    const Vector pe = prior_ * e + prior_stuck_ * e;
     value -= e.dot(pe);
     if (gradient) *gradient -= 2.0 * pe;
   }
   return value;
+}
+
+double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const {
+  double value = network_.Evaluate(weights_, x, nullptr, features);
+  if (config_.model_prior && has_target_) {
+    const Vector e = x - target_;
+    value -= e.dot(prior_ * e);
+  }
+  return value;
+}
+
+double ValueFunction::LearnedReward(const Vector& x, const Vector& u) const {
+  if (!config_.model_prior) return Reward(x, u);
+  return Reward(x, u) + (stuck_ * (x - target_)).squaredNorm();
 }
 
 Vector ValueFunction::Control(const Vector& x) const {

@@ -28,6 +28,12 @@ class ValueFunction {
 
   // V(x); dV/dx and the RBF features (dV/dw) where asked for.
   double Value(const Vector& x, Vector* gradient = nullptr, RbfFeatures* features = nullptr) const;
+  // The part of V that TD learning sees: V without V_model's cost of error the
+  // location cannot remove (constant along a trajectory of the model, so it carries
+  // no TD information; in physics it only jitters).
+  double LearnedValue(const Vector& x, RbfFeatures* features = nullptr) const;
+  // r(x, u) without the error the location cannot remove: the reward LearnedValue integrates.
+  double LearnedReward(const Vector& x, const Vector& u) const;
   Vector Control(const Vector& x) const;                 // Eq. 7, within the input limits
   Vector ControlFromGradient(const Vector& gradient) const;  // Eq. 7 given dV/dx
   double Reward(const Vector& x, const Vector& u) const;  // r(x, u) (needs a target)
@@ -42,7 +48,9 @@ class ValueFunction {
   LearnerConfig config_;
   RbfNetwork network_;
   Vector weights_;
-  Matrix prior_;  // P of V_model (zero without the prior)
+  Matrix prior_;        // P of V_model (zero without the prior), removable part
+  Matrix prior_stuck_;  // its part outside the reachable directions, weighted
+  Matrix stuck_;        // projector onto the directions the location cannot move
   Vector limits_;
   Vector target_;
   bool has_target_ = false;

@@ -53,3 +53,29 @@ learning:
   # The TD residual destabilises the double integrator's value-gradient policy at the
   # 2-DOF scene's eta = 0.02 (9 of 20 seeds fail); 0.001 solves 19 of 20.
   default: {eta: 0.001}
+
+# A carriage of mass m_a on a frictionless rail, pushed by the force u along x; the
+# ball (m_b) lies at p0. Carried, the ball's mass makes xdd = u/(m_a + m_b) come out
+# of the physics.
+world:
+  gravity: [0, 0, -9.81]
+  time_step: 1/240
+  table: {size: [1.6, 0.6, 0.05], top: 0}
+  bodies:
+    - {name: rail, shape: box, size: [1.1, 0.04, 0.02], mass: 0, position: [0.5, -0.08, 0.01], colour: [0.3, 0.3, 0.35]}
+    - {name: carriage, shape: box, size: [0.06, 0.06, 0.06], mass: m_a, position: [0, 0, 0.06], colour: [0.9, 0.75, 0.1]}
+    - {name: ball, shape: sphere, size: [0.03], mass: m_b, position: [p0, 0, 0.03], colour: [0.85, 0.1, 0.1]}
+  joints:
+    - name: slide
+      type: prismatic
+      parent: rail
+      child: carriage
+      axis: [1, 0, 0]
+      limits: [0, 1]
+      motor: {mode: force, input: u}
+  gripper: carriage
+  observe:
+    x: {joint: slide, quantity: position}
+    v: {joint: slide, quantity: velocity}
+    x_B: {body: ball, quantity: x}
+  camera: {eye: [0.5, -1.3, 0.8], target: [0.5, 0.0, 0.0], fov: 45}

@@ -73,3 +73,40 @@ task:
 
 learning:
   initial_reward: -0.1   # Sec. 5: SGA rewards start at -0.1
+  time_step: 1/120       # s: two fixed physics steps of 1/240 s per control step
+
+# The arm in physics: a revolute base joint (phi) carries a prismatic joint (l) along
+# the turntable's x axis, so the gripper moves in polar coordinates (l, phi); both are
+# velocity-controlled by u2 and u1. The ball lies on the table at (l_B, phi_B).
+world:
+  gravity: [0, 0, -9.81]
+  time_step: 1/240
+  table: {size: [3, 3, 0.05], top: 0, colour: [0.55, 0.45, 0.35]}
+  bodies:
+    - {name: base, shape: cylinder, size: [0.08, 0.25], mass: 0, position: [0, 0, 0.125], colour: [0.3, 0.3, 0.35]}
+    - {name: turntable, shape: box, size: [0.2, 0.2, 0.05], mass: 2, position: [0, 0, 0.275], colour: [0.2, 0.4, 0.8]}
+    - {name: gripper, shape: box, size: [0.05, 0.05, 0.05], mass: 0.5, position: [0, 0, 0.035], colour: [0.9, 0.75, 0.1]}
+    - {name: ball, shape: sphere, size: [0.03], mass: 0.1, position: [1.1, 0, 0.03], colour: [0.85, 0.1, 0.1]}
+  joints:
+    - name: base_yaw
+      type: revolute
+      parent: base
+      child: turntable
+      anchor: [0, 0, 0]
+      axis: [0, 0, 1]
+      limits: [-pi, pi]
+      motor: {mode: velocity, input: u2, max_force: 500}
+    - name: reach
+      type: prismatic
+      parent: turntable
+      child: gripper
+      axis: [1, 0, 0]
+      limits: [0.5, 1.2]
+      motor: {mode: velocity, input: u1, max_force: 500}
+  gripper: gripper
+  observe:
+    l: {joint: reach, quantity: position}
+    phi: {joint: base_yaw, quantity: position}
+    l_B: {body: ball, quantity: radius}
+    phi_B: {body: ball, quantity: azimuth}
+  camera: {eye: [0.4, -1.9, 1.6], target: [0.55, 0.35, 0.0], fov: 50}

@@ -157,8 +157,7 @@ class Loader {
     scene.paper_config = learning::PaperConfig();
     scene.default_config = learning::DefaultConfig();
     if (root.Child("learning").Present()) ParseLearning(root.Child("learning"), scene);
-    // world: is read by the physics backend; here it only has to be a mapping.
-    if (root.Child("world").Present()) root.Child("world").RequireMap();
+    if (root.Child("world").Present()) ParseWorld(root.Child("world"), scene);
     return scene;
   }
 
@@ -398,6 +397,156 @@ class Loader {
     if (!invf.Contains(ha.task.final_set.Center(), 1e-12))
       final.Fail("final state " + Str(ha.task.final_set.Center()) + " is outside the invariant of '" +
                  ha.locations[ha.task.final_location].name + "'");
+  }
+
+
+  sim::Vector3 Parse3(const Field& f) {
+    const auto items = f.Items();
+    if (items.size() != 3) f.Fail("expected 3 numbers, got " + std::to_string(items.size()));
+    return {items[0].Number(parameters_), items[1].Number(parameters_), items[2].Number(parameters_)};
+  }
+
+  sim::Vector3 ParseColour(const Field& f) {
+    const sim::Vector3 c = Parse3(f);
+    if ((c.array() < 0).any() || (c.array() > 1).any()) f.Fail("colour components must be in [0, 1]");
+    return c;
+  }
+
+  double Positive(const Field& f) {
+    const double v = f.Number(parameters_);
+    if (v <= 0) f.Fail("must be > 0, got " + Str(v));
+    return v;
+  }
+
+  void ParseWorld(const Field& f, Scene& scene) {
+    f.Keys({"gravity", "time_step", "table", "bodies", "joints", "gripper", "observe", "camera"});
+    sim::WorldSpec& w = scene.world;
+    w.present = true;
+    if (f.Child("gravity").Present()) w.gravity = Parse3(f.Child("gravity"));
+    if (f.Child("time_step").Present()) {
+      w.time_step = Positive(f.Child("time_step"));
+      if (w.time_step > 0.1) f.Child("time_step").Fail("must be <= 0.1 s, got " + Str(w.time_step));
+    }
+    if (f.Child("table").Present()) {
+      const Field t = f.Child("table");
+      t.Keys({"size", "top", "colour"});
+      if (t.Child("size").Present()) w.table_size = Parse3(t.Child("size"));
+      if ((w.table_size.array() <= 0).any()) t.Child("size").Fail("sizes must be > 0");
+      if (t.Child("top").Present()) w.table_top = t.Child("top").Number(parameters_);
+      if (t.Child("colour").Present()) w.table_colour = ParseColour(t.Child("colour"));
+    }
+    for (const Field& b : f.Required("bodies").Items()) {
+      b.Keys({"name", "shape", "size", "mass", "position", "yaw", "colour"});
+      sim::BodySpec body;
+      body.name = b.Required("name").String();
+      if (w.FindBody(body.name) >= 0) b.Child("name").Fail("duplicate body '" + body.name + "'");
+      const std::string shape = b.Required("shape").String();
+      if (shape == "box") body.shape = sim::BodySpec::Shape::kBox;
+      else if (shape == "cylinder") body.shape = sim::BodySpec::Shape::kCylinder;
+      else if (shape == "sphere") body.shape = sim::BodySpec::Shape::kSphere;
+      else b.Child("shape").Fail("unknown shape '" + shape + "' (expected box, cylinder or sphere)");
+      const auto size = b.Required("size").Items();
+      const std::size_t want = body.shape == sim::BodySpec::Shape::kBox ? 3 : body.shape == sim::BodySpec::Shape::kCylinder ? 2 : 1;
+      if (size.size() != want)
+        b.Child("size").Fail("a " + shape + " takes " + std::to_string(want) + " sizes, got " + std::to_string(size.size()));
+      for (std::size_t i = 0; i < want; ++i) body.size[i] = Positive(size[i]);
+      body.mass = b.Required("mass").Number(parameters_);
+      if (body.mass < 0) b.Child("mass").Fail("mass must be >= 0 (0: static), got " + Str(body.mass));
+      if (b.Child("position").Present()) body.position = Parse3(b.Child("position"));
+      if (b.Child("yaw").Present()) body.yaw = b.Child("yaw").Number(parameters_);
+      if (b.Child("colour").Present()) body.colour = ParseColour(b.Child("colour"));
+      w.bodies.push_back(body);
+    }
+    auto body_index = [&](const Field& field) {
+      const std::string name = field.String();
+      const int i = w.FindBody(name);
+      if (i < 0) field.Fail("unknown body '" + name + "'");
+      return i;
+    };
+    if (f.Child("joints").Present())
+      for (const Field& j : f.Child("joints").Items()) {
+        j.Keys({"name", "type", "parent", "child", "anchor", "axis", "limits", "motor"});
+        sim::JointSpec joint;
+        joint.name = j.Required("name").String();
+        if (w.FindJoint(joint.name) >= 0) j.Child("name").Fail("duplicate joint '" + joint.name + "'");
+        const std::string type = j.Required("type").String();
+        if (type == "revolute") joint.type = sim::JointSpec::Type::kRevolute;
+        else if (type == "prismatic") joint.type = sim::JointSpec::Type::kPrismatic;
+        else j.Child("type").Fail("unknown joint type '" + type + "' (expected revolute or prismatic)");
+        joint.parent = body_index(j.Required("parent"));
+        joint.child = body_index(j.Required("child"));
+        if (joint.parent == joint.child) j.Fail("a joint needs two different bodies");
+        for (const auto& other : w.joints)
+          if (other.child == joint.child) j.Child("child").Fail("body '" + w.bodies[joint.child].name + "' already has a joint");
+        if (w.bodies[joint.child].mass <= 0) j.Child("child").Fail("the child of a joint must have mass > 0");
+        if (j.Child("anchor").Present()) joint.anchor = Parse3(j.Child("anchor"));
+        joint.axis = Parse3(j.Required("axis"));
+        if (joint.axis.norm() < 1e-12) j.Child("axis").Fail("the axis must not be zero");
+        joint.axis.normalize();
+        if (j.Child("limits").Present()) {
+          const auto lim = j.Child("limits").Items();
+          if (lim.size() != 2) j.Child("limits").Fail("expected [lower, upper]");
+          joint.lower = lim[0].Number(parameters_);
+          joint.upper = lim[1].Number(parameters_);
+          if (joint.lower >= joint.upper) j.Child("limits").Fail("inverted or empty limits [" + Str(joint.lower) + ", " + Str(joint.upper) + "]");
+        }
+        const Field m = j.Required("motor");
+        m.Keys({"mode", "input", "max_force"});
+        const std::string mode = m.Required("mode").String();
+        if (mode == "velocity") joint.motor.mode = sim::MotorSpec::Mode::kVelocity;
+        else if (mode == "force") joint.motor.mode = sim::MotorSpec::Mode::kForce;
+        else m.Child("mode").Fail("unknown motor mode '" + mode + "' (expected velocity or force)");
+        const std::string input = m.Required("input").String();
+        if (!inputs_.count(input)) m.Child("input").Fail("unknown input '" + input + "'");
+        joint.motor.input = inputs_.at(input);
+        if (m.Child("max_force").Present()) joint.motor.max_force = Positive(m.Child("max_force"));
+        w.joints.push_back(joint);
+      }
+    w.gripper = body_index(f.Required("gripper"));
+    // Every variable is observed, exactly once.
+    w.observables.assign(variables_.size(), {});
+    std::vector<bool> seen(variables_.size(), false);
+    for (const auto& [name, o] : f.Required("observe").Entries()) {
+      const int d = Variable(o, name);
+      seen[d] = true;
+      o.Keys({"joint", "body", "quantity"});
+      const std::string q = o.Required("quantity").String();
+      sim::ObservableSpec spec;
+      if (o.Child("joint").Present() == o.Child("body").Present()) o.Fail("give exactly one of 'joint' or 'body'");
+      if (o.Child("joint").Present()) {
+        const std::string jn = o.Child("joint").String();
+        spec.index = w.FindJoint(jn);
+        if (spec.index < 0) o.Child("joint").Fail("unknown joint '" + jn + "'");
+        if (q == "position") spec.kind = sim::ObservableSpec::Kind::kJointPosition;
+        else if (q == "velocity") spec.kind = sim::ObservableSpec::Kind::kJointVelocity;
+        else o.Child("quantity").Fail("unknown joint quantity '" + q + "' (expected position or velocity)");
+      } else {
+        spec.index = body_index(o.Child("body"));
+        if (q == "radius") spec.kind = sim::ObservableSpec::Kind::kBodyRadius;
+        else if (q == "azimuth") spec.kind = sim::ObservableSpec::Kind::kBodyAzimuth;
+        else if (q == "x") spec.kind = sim::ObservableSpec::Kind::kBodyX;
+        else if (q == "y") spec.kind = sim::ObservableSpec::Kind::kBodyY;
+        else o.Child("quantity").Fail("unknown body quantity '" + q + "' (expected radius, azimuth, x or y)");
+      }
+      w.observables[d] = spec;
+    }
+    for (std::size_t d = 0; d < seen.size(); ++d)
+      if (!seen[d]) f.Child("observe").Fail("no observable for variable '" + Name(static_cast<int>(d)) + "'");
+    if (f.Child("camera").Present()) {
+      const Field c = f.Child("camera");
+      c.Keys({"eye", "target", "fov"});
+      if (c.Child("eye").Present()) w.camera_eye = Parse3(c.Child("eye"));
+      if (c.Child("target").Present()) w.camera_target = Parse3(c.Child("target"));
+      if (c.Child("fov").Present()) {
+        w.camera_fov = Positive(c.Child("fov"));
+        if (w.camera_fov >= 180) c.Child("fov").Fail("must be < 180 degrees");
+      }
+    }
+    // Bodies named by reset actions must exist.
+    for (std::size_t t = 0; t < scene.automaton.transitions.size(); ++t)
+      for (const auto& a : scene.automaton.transitions[t].reset.actions)
+        if (w.FindBody(a.object) < 0)
+          f.Fail("transition " + scene.automaton.TransitionLabel(static_cast<int>(t)) + " acts on unknown body '" + a.object + "'");
   }
 
   void ParseConfig(const Field& f, learning::LearnerConfig& c) {

@@ -7,6 +7,7 @@
 
 #include "learning/learner_config.h"
 #include "sim/hybrid_automaton.h"
+#include "sim/world.h"
 
 namespace anticipate::scenes {
 
@@ -21,6 +22,7 @@ struct Scene {
   std::string name;
   std::string description;
   sim::HybridAutomaton automaton;
+  sim::WorldSpec world;  // world.present is false without a `world:` section
   learning::LearnerConfig paper_config;    // the paper's text and numbers
   learning::LearnerConfig default_config;  // the configuration that solves reliably
 

@@ -1,0 +1,434 @@
+#include "sim/bullet_plant.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace anticipate::sim {
+namespace {
+
+using Iso = Eigen::Isometry3d;
+
+btVector3 Bt(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
+Vector3 Eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+btTransform Bt(const Iso& t) {
+  const Eigen::Quaterniond q(t.rotation());
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), Bt(Vector3(t.translation())));
+}
+
+Iso Eig(const btTransform& t) {
+  const btQuaternion q = t.getRotation();
+  Iso out = Iso::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  out.translation() = Eig(t.getOrigin());
+  return out;
+}
+
+// A rotation that takes the x axis onto `axis`.
+Eigen::Matrix3d XOnto(const Vector3& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Vector3::UnitX(), axis).toRotationMatrix();
+}
+
+constexpr int kTableGroup = 1, kObjectGroup = 2, kArmGroup = 4;
+constexpr int kSolverIterations = 20;
+// Velocity motors servo on the integral of their commands, so that joint positions
+// follow the kinematic model instead of creeping under load: commanded velocity =
+// u + kServoGain * (integral of u - q).
+constexpr double kServoGain = 20.0;  // 1/s
+
+}  // namespace
+
+struct BulletPlant::Impl {
+  const WorldSpec& spec;
+  // Pools of 16 rather than 4096: about 60 KB per world instead of 4.3 MB.
+  btDefaultCollisionConstructionInfo info;
+  std::unique_ptr<btDefaultCollisionConfiguration> configuration;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::unique_ptr<btRigidBody> table;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<Iso> pose0;                 // body poses with every joint at 0
+  std::vector<Iso> rel0;                  // per joint: parent0^-1 * child0
+  std::vector<Vector3> axis_p, anchor_p;  // per joint, in the parent frame at joint 0
+  std::vector<std::unique_ptr<btTypedConstraint>> joints;
+  std::vector<std::unique_ptr<btFixedConstraint>> grasps;  // per body; null if not held
+  std::vector<std::vector<int>> holds;    // per location: bodies held there
+  std::vector<int> joint_of_child;        // per body: its joint, or -1
+  Vector input_limits;
+  Vector force_input;                     // inputs of force motors during a Step
+  std::vector<double> servo_ref;          // per joint: integral of its velocity commands
+  double target_time = 0, physics_time = 0;
+  long physics_steps = 0;
+
+  explicit Impl(const WorldSpec& s) : spec(s) {
+    info.m_defaultMaxPersistentManifoldPoolSize = 16;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
+    configuration = std::make_unique<btDefaultCollisionConfiguration>(info);
+    dispatcher = std::make_unique<btCollisionDispatcher>(configuration.get());
+    broadphase = std::make_unique<btDbvtBroadphase>();
+    solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+    world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
+                                                      configuration.get());
+    world->setGravity(Bt(spec.gravity));
+    // A chain base -> turntable -> gripper -> ball needs more than the default 10
+    // iterations to stay rigid (the ball lagged 8 mm behind at 0.5 rad/s with 10).
+    world->getSolverInfo().m_numIterations = kSolverIterations;
+  }
+
+  ~Impl() {
+    for (auto& g : grasps)
+      if (g) world->removeConstraint(g.get());
+    for (auto& j : joints) world->removeConstraint(j.get());
+    for (auto& b : bodies) world->removeRigidBody(b.get());
+    if (table) world->removeRigidBody(table.get());
+  }
+
+  Iso Pose(int b) const { return Eig(bodies[b]->getWorldTransform()); }
+
+  void CleanPairs(btRigidBody* body) {
+    if (body->getBroadphaseHandle())
+      world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(body->getBroadphaseHandle(),
+                                                                            world->getDispatcher());
+  }
+
+  double JointPosition(int j) const {
+    const JointSpec& js = spec.joints[j];
+    const Iso m = Pose(js.parent).inverse() * Pose(js.child) * rel0[j].inverse();
+    if (js.type == JointSpec::Type::kPrismatic) return m.translation().dot(axis_p[j]);
+    const Eigen::Quaterniond q(m.rotation());
+    return 2.0 * std::atan2(q.vec().dot(axis_p[j]), q.w());
+  }
+
+  double JointVelocity(int j) const {
+    const JointSpec& js = spec.joints[j];
+    const btRigidBody& p = *bodies[js.parent];
+    const btRigidBody& c = *bodies[js.child];
+    const Vector3 axis = Pose(js.parent).linear() * axis_p[j];
+    if (js.type == JointSpec::Type::kRevolute)
+      return (Eig(c.getAngularVelocity()) - Eig(p.getAngularVelocity())).dot(axis);
+    const Vector3 r = Eig(c.getCenterOfMassPosition()) - Eig(p.getCenterOfMassPosition());
+    const Vector3 rel = Eig(c.getLinearVelocity()) - Eig(p.getLinearVelocity()) - Eig(p.getAngularVelocity()).cross(r);
+    return rel.dot(axis);
+  }
+
+  void Attach(int b) {
+    if (grasps[b]) return;
+    btRigidBody& gripper = *bodies[spec.gripper];
+    btRigidBody& object = *bodies[b];
+    const btTransform in_gripper = gripper.getWorldTransform().inverse() * object.getWorldTransform();
+    grasps[b] = std::make_unique<btFixedConstraint>(gripper, object, in_gripper, btTransform::getIdentity());
+    for (int axis = 0; axis < 6; ++axis) {  // stiff: no error left to creep
+      grasps[b]->setParam(BT_CONSTRAINT_STOP_ERP, 0.9, axis);
+      grasps[b]->setParam(BT_CONSTRAINT_STOP_CFM, 0.0, axis);
+    }
+    world->addConstraint(grasps[b].get(), true);
+    object.setIgnoreCollisionCheck(table.get(), true);  // carried, not dragged over the table
+    CleanPairs(&object);
+  }
+
+  void Detach(int b) {
+    if (!grasps[b]) return;
+    world->removeConstraint(grasps[b].get());
+    grasps[b].reset();
+    bodies[b]->setIgnoreCollisionCheck(table.get(), false);
+    CleanPairs(bodies[b].get());
+    bodies[b]->activate(true);
+  }
+};
+
+BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec)
+    : impl_(std::make_unique<Impl>(spec)), automaton_(automaton) {
+  if (!spec.present) throw std::invalid_argument("scene '" + automaton.name + "' has no world: section");
+  if (static_cast<int>(spec.observables.size()) != automaton.StateDimension())
+    throw std::invalid_argument("world: one observable per state variable expected");
+  Impl& w = *impl_;
+  w.input_limits = automaton.InputLimits();
+  w.force_input = Vector::Zero(automaton.InputDimension());
+
+  // Bodies acted on by resets are "objects": they touch the table; arm bodies touch nothing.
+  std::vector<bool> object(spec.bodies.size(), false);
+  w.holds.assign(automaton.locations.size(), {});
+  for (const auto& t : automaton.transitions)
+    for (const auto& a : t.reset.actions) {
+      const int b = spec.FindBody(a.object);
+      if (b < 0) throw std::invalid_argument("world: no body '" + a.object + "'");
+      object[b] = true;
+      auto& held = w.holds[a.verb == "attach" ? t.to : t.from];
+      if (std::find(held.begin(), held.end(), b) == held.end()) held.push_back(b);
+    }
+
+  // The table: a static box with its top face at table_top.
+  w.shapes.push_back(std::make_unique<btBoxShape>(Bt(Vector3(0.5 * spec.table_size))));
+  btRigidBody::btRigidBodyConstructionInfo table_info(0.0, nullptr, w.shapes.back().get());
+  table_info.m_friction = 0.8;
+  w.table = std::make_unique<btRigidBody>(table_info);
+  w.table->setWorldTransform(btTransform(btQuaternion::getIdentity(),
+                                         btVector3(0, 0, spec.table_top - 0.5 * spec.table_size.z())));
+  w.world->addRigidBody(w.table.get(), kTableGroup, kObjectGroup);
+
+  for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
+    const BodySpec& b = spec.bodies[i];
+    switch (b.shape) {
+      case BodySpec::Shape::kBox: w.shapes.push_back(std::make_unique<btBoxShape>(Bt(Vector3(0.5 * b.size)))); break;
+      case BodySpec::Shape::kCylinder:
+        w.shapes.push_back(std::make_unique<btCylinderShapeZ>(btVector3(b.size[0], b.size[0], 0.5 * b.size[1])));
+        break;
+      case BodySpec::Shape::kSphere: w.shapes.push_back(std::make_unique<btSphereShape>(b.size[0])); break;
+    }
+    btVector3 inertia(0, 0, 0);
+    if (b.mass > 0) w.shapes.back()->calculateLocalInertia(b.mass, inertia);
+    btRigidBody::btRigidBodyConstructionInfo ci(b.mass, nullptr, w.shapes.back().get(), inertia);
+    ci.m_friction = 0.8;
+    ci.m_rollingFriction = object[i] ? 0.01 : 0.0;
+    // A released object comes to rest within millimetres instead of rolling away.
+    ci.m_linearDamping = object[i] ? 0.5 : 0.0;
+    ci.m_angularDamping = object[i] ? 0.5 : 0.0;
+    auto body = std::make_unique<btRigidBody>(ci);
+    Iso pose = Iso::Identity();
+    pose.translation() = b.position;
+    pose.linear() = Eigen::AngleAxisd(b.yaw, Vector3::UnitZ()).toRotationMatrix();
+    body->setWorldTransform(Bt(pose));
+    body->setActivationState(DISABLE_DEACTIVATION);
+    if (object[i]) w.world->addRigidBody(body.get(), kObjectGroup, kTableGroup);
+    else w.world->addRigidBody(body.get(), kArmGroup, 0);
+    w.pose0.push_back(pose);
+    w.bodies.push_back(std::move(body));
+  }
+  w.grasps.resize(spec.bodies.size());
+  w.joint_of_child.assign(spec.bodies.size(), -1);
+
+  for (std::size_t j = 0; j < spec.joints.size(); ++j) {
+    const JointSpec& js = spec.joints[j];
+    w.joint_of_child[js.child] = static_cast<int>(j);
+    const Iso& p0 = w.pose0[js.parent];
+    const Iso& c0 = w.pose0[js.child];
+    w.rel0.push_back(p0.inverse() * c0);
+    w.axis_p.push_back(p0.linear().transpose() * js.axis);
+    w.anchor_p.push_back(p0.inverse() * js.anchor);
+    btRigidBody& parent = *w.bodies[js.parent];
+    btRigidBody& child = *w.bodies[js.child];
+    if (js.type == JointSpec::Type::kRevolute) {
+      // Child first: a hinge motor's target is body A's velocity relative to body B.
+      auto hinge = std::make_unique<btHingeConstraint>(
+          child, parent, Bt(Vector3(c0.inverse() * js.anchor)), Bt(Vector3(p0.inverse() * js.anchor)),
+          Bt(Vector3(c0.linear().transpose() * js.axis)), Bt(Vector3(p0.linear().transpose() * js.axis)));
+      if (js.upper - js.lower < 2 * M_PI - 1e-9) hinge->setLimit(js.lower, js.upper);
+      w.joints.push_back(std::move(hinge));
+    } else {
+      Iso frame = Iso::Identity();
+      frame.translation() = c0.translation();
+      frame.linear() = XOnto(js.axis);
+      // A 6-DoF constraint free along its x axis only: its motor tracks velocities far
+      // better than btSliderConstraint's (measured: 6% short at 0.5 m/s, and drifting).
+      auto slider = std::make_unique<btGeneric6DofSpring2Constraint>(parent, child, Bt(Iso(p0.inverse() * frame)),
+                                                                     Bt(Iso(c0.inverse() * frame)));
+      slider->setLinearLowerLimit(btVector3(js.lower, 0, 0));
+      slider->setLinearUpperLimit(btVector3(js.upper, 0, 0));
+      slider->setAngularLowerLimit(btVector3(0, 0, 0));
+      slider->setAngularUpperLimit(btVector3(0, 0, 0));
+      for (int axis = 0; axis < 6; ++axis) {  // stiff locked axes: the gripper must not lag
+        slider->setParam(BT_CONSTRAINT_STOP_ERP, 0.9, axis);
+        slider->setParam(BT_CONSTRAINT_STOP_CFM, 0.0, axis);
+      }
+      w.joints.push_back(std::move(slider));
+    }
+    w.world->addConstraint(w.joints.back().get(), true);
+  }
+  SetState(automaton.task.initial_location, automaton.task.initial_state);
+}
+
+BulletPlant::~BulletPlant() = default;
+
+void BulletPlant::SetState(int location, const Vector& x) {
+  Impl& w = *impl_;
+  const WorldSpec& spec = w.spec;
+  if (location < 0 || location >= static_cast<int>(automaton_.locations.size()))
+    throw std::out_of_range("BulletPlant: no location " + std::to_string(location));
+  for (std::size_t b = 0; b < w.grasps.size(); ++b) w.Detach(static_cast<int>(b));
+  // Joint coordinates and rates from their observables (0 where unobserved).
+  std::vector<double> q(spec.joints.size(), 0.0), qd(spec.joints.size(), 0.0);
+  for (std::size_t d = 0; d < spec.observables.size(); ++d) {
+    const ObservableSpec& o = spec.observables[d];
+    if (o.kind == ObservableSpec::Kind::kJointPosition) q[o.index] = x[d];
+    if (o.kind == ObservableSpec::Kind::kJointVelocity) qd[o.index] = x[d];
+  }
+  // Place bodies parents first: a body's pose is its parent's times the joint motion.
+  const std::size_t n = spec.bodies.size();
+  std::vector<bool> placed(n, false);
+  std::vector<Iso> pose(n);
+  std::vector<Vector3> lin(n, Vector3::Zero()), ang(n, Vector3::Zero());
+  for (std::size_t round = 0; round <= n; ++round)
+    for (std::size_t b = 0; b < n; ++b) {
+      if (placed[b]) continue;
+      const int j = w.joint_of_child[b];
+      if (j < 0) {
+        pose[b] = w.pose0[b];
+        placed[b] = true;
+        continue;
+      }
+      const JointSpec& js = spec.joints[j];
+      if (!placed[js.parent]) continue;
+      Iso motion = Iso::Identity();
+      if (js.type == JointSpec::Type::kPrismatic) {
+        motion.translation() = q[j] * w.axis_p[j];
+      } else {
+        motion.translate(w.anchor_p[j]);
+        motion.rotate(Eigen::AngleAxisd(q[j], w.axis_p[j]));
+        motion.translate(-w.anchor_p[j]);
+      }
+      pose[b] = pose[js.parent] * motion * w.rel0[j];
+      const Vector3 axis = pose[js.parent].linear() * w.axis_p[j];
+      const Vector3 r = pose[b].translation() - pose[js.parent].translation();
+      ang[b] = ang[js.parent];
+      lin[b] = lin[js.parent] + ang[js.parent].cross(r);
+      if (js.type == JointSpec::Type::kPrismatic) {
+        lin[b] += qd[j] * axis;
+      } else {
+        ang[b] += qd[j] * axis;
+        lin[b] += qd[j] * axis.cross(pose[b].translation() - pose[js.parent] * w.anchor_p[j]);
+      }
+      placed[b] = true;
+    }
+  // Bodies observed directly (the ball): position from the observables.
+  for (std::size_t d = 0; d < spec.observables.size(); ++d) {
+    const ObservableSpec& o = spec.observables[d];
+    Vector3 p = pose[o.index].translation();
+    switch (o.kind) {
+      case ObservableSpec::Kind::kBodyRadius: {
+        const double az = std::atan2(p.y(), p.x());
+        p.x() = x[d] * std::cos(az);
+        p.y() = x[d] * std::sin(az);
+        break;
+      }
+      case ObservableSpec::Kind::kBodyAzimuth: {
+        const double r = std::hypot(p.x(), p.y());
+        p.x() = r * std::cos(x[d]);
+        p.y() = r * std::sin(x[d]);
+        break;
+      }
+      case ObservableSpec::Kind::kBodyX: p.x() = x[d]; break;
+      case ObservableSpec::Kind::kBodyY: p.y() = x[d]; break;
+      default: continue;
+    }
+    pose[o.index].translation() = p;
+  }
+  for (std::size_t b = 0; b < n; ++b) {
+    btRigidBody& body = *w.bodies[b];
+    body.setWorldTransform(Bt(pose[b]));
+    body.setInterpolationWorldTransform(body.getWorldTransform());
+    body.setLinearVelocity(Bt(lin[b]));
+    body.setAngularVelocity(Bt(ang[b]));
+    body.clearForces();
+    w.CleanPairs(&body);
+  }
+  // Held bodies move with the gripper.
+  for (int b : w.holds[location]) {
+    const btRigidBody& g = *w.bodies[spec.gripper];
+    const Vector3 r = pose[b].translation() - pose[spec.gripper].translation();
+    w.bodies[b]->setLinearVelocity(Bt(Vector3(Eig(g.getLinearVelocity()) + Eig(g.getAngularVelocity()).cross(r))));
+    w.bodies[b]->setAngularVelocity(g.getAngularVelocity());
+    w.Attach(b);
+  }
+  w.servo_ref.resize(spec.joints.size());
+  for (std::size_t j = 0; j < spec.joints.size(); ++j) w.servo_ref[j] = w.JointPosition(static_cast<int>(j));
+  location_ = location;
+  w.target_time = w.physics_time;
+}
+
+void BulletPlant::Step(const Vector& u_in, double dt) {
+  Impl& w = *impl_;
+  const Vector u = u_in.cwiseMax(-w.input_limits).cwiseMin(w.input_limits);
+  const double h = w.spec.time_step;
+  for (std::size_t j = 0; j < w.spec.joints.size(); ++j) {
+    const JointSpec& js = w.spec.joints[j];
+    if (js.motor.mode != MotorSpec::Mode::kVelocity) continue;
+    w.servo_ref[j] = std::clamp(w.servo_ref[j] + u[js.motor.input] * dt, js.lower, js.upper);
+    const double target = u[js.motor.input] + kServoGain * (w.servo_ref[j] - w.JointPosition(static_cast<int>(j)));
+    if (js.type == JointSpec::Type::kRevolute) {
+      static_cast<btHingeConstraint*>(w.joints[j].get())->enableAngularMotor(true, target, js.motor.max_force * h);
+    } else {
+      auto* slider = static_cast<btGeneric6DofSpring2Constraint*>(w.joints[j].get());
+      slider->enableMotor(0, true);
+      slider->setTargetVelocity(0, -target);  // its motor drives A relative to B
+      slider->setMaxMotorForce(0, js.motor.max_force);
+    }
+  }
+  w.target_time += dt;
+  while (w.physics_time + 0.5 * h < w.target_time) {
+    for (std::size_t j = 0; j < w.spec.joints.size(); ++j) {
+      const JointSpec& js = w.spec.joints[j];
+      if (js.motor.mode != MotorSpec::Mode::kForce) continue;
+      btRigidBody& parent = *w.bodies[js.parent];
+      btRigidBody& child = *w.bodies[js.child];
+      const Vector3 axis = w.Pose(js.parent).linear() * w.axis_p[j];
+      const double f = u[js.motor.input];
+      if (js.type == JointSpec::Type::kPrismatic) {
+        child.applyCentralForce(Bt(Vector3(f * axis)));
+        if (parent.getInvMass() > 0) parent.applyCentralForce(Bt(Vector3(-f * axis)));
+      } else {
+        child.applyTorque(Bt(Vector3(f * axis)));
+        if (parent.getInvMass() > 0) parent.applyTorque(Bt(Vector3(-f * axis)));
+      }
+    }
+    w.world->stepSimulation(h, 0, h);  // one true fixed step
+    w.physics_time += h;
+    ++w.physics_steps;
+  }
+  ++steps_;
+}
+
+Vector BulletPlant::State() const {
+  const Impl& w = *impl_;
+  Vector x(w.spec.observables.size());
+  for (std::size_t d = 0; d < w.spec.observables.size(); ++d) {
+    const ObservableSpec& o = w.spec.observables[d];
+    switch (o.kind) {
+      case ObservableSpec::Kind::kJointPosition: x[d] = w.JointPosition(o.index); break;
+      case ObservableSpec::Kind::kJointVelocity: x[d] = w.JointVelocity(o.index); break;
+      default: {
+        const Vector3 p = w.Pose(o.index).translation();
+        if (o.kind == ObservableSpec::Kind::kBodyRadius) x[d] = std::hypot(p.x(), p.y());
+        else if (o.kind == ObservableSpec::Kind::kBodyAzimuth) x[d] = std::atan2(p.y(), p.x());
+        else if (o.kind == ObservableSpec::Kind::kBodyX) x[d] = p.x();
+        else x[d] = p.y();
+      }
+    }
+  }
+  return x;
+}
+
+bool BulletPlant::Take(int transition) {
+  const Transition& t = automaton_.transitions.at(transition);
+  const Vector x = State();
+  if (t.from != location_ || !automaton_.Guard(transition).Contains(x, 1e-9)) return false;
+  for (const auto& a : t.reset.actions) {
+    const int b = impl_->spec.FindBody(a.object);
+    if (a.verb == "attach") impl_->Attach(b);
+    else impl_->Detach(b);
+  }
+  location_ = t.to;
+  if (!t.reset.map.isIdentity() || !t.reset.offset.isZero()) SetState(t.to, t.reset.Apply(x));
+  return true;
+}
+
+long BulletPlant::PhysicsSteps() const { return impl_->physics_steps; }
+double BulletPlant::PhysicsTime() const { return impl_->physics_time; }
+
+std::vector<BodyPose> BulletPlant::Poses() const {
+  std::vector<BodyPose> poses;
+  for (std::size_t b = 0; b < impl_->bodies.size(); ++b) {
+    const Iso p = impl_->Pose(static_cast<int>(b));
+    poses.push_back({p.translation(), Eigen::Quaterniond(p.rotation())});
+  }
+  return poses;
+}
+
+bool BulletPlant::Holding(int body) const { return impl_->grasps.at(body) != nullptr; }
+
+}  // namespace anticipate::sim
