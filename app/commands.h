@@ -8,5 +8,6 @@ namespace anticipate::app {
 int RunCheck(const std::vector<std::string>& args);
 int RunPlan(const std::vector<std::string>& args);
 int RunSolve(const std::vector<std::string>& args);
+int RunCrosscheck(const std::vector<std::string>& args);
 
 }  // namespace anticipate::app

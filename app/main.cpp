@@ -1,4 +1,4 @@
-// anticipate: the command-line program. Commands: check, plan, solve.
+// anticipate: the command-line program. Commands: check, plan, solve, crosscheck.
 #include <boost/program_options.hpp>
 
 #include <cstdio>
@@ -19,7 +19,8 @@ void PrintUsage() {
                "commands:\n"
                "  check SCENE   validate a scene file; print its automaton and subgoal automaton\n"
                "  plan SCENE    first value iteration with every SGA reward at its initial value\n"
-               "  solve SCENE   run the hierarchical learner (Alg. 3) and report the result\n\n"
+               "  solve SCENE   run the hierarchical learner (Alg. 3) and report the result\n"
+               "  crosscheck SCENE  drive the analytic and the Bullet plant alike; report divergence\n\n"
                "Run 'anticipate COMMAND --help' for a command's options.\n";
 }
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     if (command == "check") return anticipate::app::RunCheck(args);
     if (command == "plan") return anticipate::app::RunPlan(args);
     if (command == "solve") return anticipate::app::RunSolve(args);
+    if (command == "crosscheck") return anticipate::app::RunCrosscheck(args);
     std::cerr << "anticipate: unknown command '" << command << "'\n";
     PrintUsage();
     return 2;

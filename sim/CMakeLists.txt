@@ -5,7 +5,8 @@ add_library(anticipate_sim
   hybrid_automaton.cpp
   analytic_plant.cpp
   simulator.cpp
-  world.cpp)
+  world.cpp
+  crosscheck.cpp)
 target_include_directories(anticipate_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(anticipate_sim PUBLIC Eigen3::Eigen)
 

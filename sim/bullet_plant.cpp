@@ -38,6 +38,7 @@ constexpr int kSolverIterations = 20;
 // follow the kinematic model instead of creeping under load: commanded velocity =
 // u + kServoGain * (integral of u - q).
 constexpr double kServoGain = 20.0;  // 1/s
+constexpr double kFreeDamping = 0.5; // Bullet's damping fraction per second, for objects lying free
 
 }  // namespace
 
@@ -129,6 +130,7 @@ struct BulletPlant::Impl {
     }
     world->addConstraint(grasps[b].get(), true);
     object.setIgnoreCollisionCheck(table.get(), true);  // carried, not dragged over the table
+    object.setDamping(0.0, 0.0);                        // and not slowed by the air
     CleanPairs(&object);
   }
 
@@ -137,6 +139,7 @@ struct BulletPlant::Impl {
     world->removeConstraint(grasps[b].get());
     grasps[b].reset();
     bodies[b]->setIgnoreCollisionCheck(table.get(), false);
+    bodies[b]->setDamping(kFreeDamping, kFreeDamping);
     CleanPairs(bodies[b].get());
     bodies[b]->activate(true);
   }
@@ -187,8 +190,8 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
     ci.m_friction = 0.8;
     ci.m_rollingFriction = object[i] ? 0.01 : 0.0;
     // A released object comes to rest within millimetres instead of rolling away.
-    ci.m_linearDamping = object[i] ? 0.5 : 0.0;
-    ci.m_angularDamping = object[i] ? 0.5 : 0.0;
+    ci.m_linearDamping = object[i] ? kFreeDamping : 0.0;
+    ci.m_angularDamping = object[i] ? kFreeDamping : 0.0;
     auto body = std::make_unique<btRigidBody>(ci);
     Iso pose = Iso::Identity();
     pose.translation() = b.position;
@@ -343,13 +346,19 @@ void BulletPlant::SetState(int location, const Vector& x) {
 
 void BulletPlant::Step(const Vector& u_in, double dt) {
   Impl& w = *impl_;
-  const Vector u = u_in.cwiseMax(-w.input_limits).cwiseMin(w.input_limits);
+  Vector u = u_in.cwiseMax(-w.input_limits).cwiseMin(w.input_limits);
+  // A location drives only the inputs its flow uses (z1 of the 2-DOF arm moves
+  // linearly: its rotation motor holds still whatever u2 says).
+  const Matrix& B = automaton_.locations[location_].B;
+  for (int i = 0; i < u.size(); ++i)
+    if (B.col(i).isZero()) u[i] = 0.0;
   const double h = w.spec.time_step;
   for (std::size_t j = 0; j < w.spec.joints.size(); ++j) {
     const JointSpec& js = w.spec.joints[j];
     if (js.motor.mode != MotorSpec::Mode::kVelocity) continue;
-    w.servo_ref[j] = std::clamp(w.servo_ref[j] + u[js.motor.input] * dt, js.lower, js.upper);
+    // Correct the lag accumulated so far; then account for this step's command.
     const double target = u[js.motor.input] + kServoGain * (w.servo_ref[j] - w.JointPosition(static_cast<int>(j)));
+    w.servo_ref[j] = std::clamp(w.servo_ref[j] + u[js.motor.input] * dt, js.lower, js.upper);
     if (js.type == JointSpec::Type::kRevolute) {
       static_cast<btHingeConstraint*>(w.joints[j].get())->enableAngularMotor(true, target, js.motor.max_force * h);
     } else {

@@ -1,0 +1,56 @@
+// `anticipate crosscheck`: the analytic plant against the Bullet plant.
+#include <boost/program_options.hpp>
+
+#include <iomanip>
+#include <iostream>
+
+#include "app/commands.h"
+#include "scenes/scene_loader.h"
+#include "sim/analytic_plant.h"
+#include "sim/bullet_plant.h"
+#include "sim/crosscheck.h"
+
+namespace po = boost::program_options;
+
+namespace anticipate::app {
+
+bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
+                po::options_description& options, po::variables_map& vm);
+
+int RunCrosscheck(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("seed", po::value<long long>()->default_value(1), "seed of the start states and inputs")(
+      "seconds", po::value<double>()->default_value(2.0), "seconds driven per location")(
+      "tolerance", po::value<double>()->default_value(0.01), "largest divergence accepted (state units)");
+  po::variables_map vm;
+  if (!ParseScene("crosscheck",
+                  "Drives the analytic and the Bullet plant with the same random inputs, location by location,\n"
+                  "and reports the largest state divergence per location.",
+                  args, options, vm))
+    return 0;
+  const long long seed = vm["seed"].as<long long>();
+  const double seconds = vm["seconds"].as<double>(), tolerance = vm["tolerance"].as<double>();
+  if (seed < 0) throw po::error("--seed must be >= 0");
+  if (!(seconds > 0 && seconds <= 600)) throw po::error("--seconds must be in (0, 600]");
+  if (!(tolerance > 0)) throw po::error("--tolerance must be > 0");
+  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto& ha = scene.automaton;
+  sim::AnalyticPlant analytic(ha);
+  sim::BulletPlant bullet(ha, scene.world);
+  sim::CrosscheckOptions o;
+  o.seconds = seconds;
+  o.time_step = scene.default_config.time_step;
+  bool ok = true;
+  std::cout << "location  seconds  max divergence  variable\n";
+  for (const auto& d : sim::Crosscheck(ha, analytic, bullet, static_cast<std::uint64_t>(seed), o)) {
+    ok = ok && d.max_divergence <= tolerance;
+    std::cout << std::left << std::setw(10) << ha.locations[d.location].name << std::right << std::setw(7)
+              << std::fixed << std::setprecision(2) << d.seconds << std::setw(16) << std::scientific
+              << std::setprecision(2) << d.max_divergence << "  "
+              << (d.worst_variable >= 0 ? ha.variables[d.worst_variable].name : "-") << "\n";
+  }
+  std::cout << (ok ? "within" : "OUTSIDE") << " tolerance " << tolerance << "\n";
+  return ok ? 0 : 3;
+}
+
+}  // namespace anticipate::app
