@@ -1,5 +1,6 @@
 #include "learning/hierarchical_learner.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "learning/linear_model.h"
@@ -50,8 +51,13 @@ SubtaskGoal HierarchicalLearner::GoalOf(int edge, const Vector& target) const {
     if (automaton_.variables[d].reach_tolerance > 0) goal.tolerance[d] = automaton_.variables[d].reach_tolerance;
   if (e.transition >= 0) {
     goal.set = automaton_.Guard(e.transition);
-  } else {  // into sF: anywhere in the final set
-    goal.tolerance = 0.5 * (automaton_.task.final_set.hi - automaton_.task.final_set.lo);
+  } else {  // into sF: in the final set, and as close as a subgoal in what the location moves
+    const Vector half = 0.5 * (automaton_.task.final_set.hi - automaton_.task.final_set.lo);
+    const std::vector<int> movable = MovableCoordinates(automaton_.locations[e.location]);
+    for (int d = 0; d < half.size(); ++d) {
+      const bool moves = std::find(movable.begin(), movable.end(), d) != movable.end();
+      goal.tolerance[d] = moves ? std::min(goal.tolerance[d], half[d]) : half[d];
+    }
     goal.set = automaton_.locations[e.location].InvariantSet();
     goal.set.box.lo = goal.set.box.lo.cwiseMax(automaton_.task.final_set.lo);
     goal.set.box.hi = goal.set.box.hi.cwiseMin(automaton_.task.final_set.hi);

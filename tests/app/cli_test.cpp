@@ -88,7 +88,7 @@ TEST(Cli, SolveWritesIdenticalFilesForTheSameSeed) {
   const CommandRun b = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --seed 5 -q --out " + dir + "b");
   ASSERT_EQ(a.code, 0) << a.output;
   ASSERT_EQ(b.code, 0) << b.output;
-  EXPECT_NE(a.output.find("SOLVED: solved; seed 5, config default, backend analytic"), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find("SOLVED: solved; seed 5, config default, backend bullet"), std::string::npos) << a.output;
   for (const char* file : {"/trace.jsonl", "/trajectory.csv"}) {
     const std::string fa = ReadFile(dir + "a" + file);
     EXPECT_FALSE(fa.empty()) << file;
@@ -96,7 +96,7 @@ TEST(Cli, SolveWritesIdenticalFilesForTheSameSeed) {
   }
   const std::string summary = ReadFile(dir + "a/summary.json");
   for (const char* key : {"\"solved\": true", "\"status\"", "\"seed\": 5", "\"config\": \"default\"", "\"backend\"",
-                          "\"iterations\"", "\"first_sequence\"", "\"sequence\"", "\"subgoals\"", "\"final_state\"",
+                          "\"iterations\"", "\"physics_steps\"", "\"bodies\"", "\"first_sequence\"", "\"sequence\"", "\"subgoals\"", "\"final_state\"",
                           "\"final_error\"", "\"sim_steps\"", "\"sim_seconds\"", "\"wall_seconds\"", "\"trace_hash\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
   const auto hash_of = [](const std::string& s) { return s.substr(s.find("\"trace_hash\""), 32); };
