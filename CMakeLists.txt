@@ -26,6 +26,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 add_subdirectory(sim)
 add_subdirectory(learning)
 add_subdirectory(scenes)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(ANTICIPATE_BUILD_TESTS)

@@ -9,5 +9,6 @@ int RunCheck(const std::vector<std::string>& args);
 int RunPlan(const std::vector<std::string>& args);
 int RunSolve(const std::vector<std::string>& args);
 int RunCrosscheck(const std::vector<std::string>& args);
+int RunRender(const std::vector<std::string>& args);
 
 }  // namespace anticipate::app

@@ -1,4 +1,4 @@
-// anticipate: the command-line program. Commands: check, plan, solve, crosscheck.
+// anticipate: the command-line program. Commands: check, plan, solve, crosscheck, render.
 #include <boost/program_options.hpp>
 
 #include <cstdio>
@@ -20,7 +20,8 @@ void PrintUsage() {
                "  check SCENE   validate a scene file; print its automaton and subgoal automaton\n"
                "  plan SCENE    first value iteration with every SGA reward at its initial value\n"
                "  solve SCENE   run the hierarchical learner (Alg. 3) and report the result\n"
-               "  crosscheck SCENE  drive the analytic and the Bullet plant alike; report divergence\n\n"
+               "  crosscheck SCENE  drive the analytic and the Bullet plant alike; report divergence\n"
+               "  render DIR    render the frames of a solved run again from DIR/trajectory.csv\n\n"
                "Run 'anticipate COMMAND --help' for a command's options.\n";
 }
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (command == "plan") return anticipate::app::RunPlan(args);
     if (command == "solve") return anticipate::app::RunSolve(args);
     if (command == "crosscheck") return anticipate::app::RunCrosscheck(args);
+    if (command == "render") return anticipate::app::RunRender(args);
     std::cerr << "anticipate: unknown command '" << command << "'\n";
     PrintUsage();
     return 2;

@@ -14,7 +14,9 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/frames.h"
 #include "app/report.h"
+#include "render/video.h"
 #include "learning/hierarchical_learner.h"
 #include "scenes/scene_loader.h"
 #include "sim/analytic_plant.h"
@@ -112,13 +114,47 @@ std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::Solve
 
 }  // namespace
 
+FrameOptions ParseFrameOptions(const po::variables_map& vm) {
+  FrameOptions o;
+  o.fps = vm["fps"].as<double>();
+  if (!(o.fps > 0 && o.fps <= 1000)) throw po::error("--fps must be in (0, 1000], got " + std::to_string(o.fps));
+  const std::string size = vm["size"].as<std::string>();
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
+      h > 8192)
+    throw po::error("--size must be WIDTHxHEIGHT with 16..8192 pixels each way, got '" + size + "'");
+  o.width = w;
+  o.height = h;
+  o.video = vm.count("video") > 0;
+  return o;
+}
+
+void WriteFrames(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+                 const std::filesystem::path& out_dir, const FrameOptions& options) {
+  const std::filesystem::path frames = out_dir / "frames";
+  std::filesystem::remove_all(frames);  // no stale frames of an earlier, longer run
+  const int count = RenderTrajectory(scene, trajectory, frames.string(), options);
+  std::cout << "frames: " << count << " in " << frames.string() << " (" << options.width << "x" << options.height
+            << " at " << options.fps << " fps)\n";
+  if (options.video) {
+    std::string message;
+    render::EncodeVideo(frames.string(), options.fps, (out_dir / "video.mp4").string(), message);
+    std::cout << "video: " << message << "\n";
+  }
+}
+
 int RunSolve(const std::vector<std::string>& args) {
   po::options_description options("options");
   options.add_options()("backend", po::value<std::string>()->default_value("bullet"), "plant: bullet | analytic")(
       "seed", po::value<long long>()->default_value(1), "random seed (>= 0) of the run")(
       "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | default")(
       "out", po::value<std::string>(), "write summary.json, trace.jsonl and trajectory.csv into this folder")(
-      "quiet,q", "print only the summary line");
+      "quiet,q", "print only the summary line")(
+      "frames", "with --out: render the final execution to DIR/frames/000000.png ...")(
+      "fps", po::value<double>()->default_value(30), "frames per second of simulated time")(
+      "size", po::value<std::string>()->default_value("640x480"), "frame size WIDTHxHEIGHT")(
+      "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)");
   po::variables_map vm;
   if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene.", args, options, vm)) return 0;
   const long long seed = vm["seed"].as<long long>();
@@ -129,6 +165,10 @@ int RunSolve(const std::vector<std::string>& args) {
   const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
   const learning::LearnerConfig& config = scene.Config(vm["config"].as<std::string>());
   const bool quiet = vm.count("quiet") > 0;
+  const FrameOptions frame_options = ParseFrameOptions(vm);
+  if ((vm.count("frames") || vm.count("video")) && !vm.count("out")) throw po::error("--frames and --video need --out DIR");
+  if (vm.count("frames") && !scene.world.present)
+    throw po::error("--frames needs a scene with a world: section");
   std::filesystem::path out_dir;
   if (vm.count("out")) {
     out_dir = vm["out"].as<std::string>();
@@ -216,6 +256,7 @@ int RunSolve(const std::vector<std::string>& args) {
     WriteAtomically(out_dir / "trace.jsonl", trace);
     WriteAtomically(out_dir / "trajectory.csv", trajectory);
     WriteAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
+    if (vm.count("frames") || vm.count("video")) WriteFrames(scene, result.trajectory, out_dir, frame_options);
   }
   return result.solved ? 0 : 3;
 }

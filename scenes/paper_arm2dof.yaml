@@ -83,10 +83,10 @@ world:
   time_step: 1/240
   table: {size: [3, 3, 0.05], top: 0, colour: [0.55, 0.45, 0.35]}
   bodies:
-    - {name: base, shape: cylinder, size: [0.08, 0.25], mass: 0, position: [0, 0, 0.125], colour: [0.3, 0.3, 0.35]}
-    - {name: turntable, shape: box, size: [0.2, 0.2, 0.05], mass: 2, position: [0, 0, 0.275], colour: [0.2, 0.4, 0.8]}
-    - {name: gripper, shape: box, size: [0.05, 0.05, 0.05], mass: 0.5, position: [0, 0, 0.035], colour: [0.9, 0.75, 0.1]}
-    - {name: ball, shape: sphere, size: [0.03], mass: 0.1, position: [1.1, 0, 0.03], colour: [0.85, 0.1, 0.1]}
+    - {name: base, shape: cylinder, size: [0.08, 0.12], mass: 0, position: [0, 0, 0.06], colour: [0.3, 0.3, 0.35]}
+    - {name: turntable, shape: box, size: [1.3, 0.06, 0.04], mass: 1, position: [0.6, 0, 0.14], colour: [0.2, 0.4, 0.8]}
+    - {name: gripper, shape: box, size: [0.05, 0.07, 0.1], mass: 0.3, position: [0, 0, 0.07], colour: [0.95, 0.8, 0.1]}
+    - {name: ball, shape: sphere, size: [0.035], mass: 0.1, position: [1.1, 0, 0.035], colour: [0.85, 0.1, 0.1]}
   joints:
     - name: base_yaw
       type: revolute
@@ -109,4 +109,4 @@ world:
     phi: {joint: base_yaw, quantity: position}
     l_B: {body: ball, quantity: radius}
     phi_B: {body: ball, quantity: azimuth}
-  camera: {eye: [0.4, -1.9, 1.6], target: [0.55, 0.35, 0.0], fov: 50}
+  camera: {eye: [0.75, -1.25, 1.15], target: [0.5, 0.35, 0.0], fov: 55}

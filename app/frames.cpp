@@ -1,0 +1,104 @@
+#include "app/frames.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "render/png.h"
+#include "render/renderer.h"
+#include "sim/bullet_plant.h"
+
+namespace anticipate::app {
+namespace {
+
+render::Snapshot SnapshotOf(const scenes::Scene& scene, const sim::BulletPlant& plant, int location) {
+  const sim::WorldSpec& w = scene.world;
+  render::Snapshot snap;
+  snap.camera = {w.camera_eye, w.camera_target, w.camera_fov};
+  snap.location = location;
+  snap.location_count = static_cast<int>(scene.automaton.locations.size());
+  snap.ground_height = w.table_top - w.table_size.z() - 0.001;
+  render::Shape table;
+  table.kind = render::Shape::Kind::kBox;
+  table.size = w.table_size;
+  table.position = sim::Vector3(0, 0, w.table_top - 0.5 * w.table_size.z());
+  table.colour = w.table_colour;
+  snap.shapes.push_back(table);
+  const auto poses = plant.Poses();
+  for (std::size_t b = 0; b < poses.size(); ++b) {
+    const sim::BodySpec& body = w.bodies[b];
+    render::Shape s;
+    s.kind = body.shape == sim::BodySpec::Shape::kBox        ? render::Shape::Kind::kBox
+             : body.shape == sim::BodySpec::Shape::kCylinder ? render::Shape::Kind::kCylinder
+                                                             : render::Shape::Kind::kSphere;
+    s.size = body.size;
+    s.position = poses[b].position;
+    s.orientation = poses[b].orientation;
+    s.colour = body.colour;
+    snap.shapes.push_back(s);
+  }
+  return snap;
+}
+
+}  // namespace
+
+int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+                     const std::string& frames_dir, const FrameOptions& options) {
+  if (!scene.world.present) throw std::runtime_error("scene '" + scene.name + "' has no world: nothing to render");
+  if (trajectory.empty()) throw std::runtime_error("the trajectory is empty: nothing to render");
+  std::filesystem::create_directories(frames_dir);
+  sim::BulletPlant plant(scene.automaton, scene.world);
+  render::Renderer renderer(options.width, options.height);
+  render::PngWriterThread writer;
+  const bool tty = isatty(STDERR_FILENO);
+  const double end = trajectory.back().t;
+  const int frames = static_cast<int>(std::floor(end * options.fps + 1e-9)) + 1;
+  std::size_t i = 0;
+  for (int k = 0; k < frames; ++k) {
+    const double t = k / options.fps;
+    while (i + 1 < trajectory.size() && trajectory[i + 1].t <= t + 1e-9) ++i;
+    plant.SetState(trajectory[i].location, trajectory[i].x);
+    std::ostringstream name;
+    name << frames_dir << "/" << std::setw(6) << std::setfill('0') << k << ".png";
+    writer.Push(name.str(), renderer.Render(SnapshotOf(scene, plant, trajectory[i].location)));
+    if (tty && (k % 10 == 0 || k + 1 == frames)) std::cerr << "\rframe " << k + 1 << "/" << frames << std::flush;
+  }
+  writer.Finish();
+  if (tty) std::cerr << "\r" << std::string(30, ' ') << "\r";
+  return frames;
+}
+
+std::vector<learning::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& ha) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::string line;
+  std::getline(in, line);
+  const int n = ha.StateDimension(), m = ha.InputDimension();
+  std::vector<learning::TrajectoryPoint> points;
+  for (int number = 2; std::getline(in, line); ++number) {
+    std::stringstream cells(line);
+    std::string cell;
+    std::vector<std::string> fields;
+    while (std::getline(cells, cell, ',')) fields.push_back(cell);
+    if (static_cast<int>(fields.size()) != 2 + n + m)
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected " + std::to_string(2 + n + m) +
+                               " fields, got " + std::to_string(fields.size()));
+    learning::TrajectoryPoint p{0, ha.FindLocation(fields[1]), sim::Vector(n), sim::Vector(m)};
+    if (p.location < 0) throw std::runtime_error(path + ":" + std::to_string(number) + ": unknown location '" + fields[1] + "'");
+    try {
+      p.t = std::stod(fields[0]);
+      for (int d = 0; d < n; ++d) p.x[d] = std::stod(fields[2 + d]);
+      for (int d = 0; d < m; ++d) p.u[d] = std::stod(fields[2 + n + d]);
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number in '" + line + "'");
+    }
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+}  // namespace anticipate::app

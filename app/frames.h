@@ -1,0 +1,27 @@
+#pragma once
+// Frames of a run: the trajectory posed in a Bullet world and drawn offscreen.
+#include <string>
+#include <vector>
+
+#include "learning/td_learner.h"
+#include "render/snapshot.h"
+#include "scenes/scene_loader.h"
+
+namespace anticipate::app {
+
+struct FrameOptions {
+  double fps = 30;        // frames per second of simulated time
+  int width = 640;
+  int height = 480;
+  bool video = false;     // also DIR/video.mp4 where ffmpeg is installed
+};
+
+// Renders `trajectory` into frames_dir/000000.png ...; returns the number of frames.
+// Prints progress to stderr on a terminal. Throws on a scene without a world.
+int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+                     const std::string& frames_dir, const FrameOptions& options);
+
+// Reads a trajectory.csv written by `solve`. Throws std::runtime_error naming the line.
+std::vector<learning::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& automaton);
+
+}  // namespace anticipate::app
