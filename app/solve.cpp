@@ -15,6 +15,7 @@
 
 #include "app/commands.h"
 #include "app/frames.h"
+#include "app/plots.h"
 #include "app/report.h"
 #include "render/video.h"
 #include "learning/hierarchical_learner.h"
@@ -154,7 +155,8 @@ int RunSolve(const std::vector<std::string>& args) {
       "frames", "with --out: render the final execution to DIR/frames/000000.png ...")(
       "fps", po::value<double>()->default_value(30), "frames per second of simulated time")(
       "size", po::value<std::string>()->default_value("640x480"), "frame size WIDTHxHEIGHT")(
-      "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)");
+      "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)")(
+      "plots", "with --out: the paper's Fig. 6 for this run in DIR/plots/ (needs gnuplot for the PNGs)");
   po::variables_map vm;
   if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene.", args, options, vm)) return 0;
   const long long seed = vm["seed"].as<long long>();
@@ -166,7 +168,8 @@ int RunSolve(const std::vector<std::string>& args) {
   const learning::LearnerConfig& config = scene.Config(vm["config"].as<std::string>());
   const bool quiet = vm.count("quiet") > 0;
   const FrameOptions frame_options = ParseFrameOptions(vm);
-  if ((vm.count("frames") || vm.count("video")) && !vm.count("out")) throw po::error("--frames and --video need --out DIR");
+  if ((vm.count("frames") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
+    throw po::error("--frames, --video and --plots need --out DIR");
   if (vm.count("frames") && !scene.world.present)
     throw po::error("--frames needs a scene with a world: section");
   std::filesystem::path out_dir;
@@ -257,6 +260,7 @@ int RunSolve(const std::vector<std::string>& args) {
     WriteAtomically(out_dir / "trajectory.csv", trajectory);
     WriteAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
     if (vm.count("frames") || vm.count("video")) WriteFrames(scene, result.trajectory, out_dir, frame_options);
+    if (vm.count("plots")) std::cout << WritePlots(scene, sga, learner, result, (out_dir / "plots").string()) << "\n";
   }
   return result.solved ? 0 : 3;
 }

@@ -54,6 +54,7 @@ LearnerConfig DefaultConfig() {
   c.unremovable_weight = 100.0;
   c.random_starts = true;
   c.train_until_reached = true;
+  c.early_stopping = true;
   c.reachable_candidates = true;
   c.per_edge = true;
   c.skip_unreachable = true;

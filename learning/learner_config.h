@@ -40,8 +40,12 @@ struct LearnerConfig {
   // Trials after the first start from uniform states the location can reach from its
   // entry, instead of all from the entry.
   bool random_starts = false;
-  // Keep training (up to max_trials) until a greedy rollout from the entry reaches.
+  // Greedy rollouts from the entry after every batch of `trials`; training stops at
+  // the first that reaches (or at max_trials).
   bool train_until_reached = false;
+  // Also a greedy rollout before any training: a value function that already reaches
+  // (its model part, or what an earlier iteration learned) is not trained further.
+  bool early_stopping = false;
   int max_trials = 10;
   // Eq. 9 candidates: guard ∩ {entry + span of what the location can move}, and the
   // subgoals of a new sequence are first set from its end backwards.

@@ -131,6 +131,14 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
   learn.max_seconds = config.trial_seconds;
   TrialOptions greedy = learn;
   greedy.learn = false;
+  if (config.early_stopping) {
+    // Early stopping: where the value function already reaches (its model part, or
+    // what an earlier iteration learned), training could only make it worse.
+    out.rollout = RunTrial(plant, value, goal, entry, config, greedy);
+    account(out.rollout);
+    out.reached = out.rollout.end == TrialEnd::kReached;
+    if (out.reached) return out;
+  }
   for (;;) {
     for (int j = 0; j < config.trials && seconds_left > 0; ++j, ++out.trials) {
       // The first trial of each batch, and every other one, from the entry itself.

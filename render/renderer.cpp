@@ -70,26 +70,43 @@ void DrawSphere(double radius, int stacks = 16, int slices = 24) {
   }
 }
 
-// Column-major 4x4 matrices for glLoadMatrixd.
-void Perspective(double fov_degrees, double aspect, double near, double far) {
+Eigen::Matrix4d PerspectiveMatrix(double fov_degrees, double aspect, double near, double far) {
   const double f = 1.0 / std::tan(fov_degrees * std::numbers::pi / 360.0);
-  const double m[16] = {f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (far + near) / (near - far), -1,
-                        0, 0, 2 * far * near / (near - far), 0};
-  glLoadMatrixd(m);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 0) = f / aspect;
+  m(1, 1) = f;
+  m(2, 2) = (far + near) / (near - far);
+  m(2, 3) = 2 * far * near / (near - far);
+  m(3, 2) = -1;
+  return m;
 }
 
-void LookAt(const Vector3& eye, const Vector3& target, const Vector3& up) {
+Eigen::Matrix4d LookAtMatrix(const Vector3& eye, const Vector3& target, const Vector3& up) {
   const Vector3 f = (target - eye).normalized();
   Vector3 s = f.cross(up);
   if (s.norm() < 1e-9) s = f.cross(Vector3::UnitY());
   s.normalize();
   const Vector3 u = s.cross(f);
-  const double m[16] = {s.x(), u.x(), -f.x(), 0, s.y(), u.y(), -f.y(), 0, s.z(), u.z(), -f.z(), 0,
-                        -s.dot(eye), -u.dot(eye), f.dot(eye), 1};
-  glLoadMatrixd(m);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
 }
 
+constexpr double kNear = 0.05, kFar = 50.0;
+
 }  // namespace
+
+Eigen::Vector2d ProjectToPixel(const Camera& camera, int width, int height, const Vector3& point) {
+  const Eigen::Vector4d clip = PerspectiveMatrix(camera.fov, static_cast<double>(width) / height, kNear, kFar) *
+                               LookAtMatrix(camera.eye, camera.target, Vector3::UnitZ()) * point.homogeneous();
+  const double x = clip.x() / clip.w(), y = clip.y() / clip.w();
+  return {(x + 1) * 0.5 * width, (1 - y) * 0.5 * height};
+}
 
 struct Renderer::Impl {
   OSMesaContext context = nullptr;
@@ -121,9 +138,9 @@ Image Renderer::Render(const Snapshot& snap) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glMatrixMode(GL_PROJECTION);
-  Perspective(snap.camera.fov, static_cast<double>(width_) / height_, 0.05, 50.0);
+  glLoadMatrixd(PerspectiveMatrix(snap.camera.fov, static_cast<double>(width_) / height_, kNear, kFar).data());
   glMatrixMode(GL_MODELVIEW);
-  LookAt(snap.camera.eye, snap.camera.target, Vector3::UnitZ());
+  glLoadMatrixd(LookAtMatrix(snap.camera.eye, snap.camera.target, Vector3::UnitZ()).data());
 
   // A light from above and behind the camera, fixed in the world.
   glEnable(GL_LIGHTING);

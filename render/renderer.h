@@ -14,6 +14,10 @@ class RenderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Where `point` (world, m) lands in a width x height image of `camera` (pixels, x to
+// the right, y down), as the renderer projects it.
+Eigen::Vector2d ProjectToPixel(const Camera& camera, int width, int height, const Vector3& point);
+
 class Renderer {
  public:
   // Creates an OSMesa context of width x height pixels. Throws RenderError when

@@ -1,0 +1,108 @@
+#include "app/plots.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "learning/linear_model.h"
+#include "render/video.h"
+
+namespace anticipate::app {
+namespace {
+
+bool OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':'))
+    if (!dir.empty() && std::filesystem::exists(std::filesystem::path(dir) / program)) return true;
+  return false;
+}
+
+// The two dimensions a slice of location z shows: what it moves first, then the rest.
+std::pair<int, int> SliceDims(const sim::Location& z, int n) {
+  std::vector<int> order = learning::MovableCoordinates(z);
+  for (int d = 0; d < n; ++d)
+    if (std::find(order.begin(), order.end(), d) == order.end()) order.push_back(d);
+  return {order[0], order.size() > 1 ? order[1] : order[0]};
+}
+
+}  // namespace
+
+std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
+                       const learning::HierarchicalLearner& learner, const learning::SolveResult& result,
+                       const std::string& plots_dir) {
+  namespace fs = std::filesystem;
+  const auto& ha = scene.automaton;
+  const int n = ha.StateDimension();
+  fs::create_directories(plots_dir);
+  std::ostringstream script;
+  script << "set terminal pngcairo size 800,600 noenhanced\n";
+  // Fall back to the plain png terminal where cairo is missing (gnuplot-nox has both).
+  script << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') == 0) set terminal png size 800,600\n";
+  script << "set datafile separator whitespace\n";
+  if (result.trace.empty()) return "plots: nothing to plot";
+  const auto& last = result.trace.back();
+  int panel = 0;
+  for (const auto& sub : last.subtasks) {
+    const auto& e = sga.edges[sub.edge];
+    const learning::ValueFunction* v = learner.ValueOf(sub.edge);
+    if (!v || !v->HasTarget()) continue;
+    const sim::Location& z = ha.locations[e.location];
+    const auto [dx, dy] = SliceDims(z, n);
+    const std::string name = sga.states[e.from].name + "_" + sga.states[e.to].name;
+    std::ofstream grid(fs::path(plots_dir) / ("v_" + name + ".dat"));
+    grid << std::setprecision(8);
+    constexpr int kCells = 60;
+    for (int i = 0; i <= kCells; ++i) {
+      for (int j = 0; j <= kCells; ++j) {
+        sim::Vector x = sub.entry;
+        x[dx] = z.invariant.lo[dx] + (z.invariant.hi[dx] - z.invariant.lo[dx]) * i / kCells;
+        x[dy] = z.invariant.lo[dy] + (z.invariant.hi[dy] - z.invariant.lo[dy]) * j / kCells;
+        grid << x[dx] << " " << x[dy] << " " << v->Value(x) << "\n";
+      }
+      grid << "\n";
+    }
+    std::ofstream path(fs::path(plots_dir) / ("trajectory_" + name + ".dat"));
+    for (const auto& p : result.trajectory)
+      if (p.location == e.location && p.t >= 0) path << p.x[dx] << " " << p.x[dy] << "\n";
+    const char letter = static_cast<char>('a' + panel++);
+    script << "set output 'v_" << name << ".png'\n"
+           << "set title 'Fig. 6(" << letter << "): V of subtask " << sga.states[e.from].name << " -> "
+           << sga.states[e.to].name << " in " << z.name << " (others at the entry state)'\n"
+           << "set xlabel '" << ha.variables[dx].name << " [" << ha.variables[dx].unit << "]'\n"
+           << "set ylabel '" << ha.variables[dy].name << " [" << ha.variables[dy].unit << "]'\n"
+           << "set cblabel 'V'\nset view map\nset pm3d map\nset palette rgb 33,13,10\nunset key\n"
+           << "splot 'v_" << name << ".dat' using 1:2:3 with pm3d, 'trajectory_" << name
+           << ".dat' using 1:2:(0) with lines lw 3 lc rgb 'black'\n"
+           << "unset view\nunset pm3d\n";
+  }
+  // Fig. 6(f): the state over time, location switches as vertical lines.
+  std::ofstream states(fs::path(plots_dir) / "states.dat");
+  states << std::setprecision(8);
+  std::vector<double> switches;
+  for (std::size_t k = 0; k < result.trajectory.size(); ++k) {
+    const auto& p = result.trajectory[k];
+    if (k > 0 && p.location != result.trajectory[k - 1].location) switches.push_back(p.t);
+    states << p.t;
+    for (int d = 0; d < n; ++d) states << " " << p.x[d];
+    states << "\n";
+  }
+  script << "reset\nset output 'states.png'\nset title 'Fig. 6(f): state over time (dashed: location switches)'\n"
+         << "set xlabel 't [s]'\nset ylabel 'state'\nset key outside right\n";
+  for (double t : switches) script << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
+  script << "plot ";
+  for (int d = 0; d < n; ++d)
+    script << (d ? ", " : "") << "'states.dat' using 1:" << d + 2 << " with lines lw 2 title '" << ha.variables[d].name
+           << " [" << ha.variables[d].unit << "]'";
+  script << "\n";
+  std::ofstream(fs::path(plots_dir) / "plots.gp") << script.str();
+  if (!OnPath("gnuplot")) return "plots: data and plots.gp in " + plots_dir + "; gnuplot is not installed, so no PNGs";
+  const std::string cmd = "cd '" + plots_dir + "' && gnuplot plots.gp 2> gnuplot.log";
+  if (std::system(cmd.c_str()) != 0) return "plots: gnuplot failed, see " + plots_dir + "/gnuplot.log";
+  return "plots: " + std::to_string(panel) + " value-function slices and states.png in " + plots_dir;
+}
+
+}  // namespace anticipate::app

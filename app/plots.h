@@ -1,0 +1,18 @@
+#pragma once
+// The paper's Fig. 6 for a run: value-function slices of each subtask of the final
+// sequence over two state dimensions with the trajectory on top (a-e), and the state
+// over time with the location switches marked (f). Data files and a gnuplot script
+// are written to DIR/plots/; gnuplot (gnuplot-nox) draws the PNGs where installed.
+#include <string>
+
+#include "learning/hierarchical_learner.h"
+#include "scenes/scene_loader.h"
+
+namespace anticipate::app {
+
+// Returns a one-line report (what was written, or why the PNGs were not drawn).
+std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
+                       const learning::HierarchicalLearner& learner, const learning::SolveResult& result,
+                       const std::string& plots_dir);
+
+}  // namespace anticipate::app
