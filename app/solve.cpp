@@ -153,6 +153,7 @@ int RunSolve(const std::vector<std::string>& args) {
       "out", po::value<std::string>(), "write summary.json, trace.jsonl and trajectory.csv into this folder")(
       "quiet,q", "print only the summary line")(
       "frames", "with --out: render the final execution to DIR/frames/000000.png ...")(
+      "frames-all", "with --out: also every trial of every iteration, DIR/frames_all/<iteration>_<from>-<to>_<trial>/")(
       "fps", po::value<double>()->default_value(30), "frames per second of simulated time")(
       "size", po::value<std::string>()->default_value("640x480"), "frame size WIDTHxHEIGHT")(
       "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)")(
@@ -168,8 +169,9 @@ int RunSolve(const std::vector<std::string>& args) {
   const learning::LearnerConfig& config = scene.Config(vm["config"].as<std::string>());
   const bool quiet = vm.count("quiet") > 0;
   const FrameOptions frame_options = ParseFrameOptions(vm);
-  if ((vm.count("frames") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
-    throw po::error("--frames, --video and --plots need --out DIR");
+  if ((vm.count("frames") || vm.count("frames-all") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
+    throw po::error("--frames, --frames-all, --video and --plots need --out DIR");
+  if (vm.count("frames-all") && !scene.world.present) throw po::error("--frames-all needs a scene with a world: section");
   if (vm.count("frames") && !scene.world.present)
     throw po::error("--frames needs a scene with a world: section");
   std::filesystem::path out_dir;
@@ -192,6 +194,18 @@ int RunSolve(const std::vector<std::string>& args) {
   }
   sim::Plant& plant = *plant_owner;
   learning::HierarchicalLearner learner(ha, sga, config, static_cast<std::uint64_t>(seed));
+  int trials_rendered = 0;
+  if (vm.count("frames-all")) {
+    std::filesystem::remove_all(out_dir / "frames_all");
+    learner.SetTrialCallback([&](int iteration, int edge, int trial, const std::vector<learning::TrajectoryPoint>& points) {
+      if (points.empty()) return;
+      std::ostringstream name;
+      name << std::setfill('0') << std::setw(3) << iteration << "_" << sga.states[sga.edges[edge].from].name << "-"
+           << sga.states[sga.edges[edge].to].name << "_" << std::setw(4) << trial;
+      RenderTrajectory(scene, points, (out_dir / "frames_all" / name.str()).string(), frame_options);
+      ++trials_rendered;
+    });
+  }
   const bool tty = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   const auto result = learner.Solve(plant, [&](const learning::IterationRecord& it) {
@@ -259,7 +273,10 @@ int RunSolve(const std::vector<std::string>& args) {
     WriteAtomically(out_dir / "trace.jsonl", trace);
     WriteAtomically(out_dir / "trajectory.csv", trajectory);
     WriteAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
-    if (vm.count("frames") || vm.count("video")) WriteFrames(scene, result.trajectory, out_dir, frame_options);
+    if (vm.count("frames") || vm.count("frames-all") || vm.count("video"))
+      WriteFrames(scene, result.trajectory, out_dir, frame_options);
+    if (vm.count("frames-all"))
+      std::cout << "frames-all: " << trials_rendered << " trials in " << (out_dir / "frames_all").string() << "\n";
     if (vm.count("plots")) std::cout << WritePlots(scene, sga, learner, result, (out_dir / "plots").string()) << "\n";
   }
   return result.solved ? 0 : 3;

@@ -169,7 +169,11 @@ SolveResult HierarchicalLearner::Solve(sim::Plant& plant,
           break;
         }
       }
-      const TrainingResult training = TrainSubtask(plant, value, goal, entry, config_, rng_, seconds_left);
+      int trial_index = 0;
+      TrialObserver observer;
+      if (on_trial_)
+        observer = [&](const std::vector<TrajectoryPoint>& points) { on_trial_(iteration, edge, trial_index++, points); };
+      const TrainingResult training = TrainSubtask(plant, value, goal, entry, config_, rng_, seconds_left, observer);
       // The execution: one greedy rollout from the entry, recorded.
       TrialOptions execute;
       execute.learn = false;

@@ -66,6 +66,11 @@ class HierarchicalLearner {
   // Runs Alg. 3 on `plant`. `on_iteration`, if set, is called after each iteration.
   SolveResult Solve(sim::Plant& plant, const std::function<void(const IterationRecord&)>& on_iteration = {});
 
+  // Called with every trial and rollout of every subtask (iteration from 1, SGA edge,
+  // trial index within the subtask, its trajectory). For --frames-all.
+  using TrialCallback = std::function<void(int iteration, int edge, int trial, const std::vector<TrajectoryPoint>&)>;
+  void SetTrialCallback(TrialCallback callback) { on_trial_ = std::move(callback); }
+
   // The value function learned for an SGA edge (null if none yet). For plots.
   const ValueFunction* ValueOf(int edge) const;
 
@@ -84,6 +89,7 @@ class HierarchicalLearner {
   std::vector<bool> tried_;        // per edge: executed at least once
   std::vector<bool> failed_;       // per edge: the last execution missed its subgoal
   std::vector<Vector> entries_;    // per edge: entry state of the last execution
+  TrialCallback on_trial_;
 };
 
 }  // namespace anticipate::learning

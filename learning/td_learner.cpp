@@ -116,19 +116,26 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
 }
 
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
-                            const LearnerConfig& config, sim::Rng& rng, double& seconds_left) {
+                            const LearnerConfig& config, sim::Rng& rng, double& seconds_left,
+                            const TrialObserver& on_trial) {
   TrainingResult out;
+  std::vector<TrajectoryPoint> recorded;
   const sim::Location& z = value.automaton().locations[value.location()];
   std::vector<Vector> starts;
   if (config.random_starts)
     starts = sim::SampleUniform(z.InvariantSet(), entry, ReachableBasis(z), config.max_trials, rng);
   auto account = [&](const TrialResult& r) {
+    if (on_trial) {
+      on_trial(recorded);
+      recorded.clear();
+    }
     out.steps += r.steps;
     out.seconds += r.seconds;
     seconds_left -= r.seconds;
   };
   TrialOptions learn;
   learn.max_seconds = config.trial_seconds;
+  if (on_trial) learn.record = &recorded;
   TrialOptions greedy = learn;
   greedy.learn = false;
   if (config.early_stopping) {

@@ -2,6 +2,7 @@
 // Continuous-time TD learning within one location (paper Sec. 3.2, Alg. 2, after
 // Doya 2000): Euler-discretised TD error (Eq. 5), residual-gradient weight update
 // (Eq. 6), value-gradient policy (Eq. 7). Runs on any sim::Plant.
+#include <functional>
 #include <vector>
 
 #include "learning/value_function.h"
@@ -63,7 +64,10 @@ struct TrainingResult {
 // greedy rollout. With config.train_until_reached, more batches follow until the
 // rollout reaches or config.max_trials is spent. Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
+// `on_trial`, where set, receives the trajectory of every trial and rollout.
+using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
-                            const LearnerConfig& config, sim::Rng& rng, double& seconds_left);
+                            const LearnerConfig& config, sim::Rng& rng, double& seconds_left,
+                            const TrialObserver& on_trial = {});
 
 }  // namespace anticipate::learning

@@ -87,7 +87,8 @@ TEST(BulletPlant, AttachCarriesTheBallAndDetachLeavesIt) {
   EXPECT_NEAR(x[1], std::numbers::pi / 3 - 1.0, 5e-3);
   EXPECT_NEAR(x[2], released[2], 2e-3);
   EXPECT_NEAR(x[3], released[3], 2e-3);
-  EXPECT_NEAR(plant.Poses()[kBall].position.z(), 0.03, 1e-3);  // resting on the table
+  const double resting = Arm2dof().world.table_top + Arm2dof().world.bodies[kBall].size[0];
+  EXPECT_NEAR(plant.Poses()[kBall].position.z(), resting, 1e-3);  // on the table
 }
 
 TEST(BulletPlant, NoGraspWhereTheGuardDoesNotHold) {
