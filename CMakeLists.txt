@@ -10,6 +10,7 @@ endif()
 
 option(ANTICIPATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ANTICIPATE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ANTICIPATE_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ANTICIPATE_SANITIZE)
@@ -28,6 +29,10 @@ add_subdirectory(learning)
 add_subdirectory(scenes)
 add_subdirectory(render)
 add_subdirectory(app)
+
+if(ANTICIPATE_BUILD_BENCH AND NOT ANTICIPATE_SANITIZE)
+  add_subdirectory(bench)
+endif()
 
 if(ANTICIPATE_BUILD_TESTS)
   enable_testing()

@@ -12,5 +12,6 @@ ctest --test-dir build --output-on-failure -j2
 if [ "$fast" -eq 0 ]; then
   scripts/setup.sh --sanitize
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
     ctest --test-dir build-asan --output-on-failure -j2
 fi

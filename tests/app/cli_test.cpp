@@ -118,3 +118,66 @@ TEST(Cli, SolveRejectsBadOptions) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, FramesVideoPlotsAndRenderAgain) {
+  const std::string dir = ::testing::TempDir() + "/anticipate_frames";
+  CommandRun run = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --seed 2 -q --out " + dir +
+                              " --frames --fps 10 --size 160x120 --video --plots");
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("frames: "), std::string::npos) << run.output;
+  const std::size_t at = run.output.find("frames: ") + 8;
+  const int frames = std::stoi(run.output.substr(at));
+  EXPECT_GT(frames, 5);
+  char name[32];
+  std::snprintf(name, sizeof name, "/frames/%06d.png", frames - 1);
+  EXPECT_FALSE(ReadFile(dir + name).empty()) << name;
+  std::snprintf(name, sizeof name, "/frames/%06d.png", frames);
+  EXPECT_TRUE(ReadFile(dir + name).empty()) << "one frame too many";
+  EXPECT_NE(run.output.find("video: wrote"), std::string::npos) << run.output;  // setup.sh installs ffmpeg
+  EXPECT_FALSE(ReadFile(dir + "/video.mp4").empty());
+  EXPECT_FALSE(ReadFile(dir + "/plots/states.png").empty()) << run.output;  // setup.sh installs gnuplot
+  EXPECT_FALSE(ReadFile(dir + "/plots/v_s0_s12.dat").empty());
+  const std::string first = ReadFile(dir + "/frames/000000.png");
+  // Render again from the saved run: the same frames.
+  run = Anticipate("render " + dir + " --fps 10 --size 160x120");
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("frames: " + std::to_string(frames) + " "), std::string::npos) << run.output;
+  EXPECT_EQ(ReadFile(dir + "/frames/000000.png"), first);
+}
+
+TEST(Cli, FrameOptionsAreValidated) {
+  CommandRun run = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --frames");
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.output.find("need --out DIR"), std::string::npos) << run.output;
+  run = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --out /tmp/x --frames --size 640by480");
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.output.find("--size must be WIDTHxHEIGHT"), std::string::npos) << run.output;
+  run = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --out /tmp/x --frames --fps 0");
+  EXPECT_EQ(run.code, 2);
+  run = Anticipate("render /nonexistent-anticipate-dir");
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.output.find("summary.json: cannot open"), std::string::npos) << run.output;
+}
+
+TEST(Cli, CrosscheckReportsEveryLocationWithinTolerance) {
+  const CommandRun run = Anticipate("crosscheck " + kScenes + "paper_arm2dof.yaml --seed 4");
+  ASSERT_EQ(run.code, 0) << run.output;
+  for (const char* z : {"z1 ", "z2 ", "z3 ", "z4 "}) EXPECT_NE(run.output.find(z), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("within tolerance"), std::string::npos);
+  const CommandRun strict = Anticipate("crosscheck " + kScenes + "paper_arm2dof.yaml --seed 4 --tolerance 1e-9");
+  EXPECT_EQ(strict.code, 3) << strict.output;
+  EXPECT_NE(strict.output.find("OUTSIDE tolerance"), std::string::npos);
+}
+
+TEST(Cli, SolveWithoutAWorldCannotUseBullet) {
+  const CommandRun run = Anticipate("solve " + std::string(ANTICIPATE_SOURCE_DIR) + "/tests/scenes/good_tiny.yaml");
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.output.find("has no world: section"), std::string::npos) << run.output;
+  const CommandRun analytic =
+      Anticipate("solve " + std::string(ANTICIPATE_SOURCE_DIR) + "/tests/scenes/good_tiny.yaml --backend analytic -q");
+  EXPECT_NE(analytic.output.find("SOLVED"), std::string::npos) << analytic.output;
+}
+
+}  // namespace

@@ -1,0 +1,140 @@
+// Micro-benchmarks: the learner's inner loop, the plants, grasps, rendering, PNG.
+//   build/bench/anticipate_microbench [--benchmark_filter=Render]
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+
+#include "learning/rbf.h"
+#include "learning/td_learner.h"
+#include "render/png.h"
+#include "render/renderer.h"
+#include "scenes/scene_loader.h"
+#include "sim/analytic_plant.h"
+#include "sim/bullet_plant.h"
+
+namespace {
+
+using namespace anticipate;
+
+const scenes::Scene& Arm2dof() {
+  static const scenes::Scene scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  return scene;
+}
+
+// RBF value plus gradient at 10^4 centres in 4-D (10 per dimension).
+void BM_RbfValueGradient(benchmark::State& state) {
+  const double cutoff = static_cast<double>(state.range(0));
+  const learning::RbfNetwork net({sim::Vector::Zero(4), sim::Vector::Ones(4)}, {0, 1, 2, 3}, {10, 1.0, cutoff, true});
+  const sim::Vector w = sim::Vector::Random(net.Size());
+  sim::Vector x(4), g;
+  int i = 0;
+  for (auto _ : state) {
+    x << 0.1 + 0.8 * (i % 97) / 97.0, 0.3, 0.5 + 0.3 * (i % 13) / 13.0, 0.7;
+    benchmark::DoNotOptimize(net.Evaluate(w, x, &g, nullptr));
+    ++i;
+  }
+  state.SetLabel("cut-off " + std::to_string(static_cast<int>(cutoff)) + " sigma");
+}
+BENCHMARK(BM_RbfValueGradient)->Arg(2)->Arg(3);
+
+// One learner step (policy, reward, plant step, TD error, update) on the analytic
+// 2-DOF plant, z3 (rotation with the ball), default configuration.
+void BM_LearnerStepAnalytic(benchmark::State& state) {
+  const auto& scene = Arm2dof();
+  sim::AnalyticPlant plant(scene.automaton);
+  learning::ValueFunction v(scene.automaton, 2, scene.default_config);
+  sim::Vector target(4);
+  target << 0.8, 1.0, 0.8, 1.0;
+  v.SetTarget(target);
+  const learning::SubtaskGoal goal{target, scene.automaton.Guard(5), sim::Vector::Constant(4, 1e-9)};
+  learning::TrialOptions options;
+  options.max_seconds = 1.0;
+  sim::Vector entry(4);
+  entry << 0.8, 0.0, 0.8, 0.0;
+  long steps = 0;
+  for (auto _ : state) steps += learning::RunTrial(plant, v, goal, entry, scene.default_config, options).steps;
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LearnerStepAnalytic)->Unit(benchmark::kMillisecond);
+
+void BM_AnalyticPlantStep(benchmark::State& state) {
+  sim::AnalyticPlant plant(Arm2dof().automaton);
+  plant.SetState(1, (sim::Vector(4) << 0.8, 0, 0.8, 0).finished());
+  const sim::Vector u = (sim::Vector(2) << 0.001, 0).finished();
+  for (auto _ : state) plant.Step(u, 1.0 / 240);
+}
+BENCHMARK(BM_AnalyticPlantStep);
+
+// One fixed physics step (1/240 s) of the 2-DOF world through the plant, no grasp.
+void BM_BulletPlantStep(benchmark::State& state) {
+  sim::BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
+  plant.SetState(0, (sim::Vector(4) << 0.8, 0, 1.1, 0).finished());
+  sim::Vector u = (sim::Vector(2) << 0.001, 0).finished();
+  int k = 0;
+  for (auto _ : state) {
+    u[0] = (k++ / 500) % 2 ? 0.05 : -0.05;  // keep clear of the joint limits
+    plant.Step(u, 1.0 / 240);
+  }
+}
+BENCHMARK(BM_BulletPlantStep);
+
+void BM_GraspAttachDetach(benchmark::State& state) {
+  sim::BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
+  const sim::Vector at_ball = (sim::Vector(4) << 1.1, 0, 1.1, 0).finished();
+  for (auto _ : state) {
+    plant.SetState(0, at_ball);
+    benchmark::DoNotOptimize(plant.Take(0));  // 12: attach
+    benchmark::DoNotOptimize(plant.Take(2));  // 21: detach
+  }
+}
+BENCHMARK(BM_GraspAttachDetach);
+
+render::Snapshot BenchSnapshot() {
+  render::Snapshot s;
+  render::Shape table{render::Shape::Kind::kBox, {3, 3, 0.05}, {0, 0, -0.025}, Eigen::Quaterniond::Identity(), {0.55, 0.45, 0.35}};
+  render::Shape boom{render::Shape::Kind::kBox, {1.3, 0.06, 0.04}, {0.6, 0, 0.14}, Eigen::Quaterniond::Identity(), {0.2, 0.4, 0.8}};
+  render::Shape base{render::Shape::Kind::kCylinder, {0.08, 0.12, 0}, {0, 0, 0.06}, Eigen::Quaterniond::Identity(), {0.3, 0.3, 0.35}};
+  render::Shape gripper{render::Shape::Kind::kBox, {0.05, 0.07, 0.1}, {0.8, 0, 0.07}, Eigen::Quaterniond::Identity(), {0.95, 0.8, 0.1}};
+  render::Shape ball{render::Shape::Kind::kSphere, {0.035, 0, 0}, {0.8, 0, 0.035}, Eigen::Quaterniond::Identity(), {0.85, 0.1, 0.1}};
+  s.shapes = {table, boom, base, gripper, ball};
+  s.camera = {{0.75, -1.25, 1.15}, {0.5, 0.35, 0.0}, 55};
+  s.location = 1;
+  s.location_count = 4;
+  s.ground_height = -0.051;
+  return s;
+}
+
+void BM_RenderFrame(benchmark::State& state) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  render::Renderer renderer(640, 480);
+  const render::Snapshot snap = BenchSnapshot();
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.Render(snap));
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Render plus PNG encoding on the worker thread, as `solve --frames` does.
+void BM_RenderFramePng(benchmark::State& state) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  render::Renderer renderer(640, 480);
+  const render::Snapshot snap = BenchSnapshot();
+  const std::string path = "/tmp/anticipate_bench_frame.png";
+  {
+    render::PngWriterThread writer;
+    for (auto _ : state) writer.Push(path, renderer.Render(snap));
+    writer.Finish();
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderFramePng)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_PngEncode(benchmark::State& state) {
+  render::Renderer renderer(640, 480);
+  const render::Image image = renderer.Render(BenchSnapshot());
+  for (auto _ : state) render::WritePng("/tmp/anticipate_bench_encode.png", image);
+}
+BENCHMARK(BM_PngEncode)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
