@@ -13,10 +13,8 @@
 namespace po = boost::program_options;
 
 namespace anticipate::app {
-namespace {
 
-// Parses "SCENE [options]"; returns false (after printing help) for --help.
-bool ParseSceneCommand(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
+bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
                        po::options_description& options, po::variables_map& vm) {
   options.add_options()("help,h", "show this help")("scene", po::value<std::string>(), "scene file (YAML)");
   po::positional_options_description positional;
@@ -31,17 +29,10 @@ bool ParseSceneCommand(const std::string& name, const std::string& summary, cons
   return true;
 }
 
-}  // namespace
-
-bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
-                po::options_description& options, po::variables_map& vm) {
-  return ParseSceneCommand(name, summary, args, options, vm);
-}
-
 int RunCheck(const std::vector<std::string>& args) {
   po::options_description options("options");
   po::variables_map vm;
-  if (!ParseSceneCommand("check", "Validates a scene file and prints its hybrid automaton and subgoal automaton.",
+  if (!ParseScene("check", "Validates a scene file and prints its hybrid automaton and subgoal automaton.",
                          args, options, vm))
     return 0;
   const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
@@ -56,7 +47,7 @@ int RunPlan(const std::vector<std::string>& args) {
   options.add_options()("config", po::value<std::string>()->default_value("default"),
                         "learner configuration whose initial reward is used: paper | default");
   po::variables_map vm;
-  if (!ParseSceneCommand("plan", "Runs the first value iteration (Alg. 1) with every SGA reward at its initial value.",
+  if (!ParseScene("plan", "Runs the first value iteration (Alg. 1) with every SGA reward at its initial value.",
                          args, options, vm))
     return 0;
   const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());

@@ -1,9 +1,16 @@
 #pragma once
 // The subcommands of `anticipate`; each parses its own options and returns the exit code.
+#include <boost/program_options.hpp>
+
 #include <string>
 #include <vector>
 
 namespace anticipate::app {
+
+// Parses "SCENE [options]" for command `name` into `vm`, adding --help and the
+// positional SCENE to `options`; returns false (after printing help) for --help.
+bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
+                boost::program_options::options_description& options, boost::program_options::variables_map& vm);
 
 int RunCheck(const std::vector<std::string>& args);
 int RunPlan(const std::vector<std::string>& args);

@@ -14,9 +14,6 @@ namespace po = boost::program_options;
 
 namespace anticipate::app {
 
-bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
-                po::options_description& options, po::variables_map& vm);
-
 int RunCrosscheck(const std::vector<std::string>& args) {
   po::options_description options("options");
   options.add_options()("seed", po::value<long long>()->default_value(1), "seed of the start states and inputs")(

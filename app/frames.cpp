@@ -6,10 +6,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <cstdio>
 #include <sstream>
 
 #include "render/png.h"
 #include "render/renderer.h"
+#include "render/video.h"
 #include "sim/bullet_plant.h"
 
 namespace anticipate::app {
@@ -70,6 +72,36 @@ int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::Tra
   writer.Finish();
   if (tty) std::cerr << "\r" << std::string(30, ' ') << "\r";
   return frames;
+}
+
+FrameOptions ParseFrameOptions(const boost::program_options::variables_map& vm) {
+  FrameOptions o;
+  o.fps = vm["fps"].as<double>();
+  if (!(o.fps > 0 && o.fps <= 1000)) throw boost::program_options::error("--fps must be in (0, 1000], got " + std::to_string(o.fps));
+  const std::string size = vm["size"].as<std::string>();
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
+      h > 8192)
+    throw boost::program_options::error("--size must be WIDTHxHEIGHT with 16..8192 pixels each way, got '" + size + "'");
+  o.width = w;
+  o.height = h;
+  o.video = vm.count("video") > 0;
+  return o;
+}
+
+void WriteFrames(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+                 const std::filesystem::path& out_dir, const FrameOptions& options) {
+  const std::filesystem::path frames = out_dir / "frames";
+  std::filesystem::remove_all(frames);  // no stale frames of an earlier, longer run
+  const int count = RenderTrajectory(scene, trajectory, frames.string(), options);
+  std::cout << "frames: " << count << " in " << frames.string() << " (" << options.width << "x" << options.height
+            << " at " << options.fps << " fps)\n";
+  if (options.video) {
+    std::string message;
+    render::EncodeVideo(frames.string(), options.fps, (out_dir / "video.mp4").string(), message);
+    std::cout << "video: " << message << "\n";
+  }
 }
 
 std::vector<learning::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& ha) {

@@ -1,5 +1,8 @@
 #pragma once
 // Frames of a run: the trajectory posed in a Bullet world and drawn offscreen.
+#include <boost/program_options.hpp>
+
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,14 @@ struct FrameOptions {
 // Prints progress to stderr on a terminal. Throws on a scene without a world.
 int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
                      const std::string& frames_dir, const FrameOptions& options);
+
+// --fps, --size and --video as `solve` and `render` take them; throws
+// boost::program_options::error on a bad value.
+FrameOptions ParseFrameOptions(const boost::program_options::variables_map& vm);
+
+// Renders DIR/frames/ afresh (and DIR/video.mp4 with options.video) and reports it.
+void WriteFrames(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+                 const std::filesystem::path& out_dir, const FrameOptions& options);
 
 // Reads a trajectory.csv written by `solve`. Throws std::runtime_error naming the line.
 std::vector<learning::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& automaton);

@@ -12,15 +12,6 @@
 namespace anticipate::app {
 namespace {
 
-bool OnPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "");
-  std::string dir;
-  while (std::getline(dirs, dir, ':'))
-    if (!dir.empty() && std::filesystem::exists(std::filesystem::path(dir) / program)) return true;
-  return false;
-}
-
 // The two dimensions a slice of location z shows: what it moves first, then the rest.
 std::pair<int, int> SliceDims(const sim::Location& z, int n) {
   std::vector<int> order = learning::MovableCoordinates(z);
@@ -99,7 +90,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
            << " [" << ha.variables[d].unit << "]'";
   script << "\n";
   std::ofstream(fs::path(plots_dir) / "plots.gp") << script.str();
-  if (!OnPath("gnuplot")) return "plots: data and plots.gp in " + plots_dir + "; gnuplot is not installed, so no PNGs";
+  if (!render::ProgramOnPath("gnuplot")) return "plots: data and plots.gp in " + plots_dir + "; gnuplot is not installed, so no PNGs";
   const std::string cmd = "cd '" + plots_dir + "' && gnuplot plots.gp 2> gnuplot.log";
   if (std::system(cmd.c_str()) != 0) return "plots: gnuplot failed, see " + plots_dir + "/gnuplot.log";
   return "plots: " + std::to_string(panel) + " value-function slices and states.png in " + plots_dir;

@@ -14,10 +14,6 @@ namespace po = boost::program_options;
 
 namespace anticipate::app {
 
-FrameOptions ParseFrameOptions(const po::variables_map& vm);
-void WriteFrames(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
-                 const std::filesystem::path& out_dir, const FrameOptions& options);
-
 int RunRender(const std::vector<std::string>& args) {
   po::options_description options("options");
   options.add_options()("help,h", "show this help")("dir", po::value<std::string>(), "output folder of `solve --out`")(

@@ -17,7 +17,6 @@
 #include "app/frames.h"
 #include "app/plots.h"
 #include "app/report.h"
-#include "render/video.h"
 #include "learning/hierarchical_learner.h"
 #include "scenes/scene_loader.h"
 #include "sim/analytic_plant.h"
@@ -27,9 +26,6 @@ namespace po = boost::program_options;
 using nlohmann::json;
 
 namespace anticipate::app {
-
-bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
-                po::options_description& options, po::variables_map& vm);
 
 namespace {
 
@@ -114,36 +110,6 @@ std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::Solve
 }
 
 }  // namespace
-
-FrameOptions ParseFrameOptions(const po::variables_map& vm) {
-  FrameOptions o;
-  o.fps = vm["fps"].as<double>();
-  if (!(o.fps > 0 && o.fps <= 1000)) throw po::error("--fps must be in (0, 1000], got " + std::to_string(o.fps));
-  const std::string size = vm["size"].as<std::string>();
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
-      h > 8192)
-    throw po::error("--size must be WIDTHxHEIGHT with 16..8192 pixels each way, got '" + size + "'");
-  o.width = w;
-  o.height = h;
-  o.video = vm.count("video") > 0;
-  return o;
-}
-
-void WriteFrames(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
-                 const std::filesystem::path& out_dir, const FrameOptions& options) {
-  const std::filesystem::path frames = out_dir / "frames";
-  std::filesystem::remove_all(frames);  // no stale frames of an earlier, longer run
-  const int count = RenderTrajectory(scene, trajectory, frames.string(), options);
-  std::cout << "frames: " << count << " in " << frames.string() << " (" << options.width << "x" << options.height
-            << " at " << options.fps << " fps)\n";
-  if (options.video) {
-    std::string message;
-    render::EncodeVideo(frames.string(), options.fps, (out_dir / "video.mp4").string(), message);
-    std::cout << "video: " << message << "\n";
-  }
-}
 
 int RunSolve(const std::vector<std::string>& args) {
   po::options_description options("options");

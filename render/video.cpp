@@ -6,13 +6,13 @@
 
 namespace anticipate::render {
 
-bool FfmpegAvailable() {
+bool ProgramOnPath(const std::string& program) {
   const char* path = std::getenv("PATH");
   if (!path) return false;
   std::stringstream dirs(path);
   std::string dir;
   while (std::getline(dirs, dir, ':'))
-    if (!dir.empty() && std::filesystem::exists(std::filesystem::path(dir) / "ffmpeg")) return true;
+    if (!dir.empty() && std::filesystem::exists(std::filesystem::path(dir) / program)) return true;
   return false;
 }
 

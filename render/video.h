@@ -4,8 +4,9 @@
 
 namespace anticipate::render {
 
-// True if an `ffmpeg` executable is on PATH.
-bool FfmpegAvailable();
+// True if an executable named `program` is in a folder of PATH.
+bool ProgramOnPath(const std::string& program);
+inline bool FfmpegAvailable() { return ProgramOnPath("ffmpeg"); }
 
 // Encodes frames_dir/000000.png ... at `fps` into `output` (H.264, yuv420p).
 // Returns false, with the reason in `message`, when ffmpeg is missing or fails.
