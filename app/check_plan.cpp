@@ -8,6 +8,7 @@
 #include "app/report.h"
 #include "learning/subgoal_automaton.h"
 #include "learning/value_iteration.h"
+#include "scenes/chain.h"
 #include "scenes/scene_loader.h"
 
 namespace po = boost::program_options;
@@ -60,6 +61,27 @@ int RunPlan(const std::vector<std::string>& args) {
   PrintValueTable(std::cout, sga, {result.values}, {result.sequence}, {"W^0"});
   std::cout << "sequence: " << SequenceText(sga, result.sequence) << "\n";
   return result.sequence.empty() ? 1 : 0;
+}
+
+int RunChain(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("help,h", "show this help")("locations", po::value<int>(), "number of locations (2..1000)");
+  po::positional_options_description positional;
+  positional.add("locations", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << "usage: anticipate chain N > chainN.yaml\nPrints a generated scene: a chain of N locations (for scaling "
+                 "benchmarks).\n\n"
+              << options;
+    return 0;
+  }
+  if (!vm.count("locations")) throw po::error("missing the N argument (see --help)");
+  const int n = vm["locations"].as<int>();
+  if (n < 2 || n > 1000) throw po::error("N must be in 2..1000, got " + std::to_string(n));
+  std::cout << scenes::ChainSceneText(n);
+  return 0;
 }
 
 }  // namespace anticipate::app

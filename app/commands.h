@@ -17,5 +17,7 @@ int RunPlan(const std::vector<std::string>& args);
 int RunSolve(const std::vector<std::string>& args);
 int RunCrosscheck(const std::vector<std::string>& args);
 int RunRender(const std::vector<std::string>& args);
+int RunBench(const std::vector<std::string>& args);
+int RunChain(const std::vector<std::string>& args);
 
 }  // namespace anticipate::app

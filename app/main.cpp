@@ -1,4 +1,4 @@
-// anticipate: the command-line program. Commands: check, plan, solve, crosscheck, render.
+// anticipate: the command-line program. Commands: check, plan, solve, crosscheck, render, bench, chain.
 #include <boost/program_options.hpp>
 
 #include <cstdio>
@@ -21,7 +21,9 @@ void PrintUsage() {
                "  plan SCENE    first value iteration with every SGA reward at its initial value\n"
                "  solve SCENE   run the hierarchical learner (Alg. 3) and report the result\n"
                "  crosscheck SCENE  drive the analytic and the Bullet plant alike; report divergence\n"
-               "  render DIR    render the frames of a solved run again from DIR/trajectory.csv\n\n"
+               "  render DIR    render the frames of a solved run again from DIR/trajectory.csv\n"
+               "  bench         success rates and timings over seeds, planners, backends; scaling\n"
+               "  chain N       print a generated scene: a chain of N locations\n\n"
                "Run 'anticipate COMMAND --help' for a command's options.\n";
 }
 
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
     if (command == "solve") return anticipate::app::RunSolve(args);
     if (command == "crosscheck") return anticipate::app::RunCrosscheck(args);
     if (command == "render") return anticipate::app::RunRender(args);
+    if (command == "bench") return anticipate::app::RunBench(args);
+    if (command == "chain") return anticipate::app::RunChain(args);
     std::cerr << "anticipate: unknown command '" << command << "'\n";
     PrintUsage();
     return 2;

@@ -116,6 +116,7 @@ int RunSolve(const std::vector<std::string>& args) {
   options.add_options()("backend", po::value<std::string>()->default_value("bullet"), "plant: bullet | analytic")(
       "seed", po::value<long long>()->default_value(1), "random seed (>= 0) of the run")(
       "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | default")(
+      "planner", po::value<std::string>(), "upper layer: value_iteration (the paper's) | random | dirl")(
       "out", po::value<std::string>(), "write summary.json, trace.jsonl and trajectory.csv into this folder")(
       "quiet,q", "print only the summary line")(
       "frames", "with --out: render the final execution to DIR/frames/000000.png ...")(
@@ -132,7 +133,15 @@ int RunSolve(const std::vector<std::string>& args) {
   if (backend != "analytic" && backend != "bullet")
     throw po::error("unknown --backend '" + backend + "' (available: bullet, analytic)");
   const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
-  const learning::LearnerConfig& config = scene.Config(vm["config"].as<std::string>());
+  learning::LearnerConfig config = scene.Config(vm["config"].as<std::string>());
+  if (vm.count("planner")) {
+    config.planner = vm["planner"].as<std::string>();
+    try {
+      config.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw po::error(std::string("--planner: ") + e.what());
+    }
+  }
   const bool quiet = vm.count("quiet") > 0;
   const FrameOptions frame_options = ParseFrameOptions(vm);
   if ((vm.count("frames") || vm.count("frames-all") || vm.count("video") || vm.count("plots")) && !vm.count("out"))

@@ -9,5 +9,6 @@ add_library(anticipate_learning
   value_function.cpp
   td_learner.cpp
   subgoal_selection.cpp
+  planners.cpp
   hierarchical_learner.cpp)
 target_link_libraries(anticipate_learning PUBLIC anticipate_sim)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "learning/linear_model.h"
+#include "learning/planners.h"
 #include "learning/subgoal_selection.h"
 #include "learning/value_iteration.h"
 
@@ -27,7 +28,9 @@ HierarchicalLearner::HierarchicalLearner(const sim::HybridAutomaton& automaton, 
       rng_(seed),
       tried_(sga.edges.size(), false),
       failed_(sga.edges.size(), false),
-      entries_(sga.edges.size()) {
+      entries_(sga.edges.size()),
+      attempts_(sga.edges.size(), 0),
+      successes_(sga.edges.size(), 0) {
   config_.Validate();
 }
 
@@ -97,8 +100,15 @@ SolveResult HierarchicalLearner::Solve(sim::Plant& plant,
     for (std::size_t e = 0; e < sga_.edges.size(); ++e)
       if (tried_[e])
         record.rewards[e] = ValueFor(static_cast<int>(e)).Value(entries_[e]) - (failed_[e] ? config_.failure_penalty : 0.0);
-    const ValueIterationResult plan = RunValueIteration(sga_, record.rewards);
-    record.values = plan.values;
+    ValueIterationResult plan = RunValueIteration(sga_, record.rewards);
+    if (config_.planner == "random") {
+      plan.sequence = RandomSequence(sga_, rng_);
+    } else if (config_.planner == "dirl") {
+      std::vector<double> costs(sga_.edges.size());
+      for (std::size_t e = 0; e < costs.size(); ++e) costs[e] = ReachCost(successes_[e], attempts_[e]);
+      plan.sequence = ShortestPath(sga_, costs);
+    }
+    record.values = plan.values;  // the value-iteration table is printed for every planner
     record.sequence = plan.sequence;
     if (iteration == 1) result.first_sequence = plan.sequence;
     result.iterations = iteration;
@@ -145,6 +155,7 @@ SolveResult HierarchicalLearner::Solve(sim::Plant& plant,
       const bool found = config_.reachable_candidates ? ChooseSubgoal(edge, next, entry, ReachableBasis(z), target)
                                                       : ChooseSubgoal(edge, next, Vector::Zero(n), everywhere, target);
       if (!found) {
+        ++attempts_[edge];
         sub.outcome = "not reached: no reachable point in the guard";
         sub.end = entry;
         record.subtasks.push_back(sub);
@@ -163,6 +174,7 @@ SolveResult HierarchicalLearner::Solve(sim::Plant& plant,
         const Vector offset = target - entry;
         const Vector stuck = offset - basis * (basis.transpose() * offset);
         if ((stuck.cwiseAbs().array() > goal.tolerance.array()).any()) {
+          ++attempts_[edge];
           sub.outcome = "not reached: the model puts the subgoal out of reach";
           sub.end = entry;
           record.subtasks.push_back(sub);
@@ -190,7 +202,9 @@ SolveResult HierarchicalLearner::Solve(sim::Plant& plant,
       const bool reached = run.end == TrialEnd::kReached;
       sub.outcome = reached ? "reached" : std::string("not reached: ") + ToString(run.end);
       record.subtasks.push_back(sub);
+      ++attempts_[edge];
       if (!reached) break;
+      ++successes_[edge];
       failed_[edge] = false;
       if (e.transition < 0) {
         solved = true;

@@ -89,6 +89,7 @@ class HierarchicalLearner {
   std::vector<bool> tried_;        // per edge: executed at least once
   std::vector<bool> failed_;       // per edge: the last execution missed its subgoal
   std::vector<Vector> entries_;    // per edge: entry state of the last execution
+  std::vector<int> attempts_, successes_;  // per edge: executions, and those that reached (DiRL)
   TrialCallback on_trial_;
 };
 

@@ -35,6 +35,8 @@ void LearnerConfig::Validate() const {
   Require(finite(reach_tolerance) && reach_tolerance > 0, "reach_tolerance", reach_tolerance, "> 0");
   Require(finite(unremovable_weight) && unremovable_weight > 0, "unremovable_weight", unremovable_weight, "> 0");
   Require(max_trials >= trials, "max_trials", max_trials, ">= trials");
+  if (planner != "value_iteration" && planner != "random" && planner != "dirl")
+    throw std::invalid_argument("learner setting 'planner' = '" + planner + "' is unknown (value_iteration, random, dirl)");
 }
 
 LearnerConfig PaperConfig() {

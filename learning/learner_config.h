@@ -11,6 +11,9 @@ struct LearnerConfig {
   std::string name = "default";
 
   // --- Upper layer (Alg. 1 and 3) ---
+  // Which planner picks the sequence: "value_iteration" (the paper's Alg. 1),
+  // "random" (a random simple SGA path) or "dirl" (shortest path, cost -log p).
+  std::string planner = "value_iteration";
   double initial_reward = -0.1;   // SGA transition reward before any learning (Sec. 5)
   int max_iterations = 40;        // higher-layer iterations (Alg. 3 budget)
   double max_sim_seconds = 2e4;   // s of simulated experience (Alg. 3 budget)

@@ -553,7 +553,7 @@ class Loader {
     f.Keys({"paper", "default", "initial_reward", "max_iterations", "max_sim_seconds", "failure_penalty", "subgoal_samples",
             "subgoal_refine_steps", "trials", "trial_seconds", "time_step", "tau", "eta", "nu", "rbf_centres",
             "rbf_width", "rbf_cutoff", "rbf_normalised", "reach_tolerance", "model_prior", "unremovable_weight",
-            "random_starts", "train_until_reached", "max_trials", "reachable_candidates", "skip_unreachable", "per_edge", "early_stopping"});
+            "random_starts", "train_until_reached", "max_trials", "reachable_candidates", "skip_unreachable", "per_edge", "early_stopping", "planner"});
     auto num = [&](const char* key, double& out) {
       if (f.Child(key).Present()) out = f.Child(key).Number(parameters_);
     };
@@ -591,6 +591,7 @@ class Loader {
     flag("per_edge", c.per_edge);
     flag("skip_unreachable", c.skip_unreachable);
     flag("early_stopping", c.early_stopping);
+    if (f.Child("planner").Present()) c.planner = f.Child("planner").String();
     if (c.max_trials < c.trials) c.max_trials = c.trials;
     try {
       c.Validate();

@@ -181,3 +181,33 @@ TEST(Cli, SolveWithoutAWorldCannotUseBullet) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, BenchQuickIsASmokeTestWithTablesAndFiles) {
+  const std::string dir = ::testing::TempDir() + "/anticipate_bench";
+  const CommandRun run = Anticipate("bench --quick --scenes " + kScenes + "paper_arm2dof.yaml --backends analytic" +
+                                    " --planners value_iteration,dirl --out " + dir);
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("paper_arm2dof  analytic default value_iteration -                    2/2"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("locations=4"), std::string::npos) << run.output;
+  const std::string csv = ReadFile(dir + "/bench.csv");
+  EXPECT_EQ(csv.substr(0, 30), "scene,backend,config,planner,v");
+  EXPECT_NE(ReadFile(dir + "/bench.json").find("\"rows\""), std::string::npos);
+  EXPECT_EQ(Anticipate("bench --seeds 0").code, 2);
+  EXPECT_EQ(Anticipate("bench --backends warp").code, 2);
+}
+
+TEST(Cli, ChainScenesAreValidScenes) {
+  const std::string path = ::testing::TempDir() + "/anticipate_chain5.yaml";
+  const CommandRun chain = Anticipate("chain 5 > " + path);
+  ASSERT_EQ(chain.code, 0) << chain.output;
+  const CommandRun check = Anticipate("check " + path);
+  ASSERT_EQ(check.code, 0) << check.output;
+  EXPECT_NE(check.output.find("states: s0 s12 s23 s34 s45 sF"), std::string::npos) << check.output;
+  EXPECT_EQ(Anticipate("chain 1").code, 2);
+}
+
+}  // namespace
