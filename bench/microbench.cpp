@@ -57,6 +57,30 @@ void BM_LearnerStepAnalytic(benchmark::State& state) {
 }
 BENCHMARK(BM_LearnerStepAnalytic)->Unit(benchmark::kMillisecond);
 
+// One learner step with an RBF over all four coordinates, 10 centres each (10^4
+// weights, the paper configuration's grid with 10 centres), cut-off 2 or 3 sigma.
+void BM_LearnerStep10kCentres(benchmark::State& state) {
+  const auto& scene = Arm2dof();
+  learning::LearnerConfig config = scene.paper_config;
+  config.rbf_centres = 10;
+  config.rbf_cutoff = static_cast<double>(state.range(0));
+  sim::AnalyticPlant plant(scene.automaton);
+  learning::ValueFunction v(scene.automaton, 2, config);
+  sim::Vector target(4);
+  target << 0.8, 1.0, 0.8, 1.0;
+  v.SetTarget(target);
+  const learning::SubtaskGoal goal{target, scene.automaton.Guard(5), sim::Vector::Constant(4, 1e-9)};
+  learning::TrialOptions options;
+  options.max_seconds = 0.5;
+  sim::Vector entry(4);
+  entry << 0.8, 0.0, 0.8, 0.0;
+  long steps = 0;
+  for (auto _ : state) steps += learning::RunTrial(plant, v, goal, entry, config, options).steps;
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.SetLabel("cut-off " + std::to_string(state.range(0)) + " sigma");
+}
+BENCHMARK(BM_LearnerStep10kCentres)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+
 void BM_AnalyticPlantStep(benchmark::State& state) {
   sim::AnalyticPlant plant(Arm2dof().automaton);
   plant.SetState(1, (sim::Vector(4) << 0.8, 0, 0.8, 0).finished());
@@ -77,6 +101,16 @@ void BM_BulletPlantStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BulletPlantStep);
+
+// The same world, the same motors engaged, stepped by bare stepSimulation calls: the
+// ratio BM_BulletPlantStep / BM_RawBulletStep is the plant's overhead.
+void BM_RawBulletStep(benchmark::State& state) {
+  sim::BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
+  plant.SetState(0, (sim::Vector(4) << 0.8, 0, 1.1, 0).finished());
+  plant.Step((sim::Vector(2) << 0.001, 0).finished(), 1.0 / 240);  // engage the motors once
+  for (auto _ : state) plant.StepRaw(1);
+}
+BENCHMARK(BM_RawBulletStep);
 
 void BM_GraspAttachDetach(benchmark::State& state) {
   sim::BulletPlant plant(Arm2dof().automaton, Arm2dof().world);

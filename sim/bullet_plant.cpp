@@ -426,6 +426,11 @@ bool BulletPlant::Take(int transition) {
   return true;
 }
 
+void BulletPlant::StepRaw(int steps) {
+  const double h = impl_->spec.time_step;
+  for (int i = 0; i < steps; ++i) impl_->world->stepSimulation(h, 0, h);
+}
+
 long BulletPlant::PhysicsSteps() const { return impl_->physics_steps; }
 double BulletPlant::PhysicsTime() const { return impl_->physics_time; }
 

@@ -38,6 +38,10 @@ class BulletPlant final : public Plant {
   bool Take(int transition) override;
   long Steps() const override { return steps_; }
 
+  // For benchmarks: `steps` bare stepSimulation calls on this world, no motor
+  // commands, servo or bookkeeping around them (the plant's overhead is the rest).
+  void StepRaw(int steps);
+
   long PhysicsSteps() const;
   double PhysicsTime() const;                 // s of physics since construction
   std::vector<BodyPose> Poses() const;        // per WorldSpec body
