@@ -71,36 +71,58 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     dsums[i] = ds;
     sum_all *= s;
   }
+  // Tensor product over the active centres. The last dimension runs innermost as a
+  // tight loop: sum w g and sum w g' along it, then scale by the outer product.
+  const double scale = config_.normalised ? 1.0 / sum_all : 1.0;
+  const int last = d - 1;
+  const int inner = count_[last];
+  const double* g_last = g_[last].data();
+  const double* dg_last = dg_[last].data();
+  std::size_t total = inner;
+  for (int i = 0; i < last; ++i) total *= count_[i];
   if (features) {
-    features->index.clear();
-    features->value.clear();
+    features->index.resize(total);
+    features->value.resize(total);
   }
-  // Tensor product over the active centres: value and d/dx_i of sum w_k prod g.
   double value = 0;
   auto& dvalue = dvalue_;
   auto& j = j_;
   std::fill(dvalue.begin(), dvalue.end(), 0.0);
   std::fill(j.begin(), j.end(), 0);
-  const double scale = config_.normalised ? 1.0 / sum_all : 1.0;
+  std::size_t written = 0;
   for (;;) {
-    int index = 0;
-    double product = 1.0;
-    for (int i = 0; i < d; ++i) {
-      index += (first_[i] + j[i]) * stride_[i];
-      product *= g_[i][j[i]];
+    // Outer product over dimensions 0..last-1, and with one factor differentiated.
+    int base = first_[last] * stride_[last];
+    double outer = 1.0;
+    for (int i = 0; i < last; ++i) {
+      base += (first_[i] + j[i]) * stride_[i];
+      outer *= g_[i][j[i]];
     }
-    const double wk = w[index];
-    value += wk * product;
-    if (gradient)
-      for (int i = 0; i < d; ++i) {
-        const double g = g_[i][j[i]];
-        if (g > 0) dvalue[i] += wk * product / g * dg_[i][j[i]];
+    const double* w_row = w.data() + base;
+    double s0 = 0, s1 = 0;
+    for (int k = 0; k < inner; ++k) {
+      s0 += w_row[k] * g_last[k];
+      s1 += w_row[k] * dg_last[k];
+    }
+    value += outer * s0;
+    if (gradient) {
+      dvalue[last] += outer * s1;
+      for (int i = 0; i < last; ++i) {
+        double partial = dg_[i][j[i]];
+        for (int m = 0; m < last; ++m)
+          if (m != i) partial *= g_[m][j[m]];
+        dvalue[i] += partial * s0;
       }
-    if (features) {
-      features->index.push_back(index);
-      features->value.push_back(product * scale);
     }
-    int i = d - 1;
+    if (features) {
+      const double f = outer * scale;
+      for (int k = 0; k < inner; ++k) {
+        features->index[written] = base + k;
+        features->value[written] = f * g_last[k];
+        ++written;
+      }
+    }
+    int i = last - 1;
     for (; i >= 0; --i) {
       if (++j[i] < count_[i]) break;
       j[i] = 0;
