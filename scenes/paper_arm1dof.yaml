@@ -50,8 +50,9 @@ task:
 
 learning:
   initial_reward: -0.1
-  # The TD residual destabilises the double integrator's value-gradient policy at the
-  # 2-DOF scene's eta = 0.02 (9 of 20 seeds fail); 0.001 solves 19 of 20.
+  # Where TD trains (early_stopping: false), its residual destabilises the double
+  # integrator's value-gradient policy at the 2-DOF scene's eta = 0.02 (14 of 20 seeds
+  # solved, analytic); 0.001 solves 19 of 20.
   default: {eta: 0.001}
 
 # A carriage of mass m_a on a frictionless rail, pushed by the force u along x; the
