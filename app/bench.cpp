@@ -35,7 +35,8 @@ struct RunResult {
   bool solved = false;
   int iterations = 0;
   double sim_seconds = 0;
-  long steps = 0;
+  long steps = 0;          // plant (control) steps
+  long physics_steps = 0;  // fixed physics steps (Bullet); = steps on the analytic plant
   double wall = 0;
 };
 
@@ -43,8 +44,14 @@ RunResult RunOnce(const scenes::Scene& scene, const std::string& backend, const 
                   std::uint64_t seed) {
   const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
   std::unique_ptr<sim::Plant> plant;
-  if (backend == "bullet") plant = std::make_unique<sim::BulletPlant>(scene.automaton, scene.world);
-  else plant = std::make_unique<sim::AnalyticPlant>(scene.automaton);
+  sim::BulletPlant* bullet = nullptr;
+  if (backend == "bullet") {
+    auto p = std::make_unique<sim::BulletPlant>(scene.automaton, scene.world);
+    bullet = p.get();
+    plant = std::move(p);
+  } else {
+    plant = std::make_unique<sim::AnalyticPlant>(scene.automaton);
+  }
   const auto start = std::chrono::steady_clock::now();
   learning::HierarchicalLearner learner(scene.automaton, sga, config, seed);
   const auto r = learner.Solve(*plant);
@@ -54,6 +61,7 @@ RunResult RunOnce(const scenes::Scene& scene, const std::string& backend, const 
   out.iterations = r.iterations;
   out.sim_seconds = r.sim_seconds;
   out.steps = r.sim_steps;
+  out.physics_steps = bullet ? bullet->PhysicsSteps() : r.sim_steps;
   return out;
 }
 
@@ -93,7 +101,7 @@ Group RunGroup(const scenes::Scene& scene, const std::string& backend, const lea
 }
 
 json Summarise(const Group& g) {
-  std::vector<double> wall, iterations, sim, steps;
+  std::vector<double> wall, iterations, sim, steps, physics;
   int solved = 0;
   long all_steps = 0;
   double all_wall = 0;
@@ -106,11 +114,12 @@ json Summarise(const Group& g) {
     iterations.push_back(r.iterations);
     sim.push_back(r.sim_seconds);
     steps.push_back(static_cast<double>(r.steps));
+    physics.push_back(static_cast<double>(r.physics_steps));
   }
   json j = {{"scene", g.scene}, {"backend", g.backend}, {"config", g.config}, {"planner", g.planner},
             {"variant", g.variant}, {"seeds", g.runs.size()}, {"solved", solved},
             {"iterations_median", Median(iterations)}, {"sim_seconds_median", Median(sim)},
-            {"steps_median", Median(steps)}, {"steps_per_second", all_wall > 0 ? all_steps / all_wall : 0.0},
+            {"steps_median", Median(steps)}, {"physics_steps_median", Median(physics)}, {"steps_per_second", all_wall > 0 ? all_steps / all_wall : 0.0},
             {"wall_median", Median(wall)},
             {"wall_min", wall.empty() ? NAN : *std::min_element(wall.begin(), wall.end())},
             {"wall_max", wall.empty() ? NAN : *std::max_element(wall.begin(), wall.end())},
@@ -131,15 +140,15 @@ void PrintRow(const json& j) {
             << std::setw(18) << j["variant"].get<std::string>() << std::right << std::setw(4) << j["solved"].get<int>()
             << "/" << std::left << std::setw(3) << j["seeds"].get<int>() << std::right << std::setw(6)
             << Cell(j["iterations_median"], 1) << std::setw(10) << Cell(j["sim_seconds_median"], 1) << std::setw(10)
-            << Cell(j["steps_median"], 0) << std::setw(10) << Cell(j["steps_per_second"].get<double>() / 1000, 0)
+            << Cell(j["steps_median"], 0) << std::setw(10) << Cell(j["physics_steps_median"], 0) << std::setw(10) << Cell(j["steps_per_second"].get<double>() / 1000, 0)
             << std::setw(9) << Cell(j["wall_median"], 3) << std::setw(9) << Cell(j["wall_min"], 3) << std::setw(9)
-            << Cell(j["wall_max"], 3) << std::setw(8) << Cell(j["peak_rss_mb"], 0) << "\n";
+            << Cell(j["wall_max"], 3) << std::setw(8) << Cell(j["peak_rss_mb"], 0) << std::endl;  // rows as they finish
 }
 
 void PrintHeader() {
   std::cout << std::left << std::setw(15) << "scene" << std::setw(9) << "backend" << std::setw(8) << "config"
             << std::setw(16) << "planner" << std::setw(18) << "variant" << std::right << std::setw(8) << "solved"
-            << std::setw(6) << "iter" << std::setw(10) << "sim s" << std::setw(10) << "steps" << std::setw(10)
+            << std::setw(6) << "iter" << std::setw(10) << "sim s" << std::setw(10) << "steps" << std::setw(10) << "phys st" << std::setw(10)
             << "kstep/s" << std::setw(9) << "wall med" << std::setw(9) << "min" << std::setw(9) << "max" << std::setw(8)
             << "RSS MB" << "\n";
 }
@@ -304,7 +313,7 @@ int RunBench(const std::vector<std::string>& args) {
     std::filesystem::rename(dir / "bench.json.tmp", dir / "bench.json");
     std::ofstream csv(dir / "bench.csv.tmp");
     const char* keys[] = {"scene", "backend", "config", "planner", "variant", "seeds", "solved", "iterations_median",
-                          "sim_seconds_median", "steps_median", "steps_per_second", "wall_median", "wall_min", "wall_max",
+                          "sim_seconds_median", "steps_median", "physics_steps_median", "steps_per_second", "wall_median", "wall_min", "wall_max",
                           "wall_total", "peak_rss_mb"};
     for (std::size_t k = 0; k < std::size(keys); ++k) csv << (k ? "," : "") << keys[k];
     csv << "\n";

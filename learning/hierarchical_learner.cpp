@@ -162,10 +162,7 @@ SolveResult HierarchicalLearner::Solve(sim::Plant& plant,
         break;
       }
       ValueFunction& value = ValueFor(edge);
-      if (config_.per_edge && value.HasTarget() &&
-          (value.target() - target).lpNorm<Eigen::Infinity>() > config_.reach_tolerance && !config_.model_prior)
-        value.ResetWeights();
-      value.SetTarget(target);
+      value.SetTarget(target);  // weights are kept: what was learned warm-starts the new target
       sub.target = target;
       record.subgoals[e.to] = target;
       const SubtaskGoal goal = GoalOf(edge, target);

@@ -40,7 +40,6 @@ class ValueFunction {
 
   Vector& weights() { return weights_; }
   const Vector& weights() const { return weights_; }
-  void ResetWeights() { weights_.setZero(); }
 
  private:
   const sim::HybridAutomaton& automaton_;

@@ -50,10 +50,7 @@ task:
 
 learning:
   initial_reward: -0.1
-  # Where TD trains (early_stopping: false), its residual destabilises the double
-  # integrator's value-gradient policy at the 2-DOF scene's eta = 0.02 (14 of 20 seeds
-  # solved, analytic); 0.001 solves 19 of 20.
-  default: {eta: 0.001}
+  time_step: 1/120   # s: two fixed physics steps of 1/240 s per control step
 
 # A carriage of mass m_a on a frictionless rail, pushed by the force u along x; the
 # ball (m_b) lies at p0. Carried, the ball's mass makes xdd = u/(m_a + m_b) come out
