@@ -37,33 +37,10 @@ void BM_RbfValueGradient(benchmark::State& state) {
 }
 BENCHMARK(BM_RbfValueGradient)->Arg(2)->Arg(3);
 
-// One learner step (policy, reward, plant step, TD error, update) on the analytic
-// 2-DOF plant, z3 (rotation with the ball), default configuration.
-void BM_LearnerStepAnalytic(benchmark::State& state) {
+// Learner steps (policy, reward, plant step, TD error, update) on the analytic 2-DOF
+// plant in z3 (rotation with the ball), trials of 0.5 s towards a target never reached.
+void RunLearnerSteps(benchmark::State& state, const learning::LearnerConfig& config) {
   const auto& scene = Arm2dof();
-  sim::AnalyticPlant plant(scene.automaton);
-  learning::ValueFunction v(scene.automaton, 2, scene.default_config);
-  sim::Vector target(4);
-  target << 0.8, 1.0, 0.8, 1.0;
-  v.SetTarget(target);
-  const learning::SubtaskGoal goal{target, scene.automaton.Guard(5), sim::Vector::Constant(4, 1e-9)};
-  learning::TrialOptions options;
-  options.max_seconds = 1.0;
-  sim::Vector entry(4);
-  entry << 0.8, 0.0, 0.8, 0.0;
-  long steps = 0;
-  for (auto _ : state) steps += learning::RunTrial(plant, v, goal, entry, scene.default_config, options).steps;
-  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_LearnerStepAnalytic)->Unit(benchmark::kMillisecond);
-
-// One learner step with an RBF over all four coordinates, 10 centres each (10^4
-// weights, the paper configuration's grid with 10 centres), cut-off 2 or 3 sigma.
-void BM_LearnerStep10kCentres(benchmark::State& state) {
-  const auto& scene = Arm2dof();
-  learning::LearnerConfig config = scene.paper_config;
-  config.rbf_centres = 10;
-  config.rbf_cutoff = static_cast<double>(state.range(0));
   sim::AnalyticPlant plant(scene.automaton);
   learning::ValueFunction v(scene.automaton, 2, config);
   sim::Vector target(4);
@@ -77,6 +54,18 @@ void BM_LearnerStep10kCentres(benchmark::State& state) {
   long steps = 0;
   for (auto _ : state) steps += learning::RunTrial(plant, v, goal, entry, config, options).steps;
   state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+// The default configuration: V_model plus a 2-D RBF over (phi, phi_B).
+void BM_LearnerStepAnalytic(benchmark::State& state) { RunLearnerSteps(state, Arm2dof().default_config); }
+BENCHMARK(BM_LearnerStepAnalytic)->Unit(benchmark::kMillisecond);
+
+// An RBF over all four coordinates, 10 centres each (10^4 weights), cut-off 2 or 3 sigma.
+void BM_LearnerStep10kCentres(benchmark::State& state) {
+  learning::LearnerConfig config = Arm2dof().paper_config;
+  config.rbf_centres = 10;
+  config.rbf_cutoff = static_cast<double>(state.range(0));
+  RunLearnerSteps(state, config);
   state.SetLabel("cut-off " + std::to_string(state.range(0)) + " sigma");
 }
 BENCHMARK(BM_LearnerStep10kCentres)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
