@@ -186,12 +186,16 @@ namespace {
 
 TEST(Cli, BenchQuickIsASmokeTestWithTablesAndFiles) {
   const std::string dir = ::testing::TempDir() + "/anticipate_bench";
-  const CommandRun run = Anticipate("bench --quick --scenes " + kScenes + "paper_arm2dof.yaml --backends analytic" +
-                                    " --planners value_iteration,dirl --out " + dir);
+  // Exactly what `bench --quick` runs: both paper scenes, both backends, three planners, scaling.
+  const CommandRun run = Anticipate("bench --quick --scenes " + kScenes + "paper_arm2dof.yaml," + kScenes +
+                                    "paper_arm1dof.yaml --out " + dir);
   ASSERT_EQ(run.code, 0) << run.output;
-  EXPECT_NE(run.output.find("paper_arm2dof  analytic default value_iteration -                    2/2"),
-            std::string::npos)
-      << run.output;
+  for (const char* row : {"paper_arm2dof  bullet   default value_iteration -                    2/2",
+                          "paper_arm2dof  analytic default value_iteration -                    2/2",
+                          "paper_arm1dof  bullet   default value_iteration -                    2/2"})
+    EXPECT_NE(run.output.find(row), std::string::npos) << row << "\n" << run.output;
+  EXPECT_NE(run.output.find(" dirl "), std::string::npos);
+  EXPECT_NE(run.output.find(" random "), std::string::npos);
   EXPECT_NE(run.output.find("locations=4"), std::string::npos) << run.output;
   const std::string csv = ReadFile(dir + "/bench.csv");
   EXPECT_EQ(csv.substr(0, 30), "scene,backend,config,planner,v");
