@@ -77,11 +77,11 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   double td_sum = 0;
   Vector gradient;
   for (long k = 0; k < max_steps; ++k) {
-    // dV/dx for the policy; the learned part of V and dV/dw for TD, current weights.
-    value.Value(x, &gradient, nullptr);
+    // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
+    double v_prev = 0;
+    value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
     const Vector u = value.ControlFromGradient(gradient);  // Eq. 7
     if (options.record) options.record->push_back({options.time_offset + k * dt, z, x, u});
-    const double v_prev = value.LearnedValue(x, options.learn ? &prev_features : nullptr);
     const double r = value.LearnedReward(x, u);
     plant.Step(u, dt);
     const Vector next = plant.State();

@@ -57,13 +57,17 @@ void ValueFunction::SetTarget(const Vector& target) {
   has_target_ = true;
 }
 
-double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* features) const {
-  double value = network_.Evaluate(weights_, x, gradient, features);
+double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* features, double* learned) const {
+  const double rbf = network_.Evaluate(weights_, x, gradient, features);
+  double value = rbf;
+  if (learned) *learned = rbf;
   if (config_.model_prior && has_target_) {
     const Vector e = x - target_;
-    const Vector pe = prior_ * e + prior_stuck_ * e;
+    const Vector removable = prior_ * e;
+    const Vector pe = removable + prior_stuck_ * e;
     value -= e.dot(pe);
     if (gradient) *gradient -= 2.0 * pe;
+    if (learned) *learned -= e.dot(removable);
   }
   return value;
 }

@@ -26,8 +26,10 @@ class ValueFunction {
   const sim::HybridAutomaton& automaton() const { return automaton_; }
   int RbfSize() const { return network_.Size(); }
 
-  // V(x); dV/dx and the RBF features (dV/dw) where asked for.
-  double Value(const Vector& x, Vector* gradient = nullptr, RbfFeatures* features = nullptr) const;
+  // V(x); dV/dx, the RBF features (dV/dw) and LearnedValue(x) where asked for, all
+  // from one evaluation of the RBF.
+  double Value(const Vector& x, Vector* gradient = nullptr, RbfFeatures* features = nullptr,
+               double* learned = nullptr) const;
   // The part of V that TD learning sees: V without V_model's cost of error the
   // location cannot remove (constant along a trajectory of the model, so it carries
   // no TD information; in physics it only jitters).
