@@ -101,10 +101,7 @@ void PrintValueTable(std::ostream& out, const learning::SubgoalAutomaton& sga,
 }
 
 std::string SequenceText(const learning::SubgoalAutomaton& sga, const std::vector<int>& sequence) {
-  if (sequence.empty()) return "(none: sF unreachable)";
-  std::string text;
-  for (int s : sequence) text += (text.empty() ? "" : " ") + sga.states[s].name;
-  return text;
+  return sequence.empty() ? "(none: sF unreachable)" : sga.SequenceNames(sequence);
 }
 
 }  // namespace anticipate::app

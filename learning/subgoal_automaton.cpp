@@ -16,6 +16,12 @@ int SubgoalAutomaton::FindEdge(int from, int to) const {
   return -1;
 }
 
+std::string SubgoalAutomaton::SequenceNames(const std::vector<int>& sequence) const {
+  std::string text;
+  for (int s : sequence) text += (text.empty() ? "" : " ") + states.at(s).name;
+  return text;
+}
+
 SubgoalAutomaton BuildSubgoalAutomaton(const sim::HybridAutomaton& ha) {
   SubgoalAutomaton sga;
   sga.states.push_back({SgaState::Kind::kStart, "s0", -1, ha.task.initial_location});

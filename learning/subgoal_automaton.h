@@ -33,6 +33,8 @@ struct SubgoalAutomaton {
   int final() const { return static_cast<int>(states.size()) - 1; }
   int FindState(const std::string& name) const;  // -1 if none
   int FindEdge(int from, int to) const;          // -1 if none
+  // State names joined by spaces ("s0 s14 sF"); "" for an empty sequence.
+  std::string SequenceNames(const std::vector<int>& sequence) const;
 };
 
 // Edges: s_ij -> s_jk for every transition (z_j, z_k); s_ij -> sF if z_j is the

@@ -10,12 +10,6 @@
 namespace anticipate::learning {
 namespace {
 
-std::string SequenceOf(const SubgoalAutomaton& sga, const std::vector<int>& seq) {
-  std::string text;
-  for (int s : seq) text += (text.empty() ? "" : " ") + sga.states[s].name;
-  return text;
-}
-
 class Arm2dof : public ::testing::TestWithParam<int> {};
 
 TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
@@ -25,8 +19,8 @@ TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   HierarchicalLearner learner(scene.automaton, sga, scene.default_config, GetParam());
   const SolveResult r = learner.Solve(plant);
   ASSERT_TRUE(r.solved) << ToString(r.status);
-  EXPECT_EQ(SequenceOf(sga, r.first_sequence), "s0 s14 sF");
-  EXPECT_EQ(SequenceOf(sga, r.sequence), "s0 s12 s23 s34 sF");
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
+  EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s12 s23 s34 sF");
   const double third = std::numbers::pi / 3;
   // x_s12 at l = 1.1 (the ball); x_s23 about (0.8, 0, 0.8, 0); x_s34 about (0.8, pi/3, 0.8, pi/3).
   const Vector s12 = r.subgoals.at(sga.FindState("s12"));
@@ -50,7 +44,7 @@ TEST(HierarchicalLearner, PaperConfigurationEndsWithAnHonestStatusWithinBudget) 
   config.max_iterations = 3;
   HierarchicalLearner learner(scene.automaton, sga, config, 1);
   const SolveResult r = learner.Solve(plant);
-  EXPECT_EQ(SequenceOf(sga, r.first_sequence), "s0 s14 sF");
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
   if (!r.solved) {
     EXPECT_EQ(r.status, SolveStatus::kIterationBudget);
     EXPECT_EQ(r.iterations, 3);

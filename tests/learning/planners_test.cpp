@@ -15,18 +15,12 @@ SubgoalAutomaton Arm2dof() {
       scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml").automaton);
 }
 
-std::string Names(const SubgoalAutomaton& sga, const std::vector<int>& seq) {
-  std::string text;
-  for (int s : seq) text += (text.empty() ? "" : " ") + sga.states[s].name;
-  return text;
-}
-
 TEST(Planners, ShortestPathFollowsTheCheapestEdges) {
   const auto sga = Arm2dof();
   std::vector<double> costs(sga.edges.size(), 1.0);
-  EXPECT_EQ(Names(sga, ShortestPath(sga, costs)), "s0 s14 sF");
+  EXPECT_EQ(sga.SequenceNames(ShortestPath(sga, costs)), "s0 s14 sF");
   costs[sga.FindEdge(sga.FindState("s14"), sga.final())] = 10.0;
-  EXPECT_EQ(Names(sga, ShortestPath(sga, costs)), "s0 s12 s23 s34 sF");
+  EXPECT_EQ(sga.SequenceNames(ShortestPath(sga, costs)), "s0 s12 s23 s34 sF");
   costs[0] = -1.0;
   EXPECT_THROW(ShortestPath(sga, costs), std::invalid_argument);
 }
@@ -49,7 +43,7 @@ TEST(Planners, RandomSequencesAreSimplePathsToTheGoalAndSeeded) {
     EXPECT_EQ(seq.front(), sga.start());
     EXPECT_EQ(seq.back(), sga.final());
     for (std::size_t k = 0; k + 1 < seq.size(); ++k) EXPECT_GE(sga.FindEdge(seq[k], seq[k + 1]), 0);
-    seen.insert(Names(sga, seq));
+    seen.insert(sga.SequenceNames(seq));
   }
   EXPECT_GT(seen.size(), 3u);
 }

@@ -36,6 +36,8 @@ TEST(SubgoalAutomaton, PaperArm2dofStatesAndEdges) {
   ASSERT_GE(e, 0);
   EXPECT_EQ(sga.edges[e].location, 2);
   EXPECT_EQ(sga.edges[e].transition, 5);
+  EXPECT_EQ(sga.SequenceNames({0, 1, 4, 6, 9}), "s0 s12 s23 s34 sF");
+  EXPECT_EQ(sga.SequenceNames({}), "");
 }
 
 TEST(SubgoalAutomaton, InitialLocationEqualToFinalGivesStartToFinalEdge) {

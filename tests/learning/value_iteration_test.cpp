@@ -14,12 +14,6 @@ SubgoalAutomaton Arm2dof() {
       scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml").automaton);
 }
 
-std::string SequenceOf(const SubgoalAutomaton& sga, const ValueIterationResult& r) {
-  std::string text;
-  for (int s : r.sequence) text += (text.empty() ? "" : " ") + sga.states[s].name;
-  return text;
-}
-
 TEST(ValueIteration, ReproducesTable1FirstColumn) {
   const auto sga = Arm2dof();
   const auto r = RunValueIteration(sga, std::vector<double>(sga.edges.size(), -0.1));
@@ -28,7 +22,7 @@ TEST(ValueIteration, ReproducesTable1FirstColumn) {
       {"s0", -0.2}, {"s12", -0.3}, {"s23", -0.2}, {"s34", -0.1}, {"s41", -0.2},
       {"s14", -0.1}, {"s21", -0.2}, {"s32", -0.3}, {"s43", -0.2}, {"sF", 0.0}};
   for (const auto& [name, value] : table) EXPECT_NEAR(r.values[sga.FindState(name)], value, 1e-12) << name;
-  EXPECT_EQ(SequenceOf(sga, r), "s0 s14 sF");
+  EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s14 sF");
 }
 
 TEST(ValueIteration, LowRewardsSteerToTheLongRoute) {
@@ -36,7 +30,7 @@ TEST(ValueIteration, LowRewardsSteerToTheLongRoute) {
   std::vector<double> rewards(sga.edges.size(), -0.1);
   rewards[sga.FindEdge(sga.FindState("s14"), sga.final())] = -6.0;  // the ball never moved
   const auto r = RunValueIteration(sga, rewards);
-  EXPECT_EQ(SequenceOf(sga, r), "s0 s12 s23 s34 sF");
+  EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s12 s23 s34 sF");
   EXPECT_NEAR(r.values[0], -0.4, 1e-12);
 }
 
@@ -49,7 +43,7 @@ TEST(ValueIteration, TiesGoToTheFirstListedSuccessor) {
   rewards[sga.FindEdge(sga.FindState("s34"), sga.final())] = -0.3;
   const auto r = RunValueIteration(sga, rewards);
   EXPECT_NEAR(r.values[0], -0.4, 1e-12);
-  EXPECT_EQ(SequenceOf(sga, r).substr(0, 6), "s0 s12");
+  EXPECT_EQ(sga.SequenceNames(r.sequence).substr(0, 6), "s0 s12");
 }
 
 TEST(ValueIteration, TerminatesOnCyclesAndReportsUnreachableGoal) {
