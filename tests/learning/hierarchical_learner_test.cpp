@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "scenes/scene_loader.h"
+#include "tests/paper_scenes.h"
 #include "sim/analytic_plant.h"
 
 namespace anticipate::learning {
@@ -13,7 +13,7 @@ namespace {
 class Arm2dof : public ::testing::TestWithParam<int> {};
 
 TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
-  const auto scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   sim::AnalyticPlant plant(scene.automaton);
   HierarchicalLearner learner(scene.automaton, sga, scene.default_config, GetParam());
@@ -37,7 +37,7 @@ TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
 INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
 
 TEST(HierarchicalLearner, PaperConfigurationEndsWithAnHonestStatusWithinBudget) {
-  const auto scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   sim::AnalyticPlant plant(scene.automaton);
   LearnerConfig config = scene.paper_config;
@@ -54,7 +54,7 @@ TEST(HierarchicalLearner, PaperConfigurationEndsWithAnHonestStatusWithinBudget) 
 
 TEST(HierarchicalLearner, UnreachableGoalIsReportedNotSolved) {
   // The ball cannot be rotated if no transition grabs it: remove 12 and 43.
-  auto scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  auto scene = testing::PaperArm2dof();
   auto& ts = scene.automaton.transitions;
   ts.erase(ts.begin() + 7);  // 43
   ts.erase(ts.begin());      // 12
@@ -70,7 +70,7 @@ TEST(HierarchicalLearner, UnreachableGoalIsReportedNotSolved) {
 }
 
 TEST(HierarchicalLearner, SameSeedSameTraceDifferentSeedDifferentTrace) {
-  const auto scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   auto run = [&](std::uint64_t seed) {
     sim::AnalyticPlant plant(scene.automaton);

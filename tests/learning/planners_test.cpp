@@ -5,18 +5,13 @@
 #include <cmath>
 #include <set>
 
-#include "scenes/scene_loader.h"
+#include "tests/paper_scenes.h"
 
 namespace anticipate::learning {
 namespace {
 
-SubgoalAutomaton Arm2dof() {
-  return BuildSubgoalAutomaton(
-      scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml").automaton);
-}
-
 TEST(Planners, ShortestPathFollowsTheCheapestEdges) {
-  const auto sga = Arm2dof();
+  const auto sga = testing::PaperArm2dofSga();
   std::vector<double> costs(sga.edges.size(), 1.0);
   EXPECT_EQ(sga.SequenceNames(ShortestPath(sga, costs)), "s0 s14 sF");
   costs[sga.FindEdge(sga.FindState("s14"), sga.final())] = 10.0;
@@ -33,7 +28,7 @@ TEST(Planners, DirlCostFallsWithSuccessAndRisesWithFailure) {
 }
 
 TEST(Planners, RandomSequencesAreSimplePathsToTheGoalAndSeeded) {
-  const auto sga = Arm2dof();
+  const auto sga = testing::PaperArm2dofSga();
   sim::Rng a(3), b(3);
   std::set<std::string> seen;
   for (int i = 0; i < 50; ++i) {

@@ -4,18 +4,13 @@
 
 #include <cmath>
 
-#include "scenes/scene_loader.h"
+#include "tests/paper_scenes.h"
 
 namespace anticipate::learning {
 namespace {
 
-SubgoalAutomaton Arm2dof() {
-  return BuildSubgoalAutomaton(
-      scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml").automaton);
-}
-
 TEST(ValueIteration, ReproducesTable1FirstColumn) {
-  const auto sga = Arm2dof();
+  const auto sga = testing::PaperArm2dofSga();
   const auto r = RunValueIteration(sga, std::vector<double>(sga.edges.size(), -0.1));
   EXPECT_TRUE(r.converged);
   const std::vector<std::pair<const char*, double>> table = {
@@ -26,7 +21,7 @@ TEST(ValueIteration, ReproducesTable1FirstColumn) {
 }
 
 TEST(ValueIteration, LowRewardsSteerToTheLongRoute) {
-  const auto sga = Arm2dof();
+  const auto sga = testing::PaperArm2dofSga();
   std::vector<double> rewards(sga.edges.size(), -0.1);
   rewards[sga.FindEdge(sga.FindState("s14"), sga.final())] = -6.0;  // the ball never moved
   const auto r = RunValueIteration(sga, rewards);
@@ -37,7 +32,7 @@ TEST(ValueIteration, LowRewardsSteerToTheLongRoute) {
 TEST(ValueIteration, TiesGoToTheFirstListedSuccessor) {
   // s0 -> s12 -> s21 -> s14 -> sF and s0 -> s14 -> sF cost the same if s0 -> s14 is
   // made expensive enough: -0.4 both ways; the first listed successor of s0 (s12) wins.
-  const auto sga = Arm2dof();
+  const auto sga = testing::PaperArm2dofSga();
   std::vector<double> rewards(sga.edges.size(), -0.1);
   rewards[sga.FindEdge(0, sga.FindState("s14"))] = -0.3;
   rewards[sga.FindEdge(sga.FindState("s34"), sga.final())] = -0.3;
