@@ -22,8 +22,7 @@
 #include "learning/hierarchical_learner.h"
 #include "scenes/chain.h"
 #include "scenes/scene_loader.h"
-#include "sim/analytic_plant.h"
-#include "sim/bullet_plant.h"
+#include "sim/plants.h"
 
 namespace po = boost::program_options;
 using nlohmann::json;
@@ -43,15 +42,7 @@ struct RunResult {
 RunResult RunOnce(const scenes::Scene& scene, const std::string& backend, const learning::LearnerConfig& config,
                   std::uint64_t seed) {
   const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
-  std::unique_ptr<sim::Plant> plant;
-  sim::BulletPlant* bullet = nullptr;
-  if (backend == "bullet") {
-    auto p = std::make_unique<sim::BulletPlant>(scene.automaton, scene.world);
-    bullet = p.get();
-    plant = std::move(p);
-  } else {
-    plant = std::make_unique<sim::AnalyticPlant>(scene.automaton);
-  }
+  const std::unique_ptr<sim::Plant> plant = sim::MakePlant(backend, scene.automaton, scene.world);
   const auto start = std::chrono::steady_clock::now();
   learning::HierarchicalLearner learner(scene.automaton, sga, config, seed);
   const auto r = learner.Solve(*plant);
@@ -61,7 +52,8 @@ RunResult RunOnce(const scenes::Scene& scene, const std::string& backend, const 
   out.iterations = r.iterations;
   out.sim_seconds = r.sim_seconds;
   out.steps = r.sim_steps;
-  out.physics_steps = bullet ? bullet->PhysicsSteps() : r.sim_steps;
+  const sim::PhysicsWorld* physics = plant->Physics();
+  out.physics_steps = physics ? physics->PhysicsSteps() : r.sim_steps;
   return out;
 }
 
@@ -212,7 +204,8 @@ int RunBench(const std::vector<std::string>& args) {
   auto planners = Split(vm["planners"].as<std::string>());
   auto backends = Split(vm["backends"].as<std::string>());
   for (const auto& b : backends)
-    if (b != "bullet" && b != "analytic") throw po::error("--backends: unknown backend '" + b + "'");
+    if (std::ranges::find(sim::PlantNames(), b) == sim::PlantNames().end())
+      throw po::error("--backends: unknown backend '" + b + "'");
   for (const auto& c : configs)
     if (c != "default" && c != "paper") throw po::error("--configs: unknown configuration '" + c + "'");
   auto centres = SplitInts("--rbf-centres", vm["rbf-centres"].as<std::string>(), 2, 64);
@@ -251,7 +244,7 @@ int RunBench(const std::vector<std::string>& args) {
   };
   for (const auto& scene : scene_list)
     for (const auto& backend : backends) {
-      if (backend == "bullet" && !scene.world.present) continue;
+      if (sim::PlantNeedsWorld(backend) && !scene.world.present) continue;
       for (const auto& config_name : configs)
         for (const auto& planner : planners) {
           learning::LearnerConfig config = scene.Config(config_name);

@@ -1,14 +1,15 @@
-// `anticipate crosscheck`: the analytic plant against the Bullet plant.
+// `anticipate crosscheck`: two plants of the registry side by side (by default the
+// analytic plant against the Bullet plant).
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
 #include "app/commands.h"
 #include "scenes/scene_loader.h"
-#include "sim/analytic_plant.h"
-#include "sim/bullet_plant.h"
 #include "sim/crosscheck.h"
+#include "sim/plants.h"
 
 namespace po = boost::program_options;
 
@@ -18,11 +19,12 @@ int RunCrosscheck(const std::vector<std::string>& args) {
   po::options_description options("options");
   options.add_options()("seed", po::value<long long>()->default_value(1), "seed of the start states and inputs")(
       "seconds", po::value<double>()->default_value(2.0), "seconds driven per location")(
-      "tolerance", po::value<double>()->default_value(0.01), "largest divergence accepted (state units)");
+      "tolerance", po::value<double>()->default_value(0.01), "largest divergence accepted (state units)")(
+      "backends", po::value<std::string>()->default_value("analytic,bullet"), "the two plants compared, A,B");
   po::variables_map vm;
   if (!ParseScene("crosscheck",
-                  "Drives the analytic and the Bullet plant with the same random inputs, location by location,\n"
-                  "and reports the largest state divergence per location.",
+                  "Drives two plants (by default the analytic and the Bullet plant) with the same random\n"
+                  "inputs, location by location, and reports the largest state divergence per location.",
                   args, options, vm))
     return 0;
   const long long seed = vm["seed"].as<long long>();
@@ -30,16 +32,23 @@ int RunCrosscheck(const std::vector<std::string>& args) {
   if (seed < 0) throw po::error("--seed must be >= 0");
   if (!(seconds > 0 && seconds <= 600)) throw po::error("--seconds must be in (0, 600]");
   if (!(tolerance > 0)) throw po::error("--tolerance must be > 0");
+  const std::string backends = vm["backends"].as<std::string>();
+  const auto comma = backends.find(',');
+  const std::string name_a = backends.substr(0, comma);
+  const std::string name_b = comma == std::string::npos ? "" : backends.substr(comma + 1);
+  for (const std::string& name : {name_a, name_b})
+    if (std::ranges::find(sim::PlantNames(), name) == sim::PlantNames().end())
+      throw po::error("--backends must be two of " + sim::PlantNameList() + " as A,B, got '" + backends + "'");
   const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
   const auto& ha = scene.automaton;
-  sim::AnalyticPlant analytic(ha);
-  sim::BulletPlant bullet(ha, scene.world);
+  const auto a = sim::MakePlant(name_a, ha, scene.world);
+  const auto b = sim::MakePlant(name_b, ha, scene.world);
   sim::CrosscheckOptions o;
   o.seconds = seconds;
   o.time_step = scene.default_config.time_step;
   bool ok = true;
   std::cout << "location  seconds  max divergence  variable\n";
-  for (const auto& d : sim::Crosscheck(ha, analytic, bullet, static_cast<std::uint64_t>(seed), o)) {
+  for (const auto& d : sim::Crosscheck(ha, *a, *b, static_cast<std::uint64_t>(seed), o)) {
     ok = ok && d.max_divergence <= tolerance;
     std::cout << std::left << std::setw(10) << ha.locations[d.location].name << std::right << std::setw(7)
               << std::fixed << std::setprecision(2) << d.seconds << std::setw(16) << std::scientific

@@ -12,12 +12,12 @@
 #include "render/png.h"
 #include "render/renderer.h"
 #include "render/video.h"
-#include "sim/bullet_plant.h"
+#include "sim/kinematic_tree.h"
 
 namespace anticipate::app {
 namespace {
 
-render::Snapshot SnapshotOf(const scenes::Scene& scene, const sim::BulletPlant& plant, int location) {
+render::Snapshot SnapshotOf(const scenes::Scene& scene, const std::vector<sim::BodyPose>& poses, int location) {
   const sim::WorldSpec& w = scene.world;
   render::Snapshot snap;
   snap.camera = {w.camera_eye, w.camera_target, w.camera_fov};
@@ -30,7 +30,6 @@ render::Snapshot SnapshotOf(const scenes::Scene& scene, const sim::BulletPlant& 
   table.position = sim::Vector3(0, 0, w.table_top - 0.5 * w.table_size.z());
   table.colour = w.table_colour;
   snap.shapes.push_back(table);
-  const auto poses = plant.Poses();
   for (std::size_t b = 0; b < poses.size(); ++b) {
     const sim::BodySpec& body = w.bodies[b];
     render::Shape s;
@@ -53,7 +52,8 @@ int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::Tra
   if (!scene.world.present) throw std::runtime_error("scene '" + scene.name + "' has no world: nothing to render");
   if (trajectory.empty()) throw std::runtime_error("the trajectory is empty: nothing to render");
   std::filesystem::create_directories(frames_dir);
-  sim::BulletPlant plant(scene.automaton, scene.world);
+  // Frames show the trajectory's states as posed kinematically: no physics world.
+  const sim::KinematicTree tree(scene.automaton, scene.world);
   render::Renderer renderer(options.width, options.height);
   render::PngWriterThread writer;
   const bool tty = isatty(STDERR_FILENO);
@@ -63,10 +63,9 @@ int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::Tra
   for (int k = 0; k < frames; ++k) {
     const double t = k / options.fps;
     while (i + 1 < trajectory.size() && trajectory[i + 1].t <= t + 1e-9) ++i;
-    plant.SetState(trajectory[i].location, trajectory[i].x);
     std::ostringstream name;
     name << frames_dir << "/" << std::setw(6) << std::setfill('0') << k << ".png";
-    writer.Push(name.str(), renderer.Render(SnapshotOf(scene, plant, trajectory[i].location)));
+    writer.Push(name.str(), renderer.Render(SnapshotOf(scene, tree.Pose(trajectory[i].location, trajectory[i].x), trajectory[i].location)));
     if (tty && (k % 10 == 0 || k + 1 == frames)) std::cerr << "\rframe " << k + 1 << "/" << frames << std::flush;
   }
   writer.Finish();

@@ -1,5 +1,5 @@
 #pragma once
-// Frames of a run: the trajectory posed in a Bullet world and drawn offscreen.
+// Frames of a run: the trajectory posed by the kinematic tree and drawn offscreen.
 #include <boost/program_options.hpp>
 
 #include <filesystem>

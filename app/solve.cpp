@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,8 +20,7 @@
 #include "app/report.h"
 #include "learning/hierarchical_learner.h"
 #include "scenes/scene_loader.h"
-#include "sim/analytic_plant.h"
-#include "sim/bullet_plant.h"
+#include "sim/plants.h"
 
 namespace po = boost::program_options;
 using nlohmann::json;
@@ -130,8 +130,8 @@ int RunSolve(const std::vector<std::string>& args) {
   const long long seed = vm["seed"].as<long long>();
   if (seed < 0) throw po::error("--seed must be >= 0, got " + std::to_string(seed));
   const std::string backend = vm["backend"].as<std::string>();
-  if (backend != "analytic" && backend != "bullet")
-    throw po::error("unknown --backend '" + backend + "' (available: bullet, analytic)");
+  if (std::ranges::find(sim::PlantNames(), backend) == sim::PlantNames().end())
+    throw po::error("unknown --backend '" + backend + "' (available: " + sim::PlantNameList() + ")");
   const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
   learning::LearnerConfig config = scene.Config(vm["config"].as<std::string>());
   if (vm.count("planner")) {
@@ -158,15 +158,7 @@ int RunSolve(const std::vector<std::string>& args) {
   const auto& ha = scene.automaton;
   const auto sga = learning::BuildSubgoalAutomaton(ha);
   // A fresh world per run.
-  std::unique_ptr<sim::Plant> plant_owner;
-  sim::BulletPlant* bullet = nullptr;
-  if (backend == "bullet") {
-    auto p = std::make_unique<sim::BulletPlant>(ha, scene.world);
-    bullet = p.get();
-    plant_owner = std::move(p);
-  } else {
-    plant_owner = std::make_unique<sim::AnalyticPlant>(ha);
-  }
+  const std::unique_ptr<sim::Plant> plant_owner = sim::MakePlant(backend, ha, scene.world);
   sim::Plant& plant = *plant_owner;
   learning::HierarchicalLearner learner(ha, sga, config, static_cast<std::uint64_t>(seed));
   int trials_rendered = 0;
@@ -233,15 +225,15 @@ int RunSolve(const std::vector<std::string>& args) {
     summary["wall_seconds"] = wall;
     summary["steps_per_second"] = wall > 0 ? result.sim_steps / wall : 0.0;
     summary["trace_hash"] = hash;
-    if (bullet) {
-      summary["physics_steps"] = bullet->PhysicsSteps();
+    if (const sim::PhysicsWorld* physics = plant.Physics()) {
+      summary["physics_steps"] = physics->PhysicsSteps();
       json bodies = json::object();
-      const auto poses = bullet->Poses();
+      const auto poses = physics->Poses();
       for (std::size_t b = 0; b < poses.size(); ++b) {
         const auto& p = poses[b];
         bodies[scene.world.bodies[b].name] = {{"position", {p.position.x(), p.position.y(), p.position.z()}},
                                                {"orientation", {p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()}},
-                                               {"held", bullet->Holding(static_cast<int>(b))}};
+                                               {"held", physics->Holding(static_cast<int>(b))}};
       }
       summary["bodies"] = bodies;
     }

@@ -6,6 +6,8 @@ add_library(anticipate_sim
   analytic_plant.cpp
   simulator.cpp
   world.cpp
+  observables.cpp
+  kinematic_tree.cpp
   crosscheck.cpp)
 target_include_directories(anticipate_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(anticipate_sim PUBLIC Eigen3::Eigen)
@@ -17,3 +19,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 add_library(anticipate_bullet bullet_plant.cpp)
 target_link_libraries(anticipate_bullet PUBLIC anticipate_sim PRIVATE PkgConfig::BULLET)
+
+# The registry of plants (sim/plants.h): the one target that knows every backend.
+add_library(anticipate_plants plants.cpp)
+target_link_libraries(anticipate_plants PUBLIC anticipate_sim PRIVATE anticipate_bullet)

@@ -9,7 +9,7 @@
 namespace anticipate::sim {
 namespace {
 
-using Iso = Eigen::Isometry3d;
+using Iso = Isometry;
 
 btVector3 Bt(const Vector3& v) { return {v.x(), v.y(), v.z()}; }
 Vector3 Eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -42,8 +42,9 @@ constexpr double kFreeDamping = 0.5; // Bullet's damping fraction per second, fo
 
 }  // namespace
 
-struct BulletPlant::Impl {
+struct BulletPlant::Impl final : WorldProbe {
   const WorldSpec& spec;
+  const KinematicTree tree;  // placement from x, the zero poses and joint frames
   // Pools of 16 rather than 4096: about 60 KB per world instead of 4.3 MB.
   btDefaultCollisionConstructionInfo info;
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
@@ -54,20 +55,15 @@ struct BulletPlant::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::unique_ptr<btRigidBody> table;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<Iso> pose0;                 // body poses with every joint at 0
-  std::vector<Iso> rel0;                  // per joint: parent0^-1 * child0
-  std::vector<Vector3> axis_p, anchor_p;  // per joint, in the parent frame at joint 0
   std::vector<std::unique_ptr<btTypedConstraint>> joints;
   std::vector<std::unique_ptr<btFixedConstraint>> grasps;  // per body; null if not held
-  std::vector<std::vector<int>> holds;    // per location: bodies held there
-  std::vector<int> joint_of_child;        // per body: its joint, or -1
   Vector input_limits;
   Vector force_input;                     // inputs of force motors during a Step
   std::vector<double> servo_ref;          // per joint: integral of its velocity commands
   double target_time = 0, physics_time = 0;
   long physics_steps = 0;
 
-  explicit Impl(const WorldSpec& s) : spec(s) {
+  Impl(const HybridAutomaton& automaton, const WorldSpec& s) : spec(s), tree(automaton, s) {
     info.m_defaultMaxPersistentManifoldPoolSize = 16;
     info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
     configuration = std::make_unique<btDefaultCollisionConfiguration>(info);
@@ -98,25 +94,25 @@ struct BulletPlant::Impl {
                                                                             world->getDispatcher());
   }
 
-  double JointPosition(int j) const {
+  // WorldProbe: what the observables read.
+  double JointPosition(int j) const override {
     const JointSpec& js = spec.joints[j];
-    const Iso m = Pose(js.parent).inverse() * Pose(js.child) * rel0[j].inverse();
-    if (js.type == JointSpec::Type::kPrismatic) return m.translation().dot(axis_p[j]);
-    const Eigen::Quaterniond q(m.rotation());
-    return 2.0 * std::atan2(q.vec().dot(axis_p[j]), q.w());
+    return tree.JointPosition(j, Pose(js.parent), Pose(js.child));
   }
 
-  double JointVelocity(int j) const {
+  double JointVelocity(int j) const override {
     const JointSpec& js = spec.joints[j];
     const btRigidBody& p = *bodies[js.parent];
     const btRigidBody& c = *bodies[js.child];
-    const Vector3 axis = Pose(js.parent).linear() * axis_p[j];
+    const Vector3 axis = Pose(js.parent).linear() * tree.AxisInParent(j);
     if (js.type == JointSpec::Type::kRevolute)
       return (Eig(c.getAngularVelocity()) - Eig(p.getAngularVelocity())).dot(axis);
     const Vector3 r = Eig(c.getCenterOfMassPosition()) - Eig(p.getCenterOfMassPosition());
     const Vector3 rel = Eig(c.getLinearVelocity()) - Eig(p.getLinearVelocity()) - Eig(p.getAngularVelocity()).cross(r);
     return rel.dot(axis);
   }
+
+  Vector3 BodyPosition(int b) const override { return Eig(bodies[b]->getWorldTransform().getOrigin()); }
 
   void Attach(int b) {
     if (grasps[b]) return;
@@ -146,25 +142,10 @@ struct BulletPlant::Impl {
 };
 
 BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec)
-    : impl_(std::make_unique<Impl>(spec)), automaton_(automaton) {
-  if (!spec.present) throw std::invalid_argument("scene '" + automaton.name + "' has no world: section");
-  if (static_cast<int>(spec.observables.size()) != automaton.StateDimension())
-    throw std::invalid_argument("world: one observable per state variable expected");
+    : impl_(std::make_unique<Impl>(automaton, spec)), automaton_(automaton) {
   Impl& w = *impl_;
   w.input_limits = automaton.InputLimits();
   w.force_input = Vector::Zero(automaton.InputDimension());
-
-  // Bodies acted on by resets are "objects": they touch the table; arm bodies touch nothing.
-  std::vector<bool> object(spec.bodies.size(), false);
-  w.holds.assign(automaton.locations.size(), {});
-  for (const auto& t : automaton.transitions)
-    for (const auto& a : t.reset.actions) {
-      const int b = spec.FindBody(a.object);
-      if (b < 0) throw std::invalid_argument("world: no body '" + a.object + "'");
-      object[b] = true;
-      auto& held = w.holds[a.verb == "attach" ? t.to : t.from];
-      if (std::find(held.begin(), held.end(), b) == held.end()) held.push_back(b);
-    }
 
   // The table: a static box with its top face at table_top.
   w.shapes.push_back(std::make_unique<btBoxShape>(Bt(Vector3(0.5 * spec.table_size))));
@@ -184,36 +165,29 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
         break;
       case BodySpec::Shape::kSphere: w.shapes.push_back(std::make_unique<btSphereShape>(b.size[0])); break;
     }
+    // Bodies acted on by resets are "objects": they touch the table; arm bodies touch nothing.
+    const bool object = w.tree.IsObject(static_cast<int>(i));
     btVector3 inertia(0, 0, 0);
     if (b.mass > 0) w.shapes.back()->calculateLocalInertia(b.mass, inertia);
     btRigidBody::btRigidBodyConstructionInfo ci(b.mass, nullptr, w.shapes.back().get(), inertia);
     ci.m_friction = 0.8;
-    ci.m_rollingFriction = object[i] ? 0.01 : 0.0;
+    ci.m_rollingFriction = object ? 0.01 : 0.0;
     // A released object comes to rest within millimetres instead of rolling away.
-    ci.m_linearDamping = object[i] ? kFreeDamping : 0.0;
-    ci.m_angularDamping = object[i] ? kFreeDamping : 0.0;
+    ci.m_linearDamping = object ? kFreeDamping : 0.0;
+    ci.m_angularDamping = object ? kFreeDamping : 0.0;
     auto body = std::make_unique<btRigidBody>(ci);
-    Iso pose = Iso::Identity();
-    pose.translation() = b.position;
-    pose.linear() = Eigen::AngleAxisd(b.yaw, Vector3::UnitZ()).toRotationMatrix();
-    body->setWorldTransform(Bt(pose));
+    body->setWorldTransform(Bt(w.tree.ZeroPose(static_cast<int>(i))));
     body->setActivationState(DISABLE_DEACTIVATION);
-    if (object[i]) w.world->addRigidBody(body.get(), kObjectGroup, kTableGroup);
+    if (object) w.world->addRigidBody(body.get(), kObjectGroup, kTableGroup);
     else w.world->addRigidBody(body.get(), kArmGroup, 0);
-    w.pose0.push_back(pose);
     w.bodies.push_back(std::move(body));
   }
   w.grasps.resize(spec.bodies.size());
-  w.joint_of_child.assign(spec.bodies.size(), -1);
 
   for (std::size_t j = 0; j < spec.joints.size(); ++j) {
     const JointSpec& js = spec.joints[j];
-    w.joint_of_child[js.child] = static_cast<int>(j);
-    const Iso& p0 = w.pose0[js.parent];
-    const Iso& c0 = w.pose0[js.child];
-    w.rel0.push_back(p0.inverse() * c0);
-    w.axis_p.push_back(p0.linear().transpose() * js.axis);
-    w.anchor_p.push_back(p0.inverse() * js.anchor);
+    const Iso& p0 = w.tree.ZeroPose(js.parent);
+    const Iso& c0 = w.tree.ZeroPose(js.child);
     btRigidBody& parent = *w.bodies[js.parent];
     btRigidBody& child = *w.bodies[js.child];
     if (js.type == JointSpec::Type::kRevolute) {
@@ -254,90 +228,17 @@ void BulletPlant::SetState(int location, const Vector& x) {
   if (location < 0 || location >= static_cast<int>(automaton_.locations.size()))
     throw std::out_of_range("BulletPlant: no location " + std::to_string(location));
   for (std::size_t b = 0; b < w.grasps.size(); ++b) w.Detach(static_cast<int>(b));
-  // Joint coordinates and rates from their observables (0 where unobserved).
-  std::vector<double> q(spec.joints.size(), 0.0), qd(spec.joints.size(), 0.0);
-  for (std::size_t d = 0; d < spec.observables.size(); ++d) {
-    const ObservableSpec& o = spec.observables[d];
-    if (o.kind == ObservableSpec::Kind::kJointPosition) q[o.index] = x[d];
-    if (o.kind == ObservableSpec::Kind::kJointVelocity) qd[o.index] = x[d];
-  }
-  // Place bodies parents first: a body's pose is its parent's times the joint motion.
-  const std::size_t n = spec.bodies.size();
-  std::vector<bool> placed(n, false);
-  std::vector<Iso> pose(n);
-  std::vector<Vector3> lin(n, Vector3::Zero()), ang(n, Vector3::Zero());
-  for (std::size_t round = 0; round <= n; ++round)
-    for (std::size_t b = 0; b < n; ++b) {
-      if (placed[b]) continue;
-      const int j = w.joint_of_child[b];
-      if (j < 0) {
-        pose[b] = w.pose0[b];
-        placed[b] = true;
-        continue;
-      }
-      const JointSpec& js = spec.joints[j];
-      if (!placed[js.parent]) continue;
-      Iso motion = Iso::Identity();
-      if (js.type == JointSpec::Type::kPrismatic) {
-        motion.translation() = q[j] * w.axis_p[j];
-      } else {
-        motion.translate(w.anchor_p[j]);
-        motion.rotate(Eigen::AngleAxisd(q[j], w.axis_p[j]));
-        motion.translate(-w.anchor_p[j]);
-      }
-      pose[b] = pose[js.parent] * motion * w.rel0[j];
-      const Vector3 axis = pose[js.parent].linear() * w.axis_p[j];
-      const Vector3 r = pose[b].translation() - pose[js.parent].translation();
-      ang[b] = ang[js.parent];
-      lin[b] = lin[js.parent] + ang[js.parent].cross(r);
-      if (js.type == JointSpec::Type::kPrismatic) {
-        lin[b] += qd[j] * axis;
-      } else {
-        ang[b] += qd[j] * axis;
-        lin[b] += qd[j] * axis.cross(pose[b].translation() - pose[js.parent] * w.anchor_p[j]);
-      }
-      placed[b] = true;
-    }
-  // Bodies observed directly (the ball): position from the observables.
-  for (std::size_t d = 0; d < spec.observables.size(); ++d) {
-    const ObservableSpec& o = spec.observables[d];
-    Vector3 p = pose[o.index].translation();
-    switch (o.kind) {
-      case ObservableSpec::Kind::kBodyRadius: {
-        const double az = std::atan2(p.y(), p.x());
-        p.x() = x[d] * std::cos(az);
-        p.y() = x[d] * std::sin(az);
-        break;
-      }
-      case ObservableSpec::Kind::kBodyAzimuth: {
-        const double r = std::hypot(p.x(), p.y());
-        p.x() = r * std::cos(x[d]);
-        p.y() = r * std::sin(x[d]);
-        break;
-      }
-      case ObservableSpec::Kind::kBodyX: p.x() = x[d]; break;
-      case ObservableSpec::Kind::kBodyY: p.y() = x[d]; break;
-      default: continue;
-    }
-    pose[o.index].translation() = p;
-  }
-  for (std::size_t b = 0; b < n; ++b) {
+  const Placement placement = w.tree.Place(location, x);
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
     btRigidBody& body = *w.bodies[b];
-    body.setWorldTransform(Bt(pose[b]));
+    body.setWorldTransform(Bt(placement.pose[b]));
     body.setInterpolationWorldTransform(body.getWorldTransform());
-    body.setLinearVelocity(Bt(lin[b]));
-    body.setAngularVelocity(Bt(ang[b]));
+    body.setLinearVelocity(Bt(placement.linear[b]));
+    body.setAngularVelocity(Bt(placement.angular[b]));
     body.clearForces();
     w.CleanPairs(&body);
   }
-  // Held bodies move with the gripper.
-  for (int b : w.holds[location]) {
-    const btRigidBody& g = *w.bodies[spec.gripper];
-    const Vector3 r = pose[b].translation() - pose[spec.gripper].translation();
-    w.bodies[b]->setLinearVelocity(Bt(Vector3(Eig(g.getLinearVelocity()) + Eig(g.getAngularVelocity()).cross(r))));
-    w.bodies[b]->setAngularVelocity(g.getAngularVelocity());
-    w.Attach(b);
-  }
+  for (int b : w.tree.Held(location)) w.Attach(b);  // held bodies move with the gripper
   w.servo_ref.resize(spec.joints.size());
   for (std::size_t j = 0; j < spec.joints.size(); ++j) w.servo_ref[j] = w.JointPosition(static_cast<int>(j));
   location_ = location;
@@ -375,7 +276,7 @@ void BulletPlant::Step(const Vector& u_in, double dt) {
       if (js.motor.mode != MotorSpec::Mode::kForce) continue;
       btRigidBody& parent = *w.bodies[js.parent];
       btRigidBody& child = *w.bodies[js.child];
-      const Vector3 axis = w.Pose(js.parent).linear() * w.axis_p[j];
+      const Vector3 axis = w.Pose(js.parent).linear() * w.tree.AxisInParent(j);
       const double f = u[js.motor.input];
       if (js.type == JointSpec::Type::kPrismatic) {
         child.applyCentralForce(Bt(Vector3(f * axis)));
@@ -392,25 +293,7 @@ void BulletPlant::Step(const Vector& u_in, double dt) {
   ++steps_;
 }
 
-Vector BulletPlant::State() const {
-  const Impl& w = *impl_;
-  Vector x(w.spec.observables.size());
-  for (std::size_t d = 0; d < w.spec.observables.size(); ++d) {
-    const ObservableSpec& o = w.spec.observables[d];
-    switch (o.kind) {
-      case ObservableSpec::Kind::kJointPosition: x[d] = w.JointPosition(o.index); break;
-      case ObservableSpec::Kind::kJointVelocity: x[d] = w.JointVelocity(o.index); break;
-      default: {
-        const Vector3 p = w.Pose(o.index).translation();
-        if (o.kind == ObservableSpec::Kind::kBodyRadius) x[d] = std::hypot(p.x(), p.y());
-        else if (o.kind == ObservableSpec::Kind::kBodyAzimuth) x[d] = std::atan2(p.y(), p.x());
-        else if (o.kind == ObservableSpec::Kind::kBodyX) x[d] = p.x();
-        else x[d] = p.y();
-      }
-    }
-  }
-  return x;
-}
+Vector BulletPlant::State() const { return ReadObservables(impl_->spec.observables, *impl_); }
 
 bool BulletPlant::Take(int transition) {
   const Transition& t = automaton_.transitions.at(transition);

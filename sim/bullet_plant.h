@@ -1,25 +1,20 @@
 #pragma once
 // The physics plant: the scene's world as Bullet rigid bodies, joints driven by
 // motors from the automaton's inputs, grasps as fixed constraints made and removed
-// by the transitions' attach/detach actions. The state x is read off the world
-// through the scene's observables. Bullet stays behind this header (pimpl).
-#include <Eigen/Geometry>
+// by the transitions' attach/detach actions. Bodies are placed by the kinematic tree
+// (sim/kinematic_tree.h); the state x is read off the world through the observable
+// table (sim/observables.h). Bullet stays behind this header (pimpl).
 #include <memory>
 #include <vector>
 
 #include "sim/hybrid_automaton.h"
+#include "sim/kinematic_tree.h"
 #include "sim/plant.h"
 #include "sim/world.h"
 
 namespace anticipate::sim {
 
-// A plain pose of one body, world frame (m).
-struct BodyPose {
-  Vector3 position;
-  Eigen::Quaterniond orientation;
-};
-
-class BulletPlant final : public Plant {
+class BulletPlant final : public Plant, public PhysicsWorld {
  public:
   // Builds a fresh world. Keeps references to both arguments, which must outlive the
   // plant. Throws std::invalid_argument when the world is missing or inconsistent.
@@ -28,8 +23,8 @@ class BulletPlant final : public Plant {
   BulletPlant(const BulletPlant&) = delete;
   BulletPlant& operator=(const BulletPlant&) = delete;
 
-  // Places every body as x says (joints from joint observables, observed bodies from
-  // theirs), zero velocities but those observed, and the grasps the location holds.
+  // Places every body as x says (KinematicTree::Place): poses, velocities, and the
+  // grasps the location holds.
   void SetState(int location, const Vector& x) override;
   // Runs as many fixed physics steps as keep the physics clock at the requested time.
   void Step(const Vector& u, double dt) override;
@@ -37,15 +32,15 @@ class BulletPlant final : public Plant {
   int Location() const override { return location_; }
   bool Take(int transition) override;
   long Steps() const override { return steps_; }
+  PhysicsWorld* Physics() override { return this; }
+  const PhysicsWorld* Physics() const override { return this; }
 
-  // For benchmarks: `steps` bare stepSimulation calls on this world, no motor
-  // commands, servo or bookkeeping around them (the plant's overhead is the rest).
-  void StepRaw(int steps);
-
-  long PhysicsSteps() const;
-  double PhysicsTime() const;                 // s of physics since construction
-  std::vector<BodyPose> Poses() const;        // per WorldSpec body
-  bool Holding(int body) const;               // a grasp constraint holds `body`
+  // PhysicsWorld.
+  long PhysicsSteps() const override;
+  double PhysicsTime() const override;
+  std::vector<BodyPose> Poses() const override;
+  bool Holding(int body) const override;
+  void StepRaw(int steps) override;
 
  private:
   struct Impl;

@@ -1,9 +1,32 @@
 #pragma once
 // The one interface every plant implements: the analytic plant (the automaton's own
-// flows) and the physics plant. The learner sees plants only through this.
+// flows) and the physics plant. The learner sees plants only through this; extras
+// that only a physics backend has are reached through the optional PhysicsWorld
+// capability (Plant::Physics()), never by a downcast.
+#include <vector>
+
 #include "sim/polytope.h"
+#include "sim/world.h"
 
 namespace anticipate::sim {
+
+// What a plant backed by a physics world reports beyond the Plant contract: its
+// clock, its bodies and grasps, and bare stepping for benchmarks.
+class PhysicsWorld {
+ public:
+  virtual ~PhysicsWorld() = default;
+  // Fixed physics steps taken by Plant::Step since construction (StepRaw not counted).
+  virtual long PhysicsSteps() const = 0;
+  // s of physics simulated by Plant::Step since construction.
+  virtual double PhysicsTime() const = 0;
+  // One pose per WorldSpec body, world frame, as the physics has them now.
+  virtual std::vector<BodyPose> Poses() const = 0;
+  // Whether a grasp holds `body` (a WorldSpec body index).
+  virtual bool Holding(int body) const = 0;
+  // For benchmarks: `steps` bare physics steps of WorldSpec::time_step, with no motor
+  // commands, servo or bookkeeping around them (the plant's overhead is the rest).
+  virtual void StepRaw(int steps) = 0;
+};
 
 class Plant {
  public:
@@ -21,6 +44,10 @@ class Plant {
   virtual bool Take(int transition) = 0;
   // Number of Step calls since construction.
   virtual long Steps() const = 0;
+  // The physics capability, or null for a plant without a physics world. Owned by
+  // the plant, valid as long as it.
+  virtual PhysicsWorld* Physics() { return nullptr; }
+  virtual const PhysicsWorld* Physics() const { return nullptr; }
 };
 
 }  // namespace anticipate::sim

@@ -3,12 +3,19 @@
 // bodies, joints with motors, a table, and how each state variable of the automaton
 // is read off the world. No physics-engine types here; sim/bullet_plant builds it.
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
 namespace anticipate::sim {
 
 using Vector3 = Eigen::Vector3d;
+
+// A plain pose of one body, world frame (m): what plants report and the renderer draws.
+struct BodyPose {
+  Vector3 position;
+  Eigen::Quaterniond orientation;
+};
 
 struct BodySpec {
   enum class Shape { kBox, kCylinder, kSphere };
