@@ -104,12 +104,10 @@ struct BulletPlant::Impl final : WorldProbe {
     const JointSpec& js = spec.joints[j];
     const btRigidBody& p = *bodies[js.parent];
     const btRigidBody& c = *bodies[js.child];
-    const Vector3 axis = Pose(js.parent).linear() * tree.AxisInParent(j);
-    if (js.type == JointSpec::Type::kRevolute)
-      return (Eig(c.getAngularVelocity()) - Eig(p.getAngularVelocity())).dot(axis);
-    const Vector3 r = Eig(c.getCenterOfMassPosition()) - Eig(p.getCenterOfMassPosition());
-    const Vector3 rel = Eig(c.getLinearVelocity()) - Eig(p.getLinearVelocity()) - Eig(p.getAngularVelocity()).cross(r);
-    return rel.dot(axis);
+    // A body's origin is its centre of mass (Bullet's shapes here are centred).
+    return tree.JointVelocity(j, Pose(js.parent), Eig(p.getLinearVelocity()), Eig(p.getAngularVelocity()),
+                              Eig(c.getWorldTransform().getOrigin()), Eig(c.getLinearVelocity()),
+                              Eig(c.getAngularVelocity()));
   }
 
   Vector3 BodyPosition(int b) const override { return Eig(bodies[b]->getWorldTransform().getOrigin()); }

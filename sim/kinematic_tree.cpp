@@ -5,6 +5,29 @@
 #include <stdexcept>
 
 namespace anticipate::sim {
+namespace {
+
+// Reads the observables off a placement, joints through the tree.
+class PlacementProbe final : public WorldProbe {
+ public:
+  PlacementProbe(const KinematicTree& tree, const Placement& placement) : tree_(tree), p_(placement) {}
+  double JointPosition(int j) const override {
+    const JointSpec& js = tree_.World().joints[j];
+    return tree_.JointPosition(j, p_.pose[js.parent], p_.pose[js.child]);
+  }
+  double JointVelocity(int j) const override {
+    const JointSpec& js = tree_.World().joints[j];
+    return tree_.JointVelocity(j, p_.pose[js.parent], p_.linear[js.parent], p_.angular[js.parent],
+                               p_.pose[js.child].translation(), p_.linear[js.child], p_.angular[js.child]);
+  }
+  Vector3 BodyPosition(int b) const override { return p_.pose[b].translation(); }
+
+ private:
+  const KinematicTree& tree_;
+  const Placement& p_;
+};
+
+}  // namespace
 
 KinematicTree::KinematicTree(const HybridAutomaton& automaton, const WorldSpec& world) : world_(world) {
   if (!world.present) throw std::invalid_argument("scene '" + automaton.name + "' has no world: section");
@@ -130,6 +153,24 @@ double KinematicTree::JointPosition(int j, const Isometry& parent, const Isometr
   Eigen::Quaterniond q(m.rotation());
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   return 2.0 * std::atan2(q.vec().dot(axis_p_[j]), q.w());
+}
+
+}  // namespace anticipate::sim
+
+namespace anticipate::sim {
+
+double KinematicTree::JointVelocity(int j, const Isometry& parent, const Vector3& parent_linear,
+                                    const Vector3& parent_angular, const Vector3& child_position,
+                                    const Vector3& child_linear, const Vector3& child_angular) const {
+  const Vector3 axis = parent.linear() * axis_p_[j];
+  if (world_.joints[j].type == JointSpec::Type::kRevolute) return (child_angular - parent_angular).dot(axis);
+  const Vector3 r = child_position - parent.translation();
+  const Vector3 rel = child_linear - parent_linear - parent_angular.cross(r);
+  return rel.dot(axis);
+}
+
+Vector KinematicTree::StateOf(const Placement& placement) const {
+  return ReadObservables(world_.observables, PlacementProbe(*this, placement));
 }
 
 }  // namespace anticipate::sim

@@ -55,6 +55,14 @@ class KinematicTree {
   // Joint j's coordinate (rad or m) read off its parent's and child's world poses;
   // a revolute joint's angle in [-pi, pi].
   double JointPosition(int j, const Isometry& parent, const Isometry& child) const;
+  // Joint j's rate (rad/s or m/s) from its parent's pose, both bodies' origins (m) and
+  // velocities (linear m/s of the origin, angular rad/s), world frame.
+  double JointVelocity(int j, const Isometry& parent, const Vector3& parent_linear, const Vector3& parent_angular,
+                       const Vector3& child_position, const Vector3& child_linear,
+                       const Vector3& child_angular) const;
+  // The state x read back off a placement through the observables (the inverse of
+  // Place for every x whose bodies the observables determine).
+  Vector StateOf(const Placement& placement) const;
 
   const WorldSpec& World() const { return world_; }
   // Body poses with every joint at 0.
