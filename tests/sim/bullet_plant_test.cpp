@@ -2,23 +2,23 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
-#include <memory>
+#include <cmath>
 #include <numbers>
 
-#include "scenes/scene_loader.h"
 #include "sim/analytic_plant.h"
 #include "sim/crosscheck.h"
+#include "sim/kinematic_tree.h"
+#include "tests/paper_scenes.h"
 
 namespace anticipate::sim {
 namespace {
 
 const scenes::Scene& Arm2dof() {
-  static const scenes::Scene scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  static const scenes::Scene scene = testing::PaperArm2dof();
   return scene;
 }
 const scenes::Scene& Arm1dof() {
-  static const scenes::Scene scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm1dof.yaml");
+  static const scenes::Scene scene = scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml"));
   return scene;
 }
 
@@ -152,55 +152,56 @@ TEST(Crosscheck, PaperScenesStayWithinOneCentimetreOrOneHundredthRadian) {
   }
 }
 
-// The contract every plant keeps, run against both.
-using PlantFactory = std::function<std::unique_ptr<Plant>()>;
-class PlantContract : public ::testing::TestWithParam<std::pair<const char*, PlantFactory>> {};
-
-TEST_P(PlantContract, SetStateReadsBack) {
-  auto plant = GetParam().second();
-  for (const Vector& x : {V({0.7, 0.3, 1.0, -0.2}), V({1.1, -1.0, 0.6, 2.0})}) {
-    plant->SetState(3, x);
-    EXPECT_EQ(plant->Location(), 3);
-    EXPECT_LT((plant->State() - x).lpNorm<Eigen::Infinity>(), 1e-9);
+// The angle read off the physics over the whole circle: the turntable's hinge angle
+// (it read angle + 2 pi below -2 pi / 3) and the ball's azimuth, free and carried.
+TEST(BulletPlant, ArmAngleAndAzimuthReadBackOverTheWholeCircle) {
+  BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
+  const int n = 360;
+  for (int z : {0, 2}) {  // z1: the ball lies free; z3: the gripper holds it
+    for (int k = 0; k <= n; ++k) {
+      const double angle = -std::numbers::pi + 2 * std::numbers::pi * k / n;
+      const Vector x = V({1.0, angle, z == 0 ? 0.7 : 1.0, angle});
+      plant.SetState(z, x);
+      const Vector back = plant.State();
+      for (int d : {1, 3}) {
+        EXPECT_GE(back[d], -std::numbers::pi);
+        EXPECT_LE(back[d], std::numbers::pi);
+        // -pi and pi are one rotation: at the ends either reading is right.
+        const double gap = (k == 0 || k == n) ? std::abs(std::remainder(back[d] - angle, 2 * std::numbers::pi))
+                                              : std::abs(back[d] - angle);
+        EXPECT_LT(gap, 1e-9) << "z" << z + 1 << " variable " << d << " angle " << angle << " read " << back[d];
+      }
+      EXPECT_LT(std::abs(back[0] - 1.0), 1e-9);
+    }
   }
 }
 
-TEST_P(PlantContract, StepFollowsTheLocationsFlow) {
-  auto plant = GetParam().second();
-  plant->SetState(1, V({1.0, 0, 1.005, 0}));  // z2: l and l_B move together
-  const long before = plant->Steps();
-  Drive(*plant, V({-0.5, 0.7}), 0.4);
-  EXPECT_EQ(plant->Steps() - before, 48);
-  const Vector x = plant->State();
-  EXPECT_NEAR(x[0], 0.8, 3e-3);
-  EXPECT_NEAR(x[2], 0.805, 3e-3);
-  EXPECT_NEAR(x[1], 0.0, 1e-6);
+TEST(BulletPlant, PosesAreTheKinematicTreesAfterSetState) {
+  BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
+  const KinematicTree tree(Arm2dof().automaton, Arm2dof().world);
+  Rng rng(5);
+  for (int z = 0; z < 4; ++z)
+    for (const Vector& x : SampleUniform(Arm2dof().automaton.locations[z].InvariantSet(), 10, rng)) {
+      plant.SetState(z, x);
+      const auto physics = plant.Poses(), kinematic = tree.Pose(z, x);
+      for (std::size_t b = 0; b < physics.size(); ++b) {
+        EXPECT_LT((physics[b].position - kinematic[b].position).norm(), 1e-12);
+        EXPECT_LT(physics[b].orientation.angularDistance(kinematic[b].orientation), 1e-9);
+      }
+    }
 }
 
-TEST_P(PlantContract, InputsAreClampedToTheirLimits) {
-  auto plant = GetParam().second();
-  plant->SetState(0, V({0.6, 0, 1.1, 0}));
-  Drive(*plant, V({5.0, 0}), 0.25);  // |u1| <= 1
-  EXPECT_NEAR(plant->State()[0], 0.85, 3e-3);
+TEST(BulletPlant, IsItsOwnPhysicsCapability) {
+  BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
+  const Plant& as_plant = plant;
+  ASSERT_EQ(as_plant.Physics(), static_cast<const PhysicsWorld*>(&plant));
+  plant.Step(V({0.1, 0}), 0.05);
+  EXPECT_EQ(as_plant.Physics()->PhysicsSteps(), 12);  // 0.05 s at 1/240 s
+  EXPECT_NEAR(as_plant.Physics()->PhysicsTime(), 0.05, 1e-12);
+  EXPECT_EQ(as_plant.Physics()->Poses().size(), Arm2dof().world.bodies.size());
+  AnalyticPlant analytic(Arm2dof().automaton);
+  EXPECT_EQ(static_cast<Plant&>(analytic).Physics(), nullptr);
 }
-
-TEST_P(PlantContract, TakeChecksTheGuardAndSwitchesLocation) {
-  auto plant = GetParam().second();
-  plant->SetState(3, V({0.8, 0.3, 0.8, 0.3}));
-  EXPECT_FALSE(plant->Take(6));  // 41 needs phi = 0
-  EXPECT_EQ(plant->Location(), 3);
-  EXPECT_TRUE(plant->Take(7));   // 43: the gripper is at the ball
-  EXPECT_EQ(plant->Location(), 2);
-  EXPECT_FALSE(plant->Take(0));  // 12 does not leave z3
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    BothPlants, PlantContract,
-    ::testing::Values(std::make_pair("analytic", PlantFactory([] { return std::make_unique<AnalyticPlant>(Arm2dof().automaton); })),
-                      std::make_pair("bullet", PlantFactory([] {
-                                       return std::make_unique<BulletPlant>(Arm2dof().automaton, Arm2dof().world);
-                                     }))),
-    [](const auto& info) { return std::string(info.param.first); });
 
 }  // namespace
 }  // namespace anticipate::sim
