@@ -1,6 +1,8 @@
 #pragma once
 // Drives two plants with the same input sequence, location by location, and reports
-// how far their states drift apart: the analytic model against the physics.
+// how far their states drift apart: typically the analytic model against the physics.
+// Any two plants will do; `anticipate crosscheck --backends A,B` picks them by name
+// from the registry (sim/plants.h), which this file does not depend on.
 #include <string>
 #include <vector>
 

@@ -65,6 +65,8 @@ KinematicTree::KinematicTree(const HybridAutomaton& automaton, const WorldSpec& 
 }
 
 Placement KinematicTree::Place(int location, const Vector& x) const {
+  if (location < 0 || location >= static_cast<int>(holds_.size()))
+    throw std::out_of_range("KinematicTree: no location " + std::to_string(location));
   const WorldSpec& spec = world_;
   const auto& observables = spec.observables;
   // Joint coordinates and rates from their observables (0 where unobserved).
@@ -125,8 +127,6 @@ Placement KinematicTree::Place(int location, const Vector& x) const {
   }
   // Held bodies move rigidly with the gripper (their pose is what their observables
   // say: the location's invariant keeps them at the gripper).
-  if (location < 0 || location >= static_cast<int>(holds_.size()))
-    throw std::out_of_range("KinematicTree: no location " + std::to_string(location));
   for (int b : holds_[location]) {
     const Vector3 r = pose[b].translation() - pose[spec.gripper].translation();
     lin[b] = Vector3(lin[spec.gripper] + ang[spec.gripper].cross(r));
@@ -154,10 +154,6 @@ double KinematicTree::JointPosition(int j, const Isometry& parent, const Isometr
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   return 2.0 * std::atan2(q.vec().dot(axis_p_[j]), q.w());
 }
-
-}  // namespace anticipate::sim
-
-namespace anticipate::sim {
 
 double KinematicTree::JointVelocity(int j, const Isometry& parent, const Vector3& parent_linear,
                                     const Vector3& parent_angular, const Vector3& child_position,

@@ -8,6 +8,7 @@
 #include "sim/analytic_plant.h"
 #include "sim/crosscheck.h"
 #include "sim/kinematic_tree.h"
+#include "sim/plants.h"
 #include "tests/paper_scenes.h"
 
 namespace anticipate::sim {
@@ -137,12 +138,12 @@ TEST(BulletPlant, WithoutAWorldIsAClearError) {
 
 TEST(Crosscheck, PaperScenesStayWithinOneCentimetreOrOneHundredthRadian) {
   for (const scenes::Scene* scene : {&Arm2dof(), &Arm1dof()}) {
-    AnalyticPlant analytic(scene->automaton);
-    BulletPlant bullet(scene->automaton, scene->world);
+    const auto analytic = MakePlant("analytic", scene->automaton, scene->world);
+    const auto bullet = MakePlant("bullet", scene->automaton, scene->world);
     CrosscheckOptions options;
     options.time_step = 1.0 / 120;
     for (std::uint64_t seed : {1, 2, 3}) {
-      const auto report = Crosscheck(scene->automaton, analytic, bullet, seed, options);
+      const auto report = Crosscheck(scene->automaton, *analytic, *bullet, seed, options);
       ASSERT_EQ(report.size(), scene->automaton.locations.size());
       for (const auto& d : report) {
         EXPECT_LE(d.max_divergence, 0.01) << scene->name << " location " << d.location << " seed " << seed;
