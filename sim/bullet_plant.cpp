@@ -148,7 +148,7 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
   // The table: a static box with its top face at table_top.
   w.shapes.push_back(std::make_unique<btBoxShape>(Bt(Vector3(0.5 * spec.table_size))));
   btRigidBody::btRigidBodyConstructionInfo table_info(0.0, nullptr, w.shapes.back().get());
-  table_info.m_friction = 0.8;
+  table_info.m_friction = spec.table_friction;
   w.table = std::make_unique<btRigidBody>(table_info);
   w.table->setWorldTransform(btTransform(btQuaternion::getIdentity(),
                                          btVector3(0, 0, spec.table_top - 0.5 * spec.table_size.z())));
@@ -168,7 +168,8 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
     btVector3 inertia(0, 0, 0);
     if (b.mass > 0) w.shapes.back()->calculateLocalInertia(b.mass, inertia);
     btRigidBody::btRigidBodyConstructionInfo ci(b.mass, nullptr, w.shapes.back().get(), inertia);
-    ci.m_friction = 0.8;
+    ci.m_friction = b.friction;
+    ci.m_restitution = b.restitution;
     ci.m_rollingFriction = object ? 0.01 : 0.0;
     // A released object comes to rest within millimetres instead of rolling away.
     ci.m_linearDamping = object ? kFreeDamping : 0.0;
@@ -214,6 +215,7 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
       w.joints.push_back(std::move(slider));
     }
     w.world->addConstraint(w.joints.back().get(), true);
+    if (js.damping > 0) child.setDamping(js.damping, js.damping);
   }
   SetState(automaton.task.initial_location, automaton.task.initial_state);
 }

@@ -26,6 +26,8 @@ struct BodySpec {
   Vector3 position = Vector3::Zero();     // m, world frame, with every joint at 0
   double yaw = 0.0;                       // rad about world z, with every joint at 0
   Vector3 colour = Vector3(0.7, 0.7, 0.7);  // RGB in [0, 1], for the renderer
+  double friction = 0.8;     // Coulomb coefficient (Bullet combines two bodies' by product)
+  double restitution = 0.0;  // bounciness in [0, 1]
 };
 
 struct MotorSpec {
@@ -45,6 +47,9 @@ struct JointSpec {
   Vector3 axis = Vector3::UnitZ();   // world frame at joint 0, unit length
   double lower = -1e30, upper = 1e30;  // limits: m or rad
   MotorSpec motor;
+  // Viscous damping of the child body: Bullet's fraction of its velocity removed per
+  // second, in [0, 1). The model knows nothing of it (physics2dof varies it).
+  double damping = 0.0;
 };
 
 // How one state variable is read off (and set in) the world.
@@ -60,6 +65,7 @@ struct WorldSpec {
   double time_step = 1.0 / 240.0;          // s, the fixed physics step
   Vector3 table_size = Vector3(3, 3, 0.05);  // m, full extents of the static table
   double table_top = 0.0;                    // m, height of the table's top face
+  double table_friction = 0.8;               // Coulomb coefficient of the table's top
   Vector3 table_colour = Vector3(0.55, 0.45, 0.35);
   std::vector<BodySpec> bodies;
   std::vector<JointSpec> joints;
