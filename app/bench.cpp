@@ -19,7 +19,7 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "learning/hierarchical_learner.h"
+#include "learning/run.h"
 #include "scenes/chain.h"
 #include "scenes/scene_loader.h"
 #include "sim/analytic_plant.h"
@@ -42,19 +42,20 @@ struct RunResult {
 
 RunResult RunOnce(const scenes::Scene& scene, const std::string& backend, const learning::LearnerConfig& config,
                   std::uint64_t seed) {
-  const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
+  auto automaton = std::make_shared<const sim::HybridAutomaton>(scene.automaton);
+  auto sga = std::make_shared<const learning::SubgoalAutomaton>(learning::BuildSubgoalAutomaton(scene.automaton));
   std::unique_ptr<sim::Plant> plant;
   sim::BulletPlant* bullet = nullptr;
   if (backend == "bullet") {
-    auto p = std::make_unique<sim::BulletPlant>(scene.automaton, scene.world);
+    auto p = std::make_unique<sim::BulletPlant>(*automaton, scene.world);
     bullet = p.get();
     plant = std::move(p);
   } else {
-    plant = std::make_unique<sim::AnalyticPlant>(scene.automaton);
+    plant = std::make_unique<sim::AnalyticPlant>(*automaton);
   }
   const auto start = std::chrono::steady_clock::now();
-  learning::HierarchicalLearner learner(scene.automaton, sga, config, seed);
-  const auto r = learner.Solve(*plant);
+  learning::Run run(std::move(automaton), std::move(sga), config, seed, std::move(plant));
+  const auto r = run.Solve();
   RunResult out;
   out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.solved = r.solved;

@@ -48,7 +48,7 @@ render::Snapshot SnapshotOf(const scenes::Scene& scene, const sim::BulletPlant& 
 
 }  // namespace
 
-int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+int RenderTrajectory(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,
                      const std::string& frames_dir, const FrameOptions& options) {
   if (!scene.world.present) throw std::runtime_error("scene '" + scene.name + "' has no world: nothing to render");
   if (trajectory.empty()) throw std::runtime_error("the trajectory is empty: nothing to render");
@@ -90,7 +90,7 @@ FrameOptions ParseFrameOptions(const boost::program_options::variables_map& vm) 
   return o;
 }
 
-void WriteFrames(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+void WriteFrames(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,
                  const std::filesystem::path& out_dir, const FrameOptions& options) {
   const std::filesystem::path frames = out_dir / "frames";
   std::filesystem::remove_all(frames);  // no stale frames of an earlier, longer run
@@ -104,13 +104,13 @@ void WriteFrames(const scenes::Scene& scene, const std::vector<learning::Traject
   }
 }
 
-std::vector<learning::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& ha) {
+std::vector<sim::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& ha) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::string line;
   std::getline(in, line);
   const int n = ha.StateDimension(), m = ha.InputDimension();
-  std::vector<learning::TrajectoryPoint> points;
+  std::vector<sim::TrajectoryPoint> points;
   for (int number = 2; std::getline(in, line); ++number) {
     std::stringstream cells(line);
     std::string cell;
@@ -119,7 +119,7 @@ std::vector<learning::TrajectoryPoint> ReadTrajectory(const std::string& path, c
     if (static_cast<int>(fields.size()) != 2 + n + m)
       throw std::runtime_error(path + ":" + std::to_string(number) + ": expected " + std::to_string(2 + n + m) +
                                " fields, got " + std::to_string(fields.size()));
-    learning::TrajectoryPoint p{0, ha.FindLocation(fields[1]), sim::Vector(n), sim::Vector(m)};
+    sim::TrajectoryPoint p{0, ha.FindLocation(fields[1]), sim::Vector(n), sim::Vector(m)};
     if (p.location < 0) throw std::runtime_error(path + ":" + std::to_string(number) + ": unknown location '" + fields[1] + "'");
     try {
       p.t = std::stod(fields[0]);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/td_learner.h"
+#include "sim/trajectory.h"
 #include "render/snapshot.h"
 #include "scenes/scene_loader.h"
 
@@ -21,7 +21,7 @@ struct FrameOptions {
 
 // Renders `trajectory` into frames_dir/000000.png ...; returns the number of frames.
 // Prints progress to stderr on a terminal. Throws on a scene without a world.
-int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+int RenderTrajectory(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,
                      const std::string& frames_dir, const FrameOptions& options);
 
 // --fps, --size and --video as `solve` and `render` take them; throws
@@ -29,10 +29,10 @@ int RenderTrajectory(const scenes::Scene& scene, const std::vector<learning::Tra
 FrameOptions ParseFrameOptions(const boost::program_options::variables_map& vm);
 
 // Renders DIR/frames/ afresh (and DIR/video.mp4 with options.video) and reports it.
-void WriteFrames(const scenes::Scene& scene, const std::vector<learning::TrajectoryPoint>& trajectory,
+void WriteFrames(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,
                  const std::filesystem::path& out_dir, const FrameOptions& options);
 
 // Reads a trajectory.csv written by `solve`. Throws std::runtime_error naming the line.
-std::vector<learning::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& automaton);
+std::vector<sim::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& automaton);
 
 }  // namespace anticipate::app

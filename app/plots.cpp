@@ -23,7 +23,7 @@ std::pair<int, int> SliceDims(const sim::Location& z, int n) {
 }  // namespace
 
 std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
-                       const learning::HierarchicalLearner& learner, const learning::SolveResult& result,
+                       const learning::Run& learner, const learning::SolveResult& result,
                        const std::string& plots_dir) {
   namespace fs = std::filesystem;
   const auto& ha = scene.automaton;

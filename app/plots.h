@@ -5,14 +5,14 @@
 // are written to DIR/plots/; gnuplot (gnuplot-nox) draws the PNGs where installed.
 #include <string>
 
-#include "learning/hierarchical_learner.h"
+#include "learning/run.h"
 #include "scenes/scene_loader.h"
 
 namespace anticipate::app {
 
 // Returns a one-line report (what was written, or why the PNGs were not drawn).
 std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
-                       const learning::HierarchicalLearner& learner, const learning::SolveResult& result,
+                       const learning::Run& learner, const learning::SolveResult& result,
                        const std::string& plots_dir);
 
 }  // namespace anticipate::app

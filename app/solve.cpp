@@ -17,7 +17,7 @@
 #include "app/frames.h"
 #include "app/plots.h"
 #include "app/report.h"
-#include "learning/hierarchical_learner.h"
+#include "learning/run.h"
 #include "scenes/scene_loader.h"
 #include "sim/analytic_plant.h"
 #include "sim/bullet_plant.h"
@@ -80,7 +80,7 @@ std::string TraceText(const learning::SubgoalAutomaton& sga, const learning::Sol
     for (const auto& sub : it.subtasks) {
       const auto& e = sga.edges[sub.edge];
       subtasks.push_back({{"edge", sga.states[e.from].name + "->" + sga.states[e.to].name},
-                          {"outcome", sub.outcome},
+                          {"outcome", learning::ToString(sub.outcome)},
                           {"trials", sub.trials},
                           {"steps", sub.steps},
                           {"sim_seconds", sub.seconds},
@@ -156,23 +156,24 @@ int RunSolve(const std::vector<std::string>& args) {
   }
 
   const auto& ha = scene.automaton;
-  const auto sga = learning::BuildSubgoalAutomaton(ha);
+  const auto automaton = std::make_shared<const sim::HybridAutomaton>(ha);
+  const auto sga_owner = std::make_shared<const learning::SubgoalAutomaton>(learning::BuildSubgoalAutomaton(ha));
+  const auto& sga = *sga_owner;
   // A fresh world per run.
   std::unique_ptr<sim::Plant> plant_owner;
   sim::BulletPlant* bullet = nullptr;
   if (backend == "bullet") {
-    auto p = std::make_unique<sim::BulletPlant>(ha, scene.world);
+    auto p = std::make_unique<sim::BulletPlant>(*automaton, scene.world);
     bullet = p.get();
     plant_owner = std::move(p);
   } else {
-    plant_owner = std::make_unique<sim::AnalyticPlant>(ha);
+    plant_owner = std::make_unique<sim::AnalyticPlant>(*automaton);
   }
-  sim::Plant& plant = *plant_owner;
-  learning::HierarchicalLearner learner(ha, sga, config, static_cast<std::uint64_t>(seed));
+  learning::Run learner(automaton, sga_owner, config, static_cast<std::uint64_t>(seed), std::move(plant_owner));
   int trials_rendered = 0;
   if (vm.count("frames-all")) {
     std::filesystem::remove_all(out_dir / "frames_all");
-    learner.SetTrialCallback([&](int iteration, int edge, int trial, const std::vector<learning::TrajectoryPoint>& points) {
+    learner.SetTrialCallback([&](int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>& points) {
       if (points.empty()) return;
       std::ostringstream name;
       name << std::setfill('0') << std::setw(3) << iteration << "_" << sga.states[sga.edges[edge].from].name << "-"
@@ -183,13 +184,13 @@ int RunSolve(const std::vector<std::string>& args) {
   }
   const bool tty = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
-  const auto result = learner.Solve(plant, [&](const learning::IterationRecord& it) {
+  const auto result = learner.Solve([&](const learning::IterationRecord& it) {
     if (!quiet) {
       std::cout << "iteration " << it.iteration << ": sequence " << SequenceText(sga, it.sequence) << "\n";
       PrintValueTable(std::cout, sga, {it.values}, {it.sequence}, {"W^" + std::to_string(it.iteration - 1)});
       for (const auto& sub : it.subtasks)
         std::cout << "  " << sga.states[sga.edges[sub.edge].from].name << " -> " << sga.states[sga.edges[sub.edge].to].name
-                  << ": " << sub.outcome << " (" << sub.trials << " trials, " << sub.steps << " steps), target "
+                  << ": " << learning::ToString(sub.outcome) << " (" << sub.trials << " trials, " << sub.steps << " steps), target "
                   << (sub.target.size() ? VectorText(sub.target) : "-") << ", end " << VectorText(sub.end) << "\n";
     } else if (tty) {
       std::cerr << "\riteration " << it.iteration << "/" << config.max_iterations << std::flush;

@@ -1,4 +1,4 @@
-# Subgoal automaton, value iteration, RBF value functions, TD learning, Alg. 3.
+# Subgoal automaton, value iteration, RBF value functions, TD learning, the Run (Alg. 3).
 # Sees plants only through sim/plant.h; never links Bullet.
 add_library(anticipate_learning
   learner_config.cpp
@@ -10,5 +10,9 @@ add_library(anticipate_learning
   td_learner.cpp
   subgoal_selection.cpp
   planners.cpp
-  hierarchical_learner.cpp)
+  value_store.cpp
+  outcomes.cpp
+  upper_layer.cpp
+  subgoal_policy.cpp
+  run.cpp)
 target_link_libraries(anticipate_learning PUBLIC anticipate_sim)

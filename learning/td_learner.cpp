@@ -11,15 +11,6 @@ bool SubtaskGoal::Reached(const Vector& x) const {
   return ((x - target).cwiseAbs().array() <= tolerance.array()).all() && set.Contains(x);
 }
 
-const char* ToString(TrialEnd end) {
-  switch (end) {
-    case TrialEnd::kReached: return "reached";
-    case TrialEnd::kLeftInvariant: return "left invariant";
-    case TrialEnd::kTimeOut: return "time out";
-  }
-  return "?";
-}
-
 namespace {
 
 // Residual-gradient step on the sparse gradient g = ((1 - dt/tau) phi(x) - phi(x_prev)) / dt,
@@ -64,53 +55,45 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   SparseUpdate update(value.RbfSize());
   RbfFeatures prev_features, features;
   RbfFeatures* want = options.learn ? &features : nullptr;
-
-  TrialResult result;
-  plant.SetState(z, x0);
-  Vector x = plant.State();
-  result.state = x;
-  if (goal.Reached(x)) {
-    result.end = TrialEnd::kReached;
-    return result;
-  }
-  const long max_steps = std::lround(std::ceil(options.max_seconds / dt - 1e-9));
   double td_sum = 0;
+  double v_prev = 0;  // the learned part of V at the state before the step
   Vector gradient;
-  for (long k = 0; k < max_steps; ++k) {
-    // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
-    double v_prev = 0;
+
+  // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
+  const auto control = [&](const Vector& x) {
     value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
-    const Vector u = value.ControlFromGradient(gradient);  // Eq. 7
-    if (options.record) options.record->push_back({options.time_offset + k * dt, z, x, u});
+    return value.ControlFromGradient(gradient);  // Eq. 7
+  };
+  const auto reached = [&](const Vector& x) { return goal.Reached(x); };
+  const auto td_step = [&](const Vector& x, const Vector& u, const Vector& next, bool at_goal, bool left) {
     const double r = value.LearnedReward(x, u);
-    plant.Step(u, dt);
-    const Vector next = plant.State();
-    ++result.steps;
-    result.seconds += dt;
-    const bool reached = goal.Reached(next);
-    const bool left = !reached && !invariant.Contains(next, 1e-9);
     double v_next = 0;  // V = 0 at the subgoal
     if (left) {
       // Stuck at the boundary: the discounted cost of staying there.
       v_next = config.tau * value.LearnedReward(next, Vector::Zero(u.size()));
-    } else if (!reached) {
+    } else if (!at_goal) {
       v_next = value.LearnedValue(next, want);
     }
     const double delta = r + (keep * v_next - v_prev) / dt;  // Eq. 5
     td_sum += std::abs(delta);
     if (options.learn) {
-      const bool terminal = reached || left;
+      const bool terminal = at_goal || left;
       update.Apply(value.weights(), delta, config.eta, terminal ? 0.0 : keep / dt, terminal ? nullptr : &features,
                    -1.0 / dt, prev_features);  // Eq. 6
     }
-    x = next;
-    if (reached || left) {
-      result.end = reached ? TrialEnd::kReached : TrialEnd::kLeftInvariant;
-      break;
-    }
-  }
-  if (options.record) options.record->push_back({options.time_offset + result.seconds, z, x, Vector::Zero(value.automaton().InputDimension())});
-  result.state = x;
+  };
+  sim::RolloutOptions rollout;
+  rollout.time_step = dt;
+  rollout.max_seconds = options.max_seconds;
+  rollout.time_offset = options.time_offset;
+  rollout.record = options.record;
+  const sim::RolloutResult run = sim::Rollout(plant, z, x0, invariant, value.automaton().InputDimension(), control,
+                                              reached, td_step, rollout);
+  TrialResult result;
+  result.end = run.end;
+  result.seconds = run.seconds;
+  result.steps = run.steps;
+  result.state = run.state;
   result.mean_abs_td = result.steps ? td_sum / result.steps : 0.0;
   return result;
 }

@@ -7,6 +7,8 @@
 
 #include "learning/value_function.h"
 #include "sim/plant.h"
+#include "sim/simulator.h"
+#include "sim/trajectory.h"
 
 namespace anticipate::learning {
 
@@ -20,15 +22,9 @@ struct SubtaskGoal {
   bool Reached(const Vector& x) const;
 };
 
-enum class TrialEnd { kReached, kLeftInvariant, kTimeOut };
-const char* ToString(TrialEnd end);
-
-struct TrajectoryPoint {
-  double t;      // s since the start of the run
-  int location;
-  Vector x;
-  Vector u;
-};
+// A trial ends as a rollout does (sim/simulator.h): one enum for both.
+using TrialEnd = sim::RolloutEnd;
+using sim::TrajectoryPoint;
 
 struct TrialResult {
   TrialEnd end = TrialEnd::kTimeOut;
@@ -45,9 +41,9 @@ struct TrialOptions {
   std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
 };
 
-// One trial from x0 in V's location: steps the plant with the control law of V until
+// One trial from x0 in V's location: a sim::Rollout with the control law of V until
 // the goal is reached, the invariant is left or time runs out, updating V's weights
-// when options.learn.
+// after every step when options.learn.
 TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
                      const LearnerConfig& config, const TrialOptions& options);
 

@@ -1,43 +1,82 @@
 #pragma once
-// Steps one location of an automaton under a control law until a target is entered,
-// the invariant is left, or time runs out; localises the event time by bisection.
-#include <functional>
+// The one plant-level rollout loop: step a sim::Plant in one location under a
+// control law until a goal predicate holds, the invariant is left, or time runs out.
+// The learner's trials (learning/td_learner.cpp) are rollouts with a per-step hook
+// doing the TD update. A template, not std::function, because it is the hot loop.
+#include <cmath>
+#include <vector>
 
-#include "sim/hybrid_automaton.h"
+#include "sim/plant.h"
+#include "sim/trajectory.h"
 
 namespace anticipate::sim {
 
-using ControlLaw = std::function<Vector(double t, const Vector& x)>;
-using StatePredicate = std::function<bool(const Vector& x)>;
-// Called after every accepted step (and once at t = 0) with time, location, state and
-// the input applied over the step that follows.
-using StepObserver = std::function<void(double t, int location, const Vector& x, const Vector& u)>;
+// How a rollout ended. The learner's trial outcomes are these too.
+enum class RolloutEnd { kReached, kLeftInvariant, kTimeOut };
+const char* ToString(RolloutEnd end);  // "reached", "left invariant", "time out"
 
-struct SimulationOptions {
-  double time_step = 0.01;         // s, fixed RK4 step
-  double max_time = 10.0;          // s, then kTimeOut
-  double event_tolerance = 1e-9;   // s, width of the bisection bracket for an event time
+struct RolloutOptions {
+  double time_step = 0.01;        // s, one plant Step each
+  double max_seconds = 10;        // s, then kTimeOut
+  double invariant_margin = 1e-9; // state units the state may be outside the invariant
+  double time_offset = 0;         // s, added to recorded times
+  std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
 };
 
-enum class SimulationStatus { kTargetReached, kInvariantLeft, kTimeOut };
-const char* ToString(SimulationStatus status);
-
-struct SimulationResult {
-  SimulationStatus status = SimulationStatus::kTimeOut;
-  double time = 0;   // s, event time (or max_time)
-  Vector state;      // at `time`; after the reset if a transition was taken
-  int location = -1; // after the transition, if one was taken
-  long steps = 0;    // RK4 steps, bisection steps not counted
+struct RolloutResult {
+  RolloutEnd end = RolloutEnd::kTimeOut;
+  double seconds = 0;  // simulated
+  long steps = 0;      // plant steps
+  Vector state;        // last state (before any reset)
 };
 
-// Runs `location` from x0. `target` says when the discrete input fires (for instance:
-// the state is in a guard, or at a subgoal). When it does and `transition` >= 0, that
-// transition's reset is applied. The invariant (box and constraints) is checked too.
-SimulationResult Simulate(const HybridAutomaton& automaton, int location, const Vector& x0,
-                          const ControlLaw& control, const StatePredicate& target, int transition,
-                          const SimulationOptions& options, const StepObserver& observer = {});
+// Starts `plant` in `location` at x0 (SetState) and steps it. `control(x)` returns the
+// input for the next step; `reached(x)` says the goal holds; `invariant` is the
+// location's invariant. After every step `on_step(x, u, next, reached, left)` is
+// called (left: not reached and outside the invariant). A start where `reached` holds
+// ends at once with zero steps and nothing recorded. With options.record, every
+// state before a step is recorded with its input, plus the last state with u = 0.
+template <class Control, class Reached, class OnStep>
+RolloutResult Rollout(Plant& plant, int location, const Vector& x0, const Polytope& invariant, int input_dimension,
+                      Control&& control, Reached&& reached, OnStep&& on_step, const RolloutOptions& options) {
+  RolloutResult result;
+  plant.SetState(location, x0);
+  Vector x = plant.State();
+  result.state = x;
+  if (reached(x)) {
+    result.end = RolloutEnd::kReached;
+    return result;
+  }
+  const double dt = options.time_step;
+  const long max_steps = std::lround(std::ceil(options.max_seconds / dt - 1e-9));
+  for (long k = 0; k < max_steps; ++k) {
+    const Vector u = control(x);
+    if (options.record) options.record->push_back({options.time_offset + k * dt, location, x, u});
+    plant.Step(u, dt);
+    const Vector next = plant.State();
+    ++result.steps;
+    result.seconds += dt;
+    const bool at_goal = reached(next);
+    const bool left = !at_goal && !invariant.Contains(next, options.invariant_margin);
+    on_step(x, u, next, at_goal, left);
+    x = next;
+    if (at_goal || left) {
+      result.end = at_goal ? RolloutEnd::kReached : RolloutEnd::kLeftInvariant;
+      break;
+    }
+  }
+  if (options.record)
+    options.record->push_back({options.time_offset + result.seconds, location, x, Vector::Zero(input_dimension)});
+  result.state = x;
+  return result;
+}
 
-// Predicate "x is in the guard of `transition`". Copies the guard.
-StatePredicate InGuard(const HybridAutomaton& automaton, int transition);
+// A rollout with no per-step hook.
+template <class Control, class Reached>
+RolloutResult Rollout(Plant& plant, int location, const Vector& x0, const Polytope& invariant, int input_dimension,
+                      Control&& control, Reached&& reached, const RolloutOptions& options) {
+  return Rollout(plant, location, x0, invariant, input_dimension, control, reached,
+                 [](const Vector&, const Vector&, const Vector&, bool, bool) {}, options);
+}
 
 }  // namespace anticipate::sim

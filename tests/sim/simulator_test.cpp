@@ -28,41 +28,79 @@ HybridAutomaton Line() {
   return ha;
 }
 
-TEST(Simulator, EventTimeOfConstantVelocityMatchesExactTime) {
-  const HybridAutomaton ha = Line();
-  SimulationOptions options;
-  options.time_step = 0.03;  // no step lands on the crossing
-  options.event_tolerance = 1e-10;
-  const auto control = [](double, const Vector&) { return Vector::Constant(1, 0.7); };
-  const auto r = Simulate(ha, 0, Vector::Constant(1, 0.1), control, InGuard(ha, 0), 0, options);
-  ASSERT_EQ(r.status, SimulationStatus::kTargetReached);
-  const double exact = (1.0 - 0.1) / 0.7;
-  EXPECT_NEAR(r.time, exact, 1e-9);
-  EXPECT_EQ(r.location, 1);
-  EXPECT_NEAR(r.state[0], 2 * 1.0 - 1, 1e-8);  // the reset was applied
+// Rollouts on the analytic plant of Line(), dt = 0.01.
+RolloutOptions Options(double max_seconds, std::vector<TrajectoryPoint>* record = nullptr) {
+  RolloutOptions options;
+  options.time_step = 0.01;
+  options.max_seconds = max_seconds;
+  options.record = record;
+  return options;
 }
 
-TEST(Simulator, InvariantExitAndTimeOut) {
+TEST(Rollout, StopsAtTheFirstStateInTheGoalAndRecordsEveryStep) {
   const HybridAutomaton ha = Line();
-  SimulationOptions options;
-  options.max_time = 10;
-  const auto back = [](double, const Vector&) { return Vector::Constant(1, -1.0); };
+  AnalyticPlant plant(ha);
+  const Polytope guard = ha.Guard(0);
+  std::vector<TrajectoryPoint> record;
+  int hooked = 0;
+  const auto r = Rollout(
+      plant, 0, Vector::Constant(1, 0.1025), ha.locations[0].InvariantSet(), 1,
+      [](const Vector&) { return Vector::Constant(1, 0.5); }, [&](const Vector& x) { return guard.Contains(x); },
+      [&](const Vector& x, const Vector& u, const Vector& next, bool reached, bool left) {
+        EXPECT_NEAR(next[0] - x[0], 0.01 * u[0], 1e-12);
+        EXPECT_FALSE(left);
+        ++hooked;
+        if (reached) {
+          EXPECT_GE(next[0], 1.0);
+        }
+      },
+      Options(10, &record));
+  EXPECT_EQ(r.end, RolloutEnd::kReached);
+  EXPECT_EQ(r.steps, 180);  // 0.1025 + 0.005 k >= 1 first at k = 180
+  EXPECT_EQ(hooked, r.steps);
+  EXPECT_NEAR(r.seconds, 1.8, 1e-9);
+  EXPECT_NEAR(r.state[0], 1.0025, 1e-9);
+  ASSERT_EQ(record.size(), static_cast<std::size_t>(r.steps + 1));
+  EXPECT_EQ(record.front().x[0], 0.1025);
+  EXPECT_EQ(record.front().u[0], 0.5);
+  EXPECT_NEAR(record.back().t, 1.8, 1e-9);
+  EXPECT_EQ(record.back().u[0], 0.0);
+  EXPECT_EQ(plant.Steps(), r.steps);
+}
+
+TEST(Rollout, InvariantExitTimeOutAndAStartInTheGoal) {
+  const HybridAutomaton ha = Line();
+  AnalyticPlant plant(ha);
+  const Polytope invariant = ha.locations[0].InvariantSet();
   const auto never = [](const Vector&) { return false; };
-  auto r = Simulate(ha, 0, Vector::Constant(1, 0.25), back, never, -1, options);
-  EXPECT_EQ(r.status, SimulationStatus::kInvariantLeft);
-  EXPECT_NEAR(r.time, 0.25, 1e-8);
-  const auto still = [](double, const Vector&) { return Vector::Zero(1); };
-  r = Simulate(ha, 0, Vector::Constant(1, 0.25), still, never, -1, options);
-  EXPECT_EQ(r.status, SimulationStatus::kTimeOut);
-  EXPECT_NEAR(r.time, 10.0, 1e-9);
+  auto r = Rollout(plant, 0, Vector::Constant(1, 0.255), invariant, 1, [](const Vector&) { return Vector::Constant(1, -1.0); },
+                   never, Options(10));
+  EXPECT_EQ(r.end, RolloutEnd::kLeftInvariant);
+  EXPECT_EQ(r.steps, 26);  // 0.255 - 0.01 k < 0 first at k = 26
+  r = Rollout(plant, 0, Vector::Constant(1, 0.25), invariant, 1, [](const Vector&) { return Vector::Zero(1); }, never,
+              Options(10));
+  EXPECT_EQ(r.end, RolloutEnd::kTimeOut);
   EXPECT_EQ(r.steps, 1000);
+  EXPECT_NEAR(r.seconds, 10.0, 1e-9);
+  std::vector<TrajectoryPoint> record;
+  r = Rollout(plant, 0, Vector::Constant(1, 0.25), invariant, 1, [](const Vector&) { return Vector::Zero(1); },
+              [](const Vector&) { return true; }, Options(10, &record));
+  EXPECT_EQ(r.end, RolloutEnd::kReached);
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_TRUE(record.empty());
+  EXPECT_STREQ(ToString(RolloutEnd::kReached), "reached");
+  EXPECT_STREQ(ToString(RolloutEnd::kLeftInvariant), "left invariant");
+  EXPECT_STREQ(ToString(RolloutEnd::kTimeOut), "time out");
 }
 
-TEST(Simulator, InputsAreClampedToTheirLimits) {
+TEST(Rollout, InputsAreClampedToTheirLimitsByThePlant) {
   const HybridAutomaton ha = Line();
-  const auto fast = [](double, const Vector&) { return Vector::Constant(1, 5.0); };
-  const auto r = Simulate(ha, 0, Vector::Zero(1), fast, InGuard(ha, 0), 0, {});
-  EXPECT_NEAR(r.time, 1.0, 1e-8);  // at |u| = 1, not 5
+  AnalyticPlant plant(ha);
+  const Polytope guard = ha.Guard(0);
+  const auto r = Rollout(plant, 0, Vector::Zero(1), ha.locations[0].InvariantSet(), 1,
+                         [](const Vector&) { return Vector::Constant(1, 5.0); },
+                         [&](const Vector& x) { return guard.Contains(x); }, Options(10));
+  EXPECT_NEAR(r.seconds, 1.0, 1e-9);  // at |u| = 1, not 5
 }
 
 TEST(Rk4, FourthOrderConvergenceOnALinearFlow) {

@@ -1,0 +1,26 @@
+#include "learning/outcomes.h"
+
+namespace anticipate::learning {
+
+const char* ToString(SubtaskOutcome outcome) {
+  switch (outcome) {
+    case SubtaskOutcome::kReached: return "reached";
+    case SubtaskOutcome::kTimeOut: return "not reached: time out";
+    case SubtaskOutcome::kLeftInvariant: return "not reached: left invariant";
+    case SubtaskOutcome::kNoCandidate: return "not reached: no reachable point in the guard";
+    case SubtaskOutcome::kModelUnreachable: return "not reached: the model puts the subgoal out of reach";
+    case SubtaskOutcome::kPlantRefused: return "not reached: the plant refused the transition";
+  }
+  return "?";
+}
+
+SubtaskOutcome OutcomeOf(sim::RolloutEnd end) {
+  switch (end) {
+    case sim::RolloutEnd::kReached: return SubtaskOutcome::kReached;
+    case sim::RolloutEnd::kLeftInvariant: return SubtaskOutcome::kLeftInvariant;
+    case sim::RolloutEnd::kTimeOut: return SubtaskOutcome::kTimeOut;
+  }
+  return SubtaskOutcome::kTimeOut;
+}
+
+}  // namespace anticipate::learning

@@ -1,0 +1,201 @@
+#include "learning/run.h"
+
+#include <stdexcept>
+
+#include "learning/value_iteration.h"
+
+namespace anticipate::learning {
+
+const char* ToString(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kSolved: return "solved";
+    case SolveStatus::kIterationBudget: return "not solved: iteration budget spent";
+    case SolveStatus::kTimeBudget: return "not solved: simulated-time budget spent";
+    case SolveStatus::kNoSequence: return "not solved: no SGA sequence reaches sF";
+  }
+  return "?";
+}
+
+sim::Rng MakeStream(std::uint64_t seed, RngPurpose purpose) {
+  // SplitMix64 (Steele et al. 2014) of seed and purpose: nearby seeds and purposes
+  // give unrelated mt19937_64 seeds.
+  auto mix = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  return sim::Rng(mix(mix(seed) ^ static_cast<std::uint64_t>(purpose)));
+}
+
+namespace {
+
+template <class T>
+std::shared_ptr<const T> Required(std::shared_ptr<const T> p, const char* what) {
+  if (!p) throw std::invalid_argument(std::string("Run: no ") + what);
+  return p;
+}
+
+}  // namespace
+
+Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<const SubgoalAutomaton> sga,
+         LearnerConfig config, std::uint64_t seed, std::unique_ptr<sim::Plant> plant)
+    : automaton_(Required(std::move(automaton), "automaton")),
+      sga_(Required(std::move(sga), "subgoal automaton")),
+      config_(std::move(config)),
+      plant_(std::move(plant)),
+      values_(*automaton_, *sga_, config_),
+      rng_(seed),
+      tried_(sga_->edges.size(), false),
+      failed_(sga_->edges.size(), false),
+      entries_(sga_->edges.size()) {
+  config_.Validate();
+  if (!plant_) throw std::invalid_argument("Run: no plant");
+  upper_ = MakeUpperLayer(config_.planner);
+  subgoals_ = MakeSubgoalPolicy(SubgoalPolicyName(config_), *automaton_, *sga_, config_);
+  steps_before_ = plant_->Steps();
+  seconds_left_ = config_.max_sim_seconds;
+  done_ = config_.max_iterations <= 0;
+}
+
+const IterationRecord& Run::Iterate() {
+  if (done_) throw std::logic_error("Run::Iterate: the run is done");
+  const sim::HybridAutomaton& ha = *automaton_;
+  const SubgoalAutomaton& sga = *sga_;
+  sim::Plant& plant = *plant_;
+  const int iteration = result_.iterations + 1;
+  IterationRecord record;
+  record.iteration = iteration;
+  // Eq. 8 for every edge that has been executed: c = V(entry), low if it failed.
+  record.rewards.assign(sga.edges.size(), config_.initial_reward);
+  for (std::size_t e = 0; e < sga.edges.size(); ++e)
+    if (tried_[e])
+      record.rewards[e] =
+          values_.ValueFor(static_cast<int>(e)).Value(entries_[e]) - (failed_[e] ? config_.failure_penalty : 0.0);
+  record.values = RunValueIteration(sga, record.rewards).values;  // the table is printed for every planner
+  record.sequence = upper_->Plan(sga, record.rewards, PlannerRng());
+  if (iteration == 1) result_.first_sequence = record.sequence;
+  result_.iterations = iteration;
+  result_.sequence = record.sequence;
+  if (record.sequence.empty()) {
+    result_.status = SolveStatus::kNoSequence;
+    done_ = true;
+    result_.trace.push_back(std::move(record));
+    UpdateTotals();
+    return result_.trace.back();
+  }
+  std::vector<int> edges;
+  for (std::size_t i = 0; i + 1 < record.sequence.size(); ++i)
+    edges.push_back(sga.FindEdge(record.sequence[i], record.sequence[i + 1]));
+
+  subgoals_->BeginSequence(edges, ha.task.initial_state, values_, SubgoalRng());
+
+  // Forward: subgoal, then Alg. 2 for each subtask, executing as it goes.
+  plant.SetState(ha.task.initial_location, ha.task.initial_state);
+  Vector entry = ha.task.initial_state;
+  std::vector<sim::TrajectoryPoint> trajectory;
+  double t = 0;
+  bool solved = false;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const int edge = edges[i];
+    const SgaEdge& e = sga.edges[edge];
+    SubtaskRecord sub;
+    sub.edge = edge;
+    sub.entry = entry;
+    tried_[edge] = true;
+    entries_[edge] = entry;
+    failed_[edge] = true;
+    const SubgoalDecision decision = subgoals_->Choose(edges, static_cast<int>(i), entry, values_, SubgoalRng());
+    auto give_up = [&](SubtaskOutcome outcome) {
+      upper_->Record(edge, false);
+      sub.outcome = outcome;
+      sub.end = entry;
+      record.subtasks.push_back(sub);
+    };
+    if (!decision.found) {
+      give_up(SubtaskOutcome::kNoCandidate);
+      break;
+    }
+    ValueFunction& value = values_.ValueFor(edge);
+    value.SetTarget(decision.target);  // weights are kept: what was learned warm-starts the new target
+    sub.target = decision.target;
+    record.subgoals[e.to] = decision.target;
+    if (decision.vetoed) {
+      give_up(SubtaskOutcome::kModelUnreachable);
+      break;
+    }
+    int trial_index = 0;
+    TrialObserver observer;
+    if (on_trial_)
+      observer = [&](const std::vector<sim::TrajectoryPoint>& points) { on_trial_(iteration, edge, trial_index++, points); };
+    const TrainingResult training =
+        TrainSubtask(plant, value, decision.goal, entry, config_, StartRng(), seconds_left_, observer);
+    // The execution: one greedy rollout from the entry, recorded.
+    TrialOptions execute;
+    execute.learn = false;
+    execute.max_seconds = config_.trial_seconds;
+    execute.time_offset = t;
+    execute.record = &trajectory;
+    const TrialResult run = RunTrial(plant, value, decision.goal, entry, config_, execute);
+    seconds_left_ -= run.seconds;
+    t += run.seconds;
+    sub.trials = training.trials;
+    sub.steps = training.steps + run.steps;
+    sub.seconds = training.seconds + run.seconds;
+    sub.end = run.state;
+    sub.outcome = OutcomeOf(run.end);
+    record.subtasks.push_back(sub);
+    const bool reached = run.end == sim::RolloutEnd::kReached;
+    upper_->Record(edge, reached);
+    if (!reached) break;
+    failed_[edge] = false;
+    if (e.transition < 0) {
+      solved = true;
+      break;
+    }
+    if (!plant.Take(e.transition)) {
+      record.subtasks.back().outcome = SubtaskOutcome::kPlantRefused;
+      failed_[edge] = true;
+      break;
+    }
+    entry = plant.State();
+  }
+  result_.final_state = plant.State();
+  result_.final_location = plant.Location();
+  result_.subgoals = record.subgoals;
+  result_.trajectory = std::move(trajectory);
+  result_.trace.push_back(std::move(record));
+  if (solved) {
+    result_.status = SolveStatus::kSolved;
+    result_.solved = true;
+    done_ = true;
+  } else if (seconds_left_ <= 0) {
+    result_.status = SolveStatus::kTimeBudget;
+    done_ = true;
+  } else if (iteration >= config_.max_iterations) {
+    result_.status = SolveStatus::kIterationBudget;
+    done_ = true;
+  }
+  UpdateTotals();
+  return result_.trace.back();
+}
+
+void Run::UpdateTotals() {
+  const Vector centre = automaton_->task.final_set.Center();
+  // No execution yet (no sequence in the first iteration): no final state to measure.
+  result_.final_error = result_.final_state.size() == centre.size()
+                            ? (result_.final_state - centre).lpNorm<Eigen::Infinity>()
+                            : 0.0;
+  result_.sim_steps = plant_->Steps() - steps_before_;
+  result_.sim_seconds = config_.max_sim_seconds - seconds_left_;
+}
+
+SolveResult Run::Solve(const std::function<void(const IterationRecord&)>& on_iteration) {
+  while (!done_) {
+    const IterationRecord& record = Iterate();
+    if (on_iteration) on_iteration(record);
+  }
+  return result_;
+}
+
+}  // namespace anticipate::learning

@@ -1,0 +1,133 @@
+#pragma once
+// One solve of a task (paper Alg. 3, corrected as DESIGN.md says): the upper layer
+// picks a sequence; per subtask, the subgoal policy (Eq. 9) picks the subgoal and
+// Alg. 2 learns to reach it; Eq. 8 feeds the learned values back as SGA rewards;
+// repeat until the final set is reached or a budget is spent.
+//
+// A Run owns everything one solve needs: the plant, the value store, the upper layer,
+// the subgoal policy, the budget (iterations, simulated seconds) and the random
+// streams. It shares the automaton and the SGA (immutable) with its caller.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "learning/learner_config.h"
+#include "learning/outcomes.h"
+#include "learning/subgoal_automaton.h"
+#include "learning/subgoal_policy.h"
+#include "learning/td_learner.h"
+#include "learning/upper_layer.h"
+#include "learning/value_store.h"
+#include "sim/plant.h"
+#include "sim/trajectory.h"
+
+namespace anticipate::learning {
+
+enum class SolveStatus { kSolved, kIterationBudget, kTimeBudget, kNoSequence };
+const char* ToString(SolveStatus status);
+
+struct SubtaskRecord {
+  int edge = -1;
+  SubtaskOutcome outcome = SubtaskOutcome::kTimeOut;
+  int trials = 0;
+  long steps = 0;
+  double seconds = 0;  // simulated, training and execution
+  Vector entry;
+  Vector target;       // empty where no subgoal was found
+  Vector end;
+};
+
+struct IterationRecord {
+  int iteration = 0;                  // 1-based
+  std::vector<double> rewards;        // c per SGA edge (Eq. 8), as given to the upper layer
+  std::vector<double> values;         // W per SGA state by value iteration on `rewards`, for every planner
+  std::vector<int> sequence;          // SGA states
+  std::map<int, Vector> subgoals;     // SGA state -> x_s chosen in this iteration
+  std::vector<SubtaskRecord> subtasks;
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kIterationBudget;
+  bool solved = false;
+  int iterations = 0;
+  std::vector<int> first_sequence;
+  std::vector<int> sequence;          // of the last iteration
+  std::map<int, Vector> subgoals;     // of the last iteration
+  Vector final_state;                 // where the last execution ended
+  int final_location = -1;
+  double final_error = 0;             // |x - x_F|_inf against the final set's centre
+  long sim_steps = 0;                 // plant steps, all trials and rollouts
+  double sim_seconds = 0;             // simulated seconds, all trials and rollouts
+  std::vector<IterationRecord> trace;
+  std::vector<sim::TrajectoryPoint> trajectory;  // the last iteration's execution
+};
+
+// The random streams of a run, one per purpose, each derived from (seed, purpose), so
+// that a change in how often one consumer draws does not shift another's draws.
+enum class RngPurpose : std::uint64_t { kPlanner = 1, kSubgoals = 2, kTrialStarts = 3 };
+sim::Rng MakeStream(std::uint64_t seed, RngPurpose purpose);
+
+class Run {
+ public:
+  // `automaton` and `sga` (built from it) are shared and never changed; they may be
+  // aliasing pointers into an object owning both. The run owns `plant`, which must
+  // simulate `automaton`. The planner is made by name (config.planner) from the
+  // upper-layer registry, the subgoal policy from config (SubgoalPolicyName).
+  // Throws std::invalid_argument on an invalid config.
+  Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<const SubgoalAutomaton> sga,
+      LearnerConfig config, std::uint64_t seed, std::unique_ptr<sim::Plant> plant);
+
+  // One higher-layer iteration: plan, then choose, learn and execute each subtask of
+  // the sequence until one fails or sF is reached. Must not be called once Done().
+  const IterationRecord& Iterate();
+  // Solved, no sequence, or a budget spent.
+  bool Done() const { return done_; }
+  // Iterates until Done(); `on_iteration`, if set, is called after each iteration.
+  SolveResult Solve(const std::function<void(const IterationRecord&)>& on_iteration = {});
+  // All iterations so far (status, totals, trace, last trajectory).
+  const SolveResult& Result() const { return result_; }
+
+  // Called with every trial and rollout of every subtask (iteration from 1, SGA edge,
+  // trial index within the subtask, its trajectory). For --frames-all.
+  using TrialCallback =
+      std::function<void(int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>&)>;
+  void SetTrialCallback(TrialCallback callback) { on_trial_ = std::move(callback); }
+
+  // The value function learned for an SGA edge (null if none yet). For plots.
+  const ValueFunction* ValueOf(int edge) const { return values_.ValueOf(edge); }
+  const ValueStore& values() const { return values_; }
+  const LearnerConfig& config() const { return config_; }
+  const SubgoalAutomaton& sga() const { return *sga_; }
+  // The plant, owned by the run; valid while the run lives.
+  sim::Plant& plant() { return *plant_; }
+
+ private:
+  void UpdateTotals();  // final_error, sim_steps, sim_seconds of result_
+
+  std::shared_ptr<const sim::HybridAutomaton> automaton_;
+  std::shared_ptr<const SubgoalAutomaton> sga_;
+  LearnerConfig config_;
+  std::unique_ptr<sim::Plant> plant_;
+  ValueStore values_;
+  std::unique_ptr<UpperLayer> upper_;
+  std::unique_ptr<SubgoalPolicy> subgoals_;
+  sim::Rng rng_;
+  sim::Rng& PlannerRng() { return rng_; }
+  sim::Rng& SubgoalRng() { return rng_; }
+  sim::Rng& StartRng() { return rng_; }
+  // Budget and progress.
+  long steps_before_;
+  double seconds_left_;
+  bool done_ = false;
+  SolveResult result_;
+  // Eq. 8's record per edge.
+  std::vector<bool> tried_;      // executed at least once
+  std::vector<bool> failed_;     // the last execution missed its subgoal
+  std::vector<Vector> entries_;  // entry state of the last execution
+  TrialCallback on_trial_;
+};
+
+}  // namespace anticipate::learning

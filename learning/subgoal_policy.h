@@ -1,0 +1,59 @@
+#pragma once
+// The subgoal policy: which x_s each subtask of a sequence aims at (paper Eq. 9 and
+// the default's refinements), and whether the subtask is worth learning at all.
+// Implementations (learning/subgoal_policy.cpp):
+//   "whole_guard"  the paper: Eq. 9 over the whole guard, per subtask
+//   "reachable"    the default: Eq. 9 over guard ∩ {entry + what the location can
+//                  move}, after a backward pass over each new sequence that sets every
+//                  subtask's target from the end, so that Eq. 9's V_next already aims
+//                  at this sequence
+// Both veto a subgoal the linear model puts out of reach when config.skip_unreachable.
+// A policy that plans all subgoals of a sequence at once does so in BeginSequence and
+// hands them out in Choose. To add one: implement SubgoalPolicy, add it to the registry
+// in subgoal_policy.cpp.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "learning/learner_config.h"
+#include "learning/subgoal_automaton.h"
+#include "learning/td_learner.h"
+#include "learning/value_store.h"
+
+namespace anticipate::learning {
+
+struct SubgoalDecision {
+  bool found = false;   // false: no candidate (SubtaskOutcome::kNoCandidate); the rest is unset
+  Vector target;        // x_s, inside the edge's guard (the final set's centre into sF)
+  SubtaskGoal goal;     // where the subtask counts as done
+  bool vetoed = false;  // the model puts `target` out of reach from the entry (kModelUnreachable)
+};
+
+class SubgoalPolicy {
+ public:
+  virtual ~SubgoalPolicy() = default;
+  // A new execution of `edges` (SGA edges s0 -> .. -> sF) starts at `entry`. May set
+  // targets in `values` ahead of execution. `rng`: the run's subgoal stream.
+  virtual void BeginSequence(const std::vector<int>& /*edges*/, const Vector& /*entry*/, ValueStore& /*values*/,
+                             sim::Rng& /*rng*/) {}
+  // The subgoal for edges[index], whose subtask starts at `entry` now. Does not set
+  // the target in `values` (the run does, also for a vetoed one).
+  virtual SubgoalDecision Choose(const std::vector<int>& edges, int index, const Vector& entry, ValueStore& values,
+                                 sim::Rng& rng) = 0;
+};
+
+// Makes the policy `name` for `automaton` and `sga` (kept by reference; both must
+// outlive it). Throws std::invalid_argument for an unknown name.
+std::unique_ptr<SubgoalPolicy> MakeSubgoalPolicy(const std::string& name, const sim::HybridAutomaton& automaton,
+                                                 const SubgoalAutomaton& sga, const LearnerConfig& config);
+std::vector<std::string> SubgoalPolicyNames();  // "whole_guard", "reachable"
+// The policy `config` selects: "reachable" with config.reachable_candidates, else "whole_guard".
+std::string SubgoalPolicyName(const LearnerConfig& config);
+
+// Where the subtask of `edge` aiming at `target` ends: within the tolerance
+// (config.reach_tolerance, or a variable's own) of `target` and inside the guard; into
+// sF, inside the final set and within its half-widths in what the location cannot move.
+SubtaskGoal GoalOf(const sim::HybridAutomaton& automaton, const SgaEdge& edge, const Vector& target,
+                   const LearnerConfig& config);
+
+}  // namespace anticipate::learning

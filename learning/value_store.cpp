@@ -1,0 +1,19 @@
+#include "learning/value_store.h"
+
+namespace anticipate::learning {
+
+ValueStore::ValueStore(const sim::HybridAutomaton& automaton, const SubgoalAutomaton& sga, const LearnerConfig& config)
+    : automaton_(automaton), sga_(sga), config_(config), per_edge_(config.per_edge) {}
+
+ValueFunction& ValueStore::ValueFor(int edge) {
+  auto& slot = values_[KeyOf(edge)];
+  if (!slot) slot = std::make_unique<ValueFunction>(automaton_, sga_.edges.at(edge).location, config_);
+  return *slot;
+}
+
+const ValueFunction* ValueStore::ValueOf(int edge) const {
+  const auto it = values_.find(KeyOf(edge));
+  return it == values_.end() ? nullptr : it->second.get();
+}
+
+}  // namespace anticipate::learning

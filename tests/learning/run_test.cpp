@@ -1,0 +1,144 @@
+#include "learning/run.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "tests/paper_scenes.h"
+#include "sim/analytic_plant.h"
+
+namespace anticipate::learning {
+namespace {
+
+// A run on the analytic plant of `automaton` (copied), with the SGA built from it.
+Run MakeRun(const sim::HybridAutomaton& automaton, const LearnerConfig& config, std::uint64_t seed) {
+  auto ha = std::make_shared<const sim::HybridAutomaton>(automaton);
+  auto sga = std::make_shared<const SubgoalAutomaton>(BuildSubgoalAutomaton(*ha));
+  auto plant = std::make_unique<sim::AnalyticPlant>(*ha);
+  return Run(std::move(ha), std::move(sga), config, seed, std::move(plant));
+}
+
+class Arm2dof : public ::testing::TestWithParam<int> {};
+
+TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
+  const auto scene = testing::PaperArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  learning::Run run = MakeRun(scene.automaton, scene.default_config, GetParam());
+  const SolveResult r = run.Solve();
+  ASSERT_TRUE(r.solved) << ToString(r.status);
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
+  EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s12 s23 s34 sF");
+  const double third = std::numbers::pi / 3;
+  // x_s12 at l = 1.1 (the ball); x_s23 about (0.8, 0, 0.8, 0); x_s34 about (0.8, pi/3, 0.8, pi/3).
+  const Vector s12 = r.subgoals.at(sga.FindState("s12"));
+  const Vector s23 = r.subgoals.at(sga.FindState("s23"));
+  const Vector s34 = r.subgoals.at(sga.FindState("s34"));
+  EXPECT_NEAR(s12[0], 1.1, 0.01);
+  EXPECT_NEAR((s23 - (Vector(4) << 0.8, 0, 0.8, 0).finished()).lpNorm<Eigen::Infinity>(), 0, 0.01);
+  EXPECT_NEAR((s34 - (Vector(4) << 0.8, third, 0.8, third).finished()).lpNorm<Eigen::Infinity>(), 0, 0.01);
+  EXPECT_TRUE(scene.automaton.task.final_set.Contains(r.final_state));
+  EXPECT_EQ(r.final_location, 3);
+  EXPECT_LE(r.iterations, scene.default_config.max_iterations);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
+
+TEST(Run, PaperConfigurationEndsWithAnHonestStatusWithinBudget) {
+  const auto scene = testing::PaperArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  LearnerConfig config = scene.paper_config;
+  config.max_iterations = 3;
+  learning::Run run = MakeRun(scene.automaton, config, 1);
+  const SolveResult r = run.Solve();
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
+  if (!r.solved) {
+    EXPECT_EQ(r.status, SolveStatus::kIterationBudget);
+    EXPECT_EQ(r.iterations, 3);
+  }
+  EXPECT_EQ(r.trace.size(), static_cast<std::size_t>(r.iterations));
+}
+
+TEST(Run, UnreachableGoalIsReportedNotSolved) {
+  // The ball cannot be rotated if no transition grabs it: remove 12 and 43.
+  auto scene = testing::PaperArm2dof();
+  auto& ts = scene.automaton.transitions;
+  ts.erase(ts.begin() + 7);  // 43
+  ts.erase(ts.begin());      // 12
+  LearnerConfig config = scene.default_config;
+  config.max_iterations = 4;
+  learning::Run run = MakeRun(scene.automaton, config, 1);
+  const SolveResult r = run.Solve();
+  EXPECT_FALSE(r.solved);
+  EXPECT_NE(r.status, SolveStatus::kSolved);
+  EXPECT_GT(r.final_error, 0.5);
+}
+
+TEST(Run, SameSeedSameTraceDifferentSeedDifferentTrace) {
+  const auto scene = testing::PaperArm2dof();
+  auto run = [&](std::uint64_t seed) { return MakeRun(scene.automaton, scene.default_config, seed).Solve(); };
+  const SolveResult a = run(3), b = run(3), c = run(4);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    EXPECT_EQ(a.trajectory[i].x, b.trajectory[i].x);  // bit for bit
+    EXPECT_EQ(a.trajectory[i].u, b.trajectory[i].u);
+  }
+  EXPECT_EQ(a.sim_steps, b.sim_steps);
+  EXPECT_TRUE(a.sim_steps != c.sim_steps || a.final_state != c.final_state);
+}
+
+TEST(Run, IterateStepsOneIterationAndSolveFinishesTheSameRun) {
+  const auto scene = testing::PaperArm2dof();
+  learning::Run stepped = MakeRun(scene.automaton, scene.default_config, 2);
+  const IterationRecord& first = stepped.Iterate();
+  EXPECT_EQ(first.iteration, 1);
+  EXPECT_EQ(stepped.sga().SequenceNames(first.sequence), "s0 s14 sF");
+  ASSERT_FALSE(first.subtasks.empty());
+  EXPECT_NE(first.subtasks.back().outcome, SubtaskOutcome::kReached);  // s14 cannot grab the ball
+  EXPECT_EQ(stepped.Result().iterations, 1);
+  EXPECT_FALSE(stepped.Done());
+  int seen = 0;
+  const SolveResult rest = stepped.Solve([&](const IterationRecord& it) { EXPECT_EQ(it.iteration, 2 + seen++); });
+  EXPECT_TRUE(stepped.Done());
+  EXPECT_THROW(stepped.Iterate(), std::logic_error);
+  const SolveResult whole = MakeRun(scene.automaton, scene.default_config, 2).Solve();
+  EXPECT_EQ(rest.iterations, whole.iterations);
+  EXPECT_EQ(rest.iterations, seen + 1);
+  EXPECT_EQ(rest.sim_steps, whole.sim_steps);
+  EXPECT_EQ(rest.final_state, whole.final_state);
+  EXPECT_EQ(stepped.plant().Steps(), rest.sim_steps);  // the run owns the plant it stepped
+  EXPECT_NE(stepped.ValueOf(stepped.sga().FindEdge(0, stepped.sga().FindState("s14"))), nullptr);
+}
+
+TEST(Run, RejectsAMissingPlantOrAnUnknownPlanner) {
+  const auto scene = testing::PaperArm2dof();
+  auto ha = std::make_shared<const sim::HybridAutomaton>(scene.automaton);
+  auto sga = std::make_shared<const SubgoalAutomaton>(BuildSubgoalAutomaton(*ha));
+  EXPECT_THROW(learning::Run(ha, sga, scene.default_config, 1, nullptr), std::invalid_argument);
+  LearnerConfig config = scene.default_config;
+  config.planner = "nonsense";
+  EXPECT_THROW(learning::Run(ha, sga, config, 1, std::make_unique<sim::AnalyticPlant>(*ha)), std::invalid_argument);
+}
+
+TEST(SubtaskOutcome, NamesAreTheTraceStrings) {
+  EXPECT_STREQ(ToString(SubtaskOutcome::kReached), "reached");
+  EXPECT_STREQ(ToString(SubtaskOutcome::kTimeOut), "not reached: time out");
+  EXPECT_STREQ(ToString(SubtaskOutcome::kLeftInvariant), "not reached: left invariant");
+  EXPECT_STREQ(ToString(SubtaskOutcome::kNoCandidate), "not reached: no reachable point in the guard");
+  EXPECT_STREQ(ToString(SubtaskOutcome::kModelUnreachable), "not reached: the model puts the subgoal out of reach");
+  EXPECT_STREQ(ToString(SubtaskOutcome::kPlantRefused), "not reached: the plant refused the transition");
+  EXPECT_EQ(OutcomeOf(sim::RolloutEnd::kReached), SubtaskOutcome::kReached);
+  EXPECT_EQ(OutcomeOf(sim::RolloutEnd::kTimeOut), SubtaskOutcome::kTimeOut);
+  EXPECT_EQ(OutcomeOf(sim::RolloutEnd::kLeftInvariant), SubtaskOutcome::kLeftInvariant);
+}
+
+TEST(RandomStreams, DifferPerPurposeAndRepeatPerSeed) {
+  sim::Rng a = MakeStream(7, RngPurpose::kPlanner), b = MakeStream(7, RngPurpose::kPlanner);
+  sim::Rng c = MakeStream(7, RngPurpose::kSubgoals), d = MakeStream(8, RngPurpose::kPlanner);
+  const auto first = a();
+  EXPECT_EQ(first, b());
+  EXPECT_NE(first, c());
+  EXPECT_NE(first, d());
+}
+
+}  // namespace
+}  // namespace anticipate::learning
