@@ -45,7 +45,9 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
       config_(std::move(config)),
       plant_(std::move(plant)),
       values_(*automaton_, *sga_, config_),
-      rng_(seed),
+      planner_rng_(MakeStream(seed, RngPurpose::kPlanner)),
+      subgoal_rng_(MakeStream(seed, RngPurpose::kSubgoals)),
+      start_rng_(MakeStream(seed, RngPurpose::kTrialStarts)),
       tried_(sga_->edges.size(), false),
       failed_(sga_->edges.size(), false),
       entries_(sga_->edges.size()) {
@@ -73,7 +75,7 @@ const IterationRecord& Run::Iterate() {
       record.rewards[e] =
           values_.ValueFor(static_cast<int>(e)).Value(entries_[e]) - (failed_[e] ? config_.failure_penalty : 0.0);
   record.values = RunValueIteration(sga, record.rewards).values;  // the table is printed for every planner
-  record.sequence = upper_->Plan(sga, record.rewards, PlannerRng());
+  record.sequence = upper_->Plan(sga, record.rewards, planner_rng_);
   if (iteration == 1) result_.first_sequence = record.sequence;
   result_.iterations = iteration;
   result_.sequence = record.sequence;
@@ -88,7 +90,7 @@ const IterationRecord& Run::Iterate() {
   for (std::size_t i = 0; i + 1 < record.sequence.size(); ++i)
     edges.push_back(sga.FindEdge(record.sequence[i], record.sequence[i + 1]));
 
-  subgoals_->BeginSequence(edges, ha.task.initial_state, values_, SubgoalRng());
+  subgoals_->BeginSequence(edges, ha.task.initial_state, values_, subgoal_rng_);
 
   // Forward: subgoal, then Alg. 2 for each subtask, executing as it goes.
   plant.SetState(ha.task.initial_location, ha.task.initial_state);
@@ -105,7 +107,7 @@ const IterationRecord& Run::Iterate() {
     tried_[edge] = true;
     entries_[edge] = entry;
     failed_[edge] = true;
-    const SubgoalDecision decision = subgoals_->Choose(edges, static_cast<int>(i), entry, values_, SubgoalRng());
+    const SubgoalDecision decision = subgoals_->Choose(edges, static_cast<int>(i), entry, values_, subgoal_rng_);
     auto give_up = [&](SubtaskOutcome outcome) {
       upper_->Record(edge, false);
       sub.outcome = outcome;
@@ -129,7 +131,7 @@ const IterationRecord& Run::Iterate() {
     if (on_trial_)
       observer = [&](const std::vector<sim::TrajectoryPoint>& points) { on_trial_(iteration, edge, trial_index++, points); };
     const TrainingResult training =
-        TrainSubtask(plant, value, decision.goal, entry, config_, StartRng(), seconds_left_, observer);
+        TrainSubtask(plant, value, decision.goal, entry, config_, start_rng_, seconds_left_, observer);
     // The execution: one greedy rollout from the entry, recorded.
     TrialOptions execute;
     execute.learn = false;

@@ -114,10 +114,9 @@ class Run {
   ValueStore values_;
   std::unique_ptr<UpperLayer> upper_;
   std::unique_ptr<SubgoalPolicy> subgoals_;
-  sim::Rng rng_;
-  sim::Rng& PlannerRng() { return rng_; }
-  sim::Rng& SubgoalRng() { return rng_; }
-  sim::Rng& StartRng() { return rng_; }
+  // One stream per purpose (MakeStream): the planner's sequences, Eq. 9 sampling and
+  // tie-breaks, random trial starts.
+  sim::Rng planner_rng_, subgoal_rng_, start_rng_;
   // Budget and progress.
   long steps_before_;
   double seconds_left_;
