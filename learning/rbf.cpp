@@ -5,6 +5,31 @@
 #include <stdexcept>
 
 namespace anticipate::learning {
+namespace {
+
+// Per-call scratch of `size` elements: on the stack up to N, else on the heap. Not
+// initialised. Keeps Evaluate const and thread-safe without an allocation per call.
+template <class T, std::size_t N>
+class Scratch {
+ public:
+  explicit Scratch(std::size_t size) {
+    if (size > N) {
+      heap_.resize(size);
+      data_ = heap_.data();
+    }
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  T& operator[](std::size_t i) { return data_[i]; }
+  T* data() { return data_; }
+
+ private:
+  T local_[N];
+  std::vector<T> heap_;
+  T* data_ = local_;
+};
+
+}  // namespace
 
 RbfNetwork::RbfNetwork(const sim::Box& box, std::vector<int> dims, const RbfGridConfig& config)
     : dims_(std::move(dims)), config_(config) {
@@ -14,14 +39,6 @@ RbfNetwork::RbfNetwork(const sim::Box& box, std::vector<int> dims, const RbfGrid
   spacing_.resize(d);
   sigma_.resize(d);
   stride_.resize(d);
-  first_.resize(d);
-  sums_.resize(d);
-  dsums_.resize(d);
-  dvalue_.resize(d);
-  j_.resize(d);
-  count_.resize(d);
-  g_.assign(d, std::vector<double>(config.centres));
-  dg_.assign(d, std::vector<double>(config.centres));
   for (int i = d - 1; i >= 0; --i) {
     const int k = dims_[i];
     if (!(box.hi[k] > box.lo[k])) throw std::invalid_argument("RbfNetwork: degenerate box");
@@ -36,10 +53,12 @@ RbfNetwork::RbfNetwork(const sim::Box& box, std::vector<int> dims, const RbfGrid
 double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, RbfFeatures* features) const {
   const int d = static_cast<int>(dims_.size());
   const int n = config_.centres;
-  // Per dimension: active centres, their Gaussians, derivatives, and sums.
+  // Per dimension: first active centre, count, their Gaussians (row i of g, n wide),
+  // derivatives, and sums.
+  Scratch<int, 16> first(d), count(d), j(d);
+  Scratch<double, 16> sums(d), dsums(d), dvalue(d);
+  Scratch<double, 256> g(static_cast<std::size_t>(d) * n), dg(static_cast<std::size_t>(d) * n);
   double sum_all = 1.0;
-  auto& sums = sums_;
-  auto& dsums = dsums_;
   for (int i = 0; i < d; ++i) {
     const double xi = x[dims_[i]];
     const double reach = config_.cutoff * sigma_[i];
@@ -50,22 +69,22 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     if (b < a) {  // far outside the grid: take the nearest centre so V stays defined
       a = b = std::clamp(static_cast<int>(std::lround((xi - lo_[i]) / spacing_[i])), 0, n - 1);
     }
-    first_[i] = a;
-    count_[i] = b - a + 1;
+    first[i] = a;
+    count[i] = b - a + 1;
     double s = 0, ds = 0;
     const double inv_var = 1.0 / (sigma_[i] * sigma_[i]);
-    for (int j = 0; j < count_[i]; ++j) {
-      const double r = xi - (lo_[i] + (a + j) * spacing_[i]);
-      const double g = std::exp(-0.5 * r * r * inv_var);
-      g_[i][j] = g;
-      dg_[i][j] = -r * inv_var * g;
-      s += g;
-      ds += dg_[i][j];
+    for (int c = 0; c < count[i]; ++c) {
+      const double r = xi - (lo_[i] + (a + c) * spacing_[i]);
+      const double gauss = std::exp(-0.5 * r * r * inv_var);
+      g[i * n + c] = gauss;
+      dg[i * n + c] = -r * inv_var * gauss;
+      s += gauss;
+      ds += dg[i * n + c];
     }
     if (s < 1e-300) {  // underflow far from the grid: use the nearest centre at full weight
-      s = g_[i][0] = 1.0;
-      ds = dg_[i][0] = 0.0;
-      count_[i] = 1;
+      s = g[i * n + 0] = 1.0;
+      ds = dg[i * n + 0] = 0.0;
+      count[i] = 1;
     }
     sums[i] = s;
     dsums[i] = ds;
@@ -75,28 +94,26 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
   // tight loop: sum w g and sum w g' along it, then scale by the outer product.
   const double scale = config_.normalised ? 1.0 / sum_all : 1.0;
   const int last = d - 1;
-  const int inner = count_[last];
-  const double* g_last = g_[last].data();
-  const double* dg_last = dg_[last].data();
+  const int inner = count[last];
+  const double* g_last = g.data() + last * n;
+  const double* dg_last = dg.data() + last * n;
   std::size_t total = inner;
-  for (int i = 0; i < last; ++i) total *= count_[i];
+  for (int i = 0; i < last; ++i) total *= count[i];
   if (features) {
     features->index.resize(total);
     features->value.resize(total);
   }
   double value = 0;
-  auto& dvalue = dvalue_;
-  auto& j = j_;
-  std::fill(dvalue.begin(), dvalue.end(), 0.0);
-  std::fill(j.begin(), j.end(), 0);
+  std::fill(dvalue.data(), dvalue.data() + d, 0.0);
+  std::fill(j.data(), j.data() + d, 0);
   std::size_t written = 0;
   for (;;) {
     // Outer product over dimensions 0..last-1, and with one factor differentiated.
-    int base = first_[last] * stride_[last];
+    int base = first[last] * stride_[last];
     double outer = 1.0;
     for (int i = 0; i < last; ++i) {
-      base += (first_[i] + j[i]) * stride_[i];
-      outer *= g_[i][j[i]];
+      base += (first[i] + j[i]) * stride_[i];
+      outer *= g[i * n + j[i]];
     }
     const double* w_row = w.data() + base;
     double s0 = 0, s1 = 0;
@@ -108,9 +125,9 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     if (gradient) {
       dvalue[last] += outer * s1;
       for (int i = 0; i < last; ++i) {
-        double partial = dg_[i][j[i]];
+        double partial = dg[i * n + j[i]];
         for (int m = 0; m < last; ++m)
-          if (m != i) partial *= g_[m][j[m]];
+          if (m != i) partial *= g[m * n + j[m]];
         dvalue[i] += partial * s0;
       }
     }
@@ -124,7 +141,7 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     }
     int i = last - 1;
     for (; i >= 0; --i) {
-      if (++j[i] < count_[i]) break;
+      if (++j[i] < count[i]) break;
       j[i] = 0;
     }
     if (i < 0) break;

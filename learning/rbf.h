@@ -35,8 +35,9 @@ class RbfNetwork {
   const std::vector<int>& dims() const { return dims_; }
 
   // V(x) = sum_k w_k phi_k(x). Writes dV/dx (full state dimension) into `gradient`
-  // and the active features into `features` where they are not null. Not thread-safe
-  // (uses scratch buffers); use one network per thread.
+  // and the active features into `features` where they are not null. Safe to call
+  // from several threads at once: its scratch is per call (on the stack up to
+  // 16 dimensions and 256 centres in all, on the heap beyond).
   double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const;
 
  private:
@@ -45,11 +46,6 @@ class RbfNetwork {
   std::vector<double> lo_, spacing_, sigma_;
   std::vector<int> stride_;
   int size_ = 1;
-  // Scratch, per dimension: first active centre, count, Gaussian values and derivatives.
-  mutable std::vector<int> first_, count_;
-  mutable std::vector<std::vector<double>> g_, dg_;
-  mutable std::vector<double> sums_, dsums_, dvalue_;
-  mutable std::vector<int> j_;
 };
 
 }  // namespace anticipate::learning

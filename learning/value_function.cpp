@@ -87,8 +87,9 @@ double ValueFunction::LearnedReward(const Vector& x, const Vector& u) const {
 }
 
 Vector ValueFunction::Control(const Vector& x) const {
-  Value(x, &scratch_gradient_, nullptr);
-  return ControlFromGradient(scratch_gradient_);
+  Vector gradient;  // per call: Control is const and may run on several threads
+  Value(x, &gradient, nullptr);
+  return ControlFromGradient(gradient);
 }
 
 Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {

@@ -55,7 +55,6 @@ class ValueFunction {
   Vector limits_;
   Vector target_;
   bool has_target_ = false;
-  mutable Vector scratch_gradient_;
 };
 
 }  // namespace anticipate::learning
