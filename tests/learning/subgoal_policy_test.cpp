@@ -1,0 +1,163 @@
+#include "learning/subgoal_policy.h"
+
+#include <gtest/gtest.h>
+
+#include "learning/linear_model.h"
+#include "tests/learning/small_automata.h"
+#include "tests/paper_scenes.h"
+
+namespace anticipate::learning {
+namespace {
+
+// The contract every registered subgoal policy keeps, over a whole sequence of the
+// paper's 2-DOF scene and of a chain whose y no location can move.
+struct Case {
+  std::string policy;
+  std::string automaton;  // "arm2dof" or "chain"
+};
+
+struct Problem {
+  sim::HybridAutomaton ha;
+  SubgoalAutomaton sga;
+  LearnerConfig config;
+  std::vector<int> edges;  // of the sequence exercised
+};
+
+Problem MakeProblem(const std::string& automaton) {
+  Problem s;
+  std::string sequence;
+  if (automaton == "chain") {
+    s.ha = testing::Chain(3);
+    s.config = DefaultConfig();
+    sequence = "s0 s12 s23 sF";
+  } else {
+    const auto scene = testing::PaperArm2dof();
+    s.ha = scene.automaton;
+    s.config = scene.default_config;
+    sequence = "s0 s12 s23 s34 sF";
+  }
+  s.config.subgoal_samples = 300;  // enough for the contract, quick
+  s.config.skip_unreachable = true;
+  s.sga = BuildSubgoalAutomaton(s.ha);
+  std::vector<int> states;
+  for (std::size_t at = 0, next; at < sequence.size(); at = next + 1) {
+    next = sequence.find(' ', at);
+    if (next == std::string::npos) next = sequence.size();
+    states.push_back(s.sga.FindState(sequence.substr(at, next - at)));
+  }
+  for (std::size_t i = 0; i + 1 < states.size(); ++i) s.edges.push_back(s.sga.FindEdge(states[i], states[i + 1]));
+  return s;
+}
+
+// The part of target - entry the location cannot move, per coordinate.
+Vector Stuck(const sim::HybridAutomaton& ha, int location, const Vector& target, const Vector& entry) {
+  const Matrix basis = ReachableBasis(ha.locations[location]);
+  const Vector offset = target - entry;
+  return (offset - basis * (basis.transpose() * offset)).cwiseAbs();
+}
+
+// Chooses every subgoal of the sequence, entering each subtask at the previous target
+// (after its transition's reset), as an ideal lower layer would.
+std::vector<SubgoalDecision> ChooseAll(const Problem& s, const std::string& policy, std::uint64_t seed) {
+  auto p = MakeSubgoalPolicy(policy, s.ha, s.sga, s.config);
+  ValueStore values(s.ha, s.sga, s.config);
+  sim::Rng rng(seed);
+  Vector entry = s.ha.task.initial_state;
+  p->BeginSequence(s.edges, entry, values, rng);
+  std::vector<SubgoalDecision> out;
+  for (int i = 0; i < static_cast<int>(s.edges.size()); ++i) {
+    out.push_back(p->Choose(s.edges, i, entry, values, rng));
+    const SubgoalDecision& d = out.back();
+    if (!d.found) break;
+    values.ValueFor(s.edges[i]).SetTarget(d.target);
+    const int t = s.sga.edges[s.edges[i]].transition;
+    if (t >= 0) entry = s.ha.transitions[t].reset.Apply(d.target);
+  }
+  return out;
+}
+
+class SubgoalPolicyContract : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SubgoalPolicyContract, SubgoalsLieInTheirGuardsAndVetoesMatchTheModel) {
+  const Problem s = MakeProblem(GetParam().automaton);
+  const auto decisions = ChooseAll(s, GetParam().policy, 3);
+  ASSERT_EQ(decisions.size(), s.edges.size());
+  Vector entry = s.ha.task.initial_state;
+  for (std::size_t i = 0; i < decisions.size(); ++i) {
+    const SubgoalDecision& d = decisions[i];
+    const SgaEdge& e = s.sga.edges[s.edges[i]];
+    ASSERT_TRUE(d.found) << "subtask " << i;
+    if (e.transition >= 0) {
+      EXPECT_TRUE(s.ha.Guard(e.transition).Contains(d.target, 1e-9)) << "subtask " << i;
+    } else {
+      EXPECT_EQ(d.target, s.ha.task.final_set.Center());
+    }
+    EXPECT_TRUE(d.goal.Reached(d.target)) << "the goal holds at its own target, subtask " << i;
+    // Not vetoed means the model can reach it from the entry; vetoed means it cannot.
+    const bool reachable = (Stuck(s.ha, e.location, d.target, entry).array() <= d.goal.tolerance.array()).all();
+    EXPECT_EQ(d.vetoed, !reachable) << "subtask " << i;
+    if (e.transition >= 0) entry = s.ha.transitions[e.transition].reset.Apply(d.target);
+  }
+}
+
+TEST_P(SubgoalPolicyContract, IsDeterministicPerSeed) {
+  const Problem s = MakeProblem(GetParam().automaton);
+  const auto a = ChooseAll(s, GetParam().policy, 9), b = ChooseAll(s, GetParam().policy, 9);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].found, b[i].found);
+    EXPECT_EQ(a[i].target, b[i].target);  // bit for bit
+    EXPECT_EQ(a[i].vetoed, b[i].vetoed);
+  }
+}
+
+std::vector<Case> Cases() {
+  std::vector<Case> cases;
+  for (const auto& name : SubgoalPolicyNames())
+    for (const char* automaton : {"arm2dof", "chain"}) cases.push_back({name, automaton});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, SubgoalPolicyContract, ::testing::ValuesIn(Cases()),
+                         [](const auto& info) { return info.param.policy + "_" + info.param.automaton; });
+
+TEST(SubgoalPolicy, ReachableCandidatesStayWithinWhatTheLocationMoves) {
+  // On the chain, y never moves: the reachable policy keeps y at the entry's, never
+  // vetoes; the whole guard samples y over [-1, 1] and the model vetoes that.
+  const Problem s = MakeProblem("chain");
+  for (const auto& d : ChooseAll(s, "reachable", 4)) {
+    ASSERT_TRUE(d.found);
+    EXPECT_NEAR(d.target[1], 0.0, 1e-12);
+    EXPECT_FALSE(d.vetoed);
+  }
+  const auto whole = ChooseAll(s, "whole_guard", 4);
+  EXPECT_TRUE(whole.front().vetoed);
+}
+
+TEST(SubgoalPolicy, ReachableBackwardPassSetsEveryTargetBeforeExecution) {
+  const Problem s = MakeProblem("arm2dof");
+  ValueStore values(s.ha, s.sga, s.config);
+  sim::Rng rng(1);
+  MakeSubgoalPolicy("reachable", s.ha, s.sga, s.config)->BeginSequence(s.edges, s.ha.task.initial_state, values, rng);
+  for (int edge : s.edges) {
+    ASSERT_NE(values.ValueOf(edge), nullptr);
+    EXPECT_TRUE(values.ValueOf(edge)->HasTarget());
+  }
+  ValueStore untouched(s.ha, s.sga, s.config);
+  MakeSubgoalPolicy("whole_guard", s.ha, s.sga, s.config)->BeginSequence(s.edges, s.ha.task.initial_state, untouched, rng);
+  EXPECT_EQ(untouched.Size(), 0);  // the paper's rule has no backward pass
+}
+
+TEST(SubgoalPolicy, RegistryAndConfigSelection) {
+  EXPECT_EQ(SubgoalPolicyNames(), (std::vector<std::string>{"whole_guard", "reachable"}));
+  LearnerConfig c = PaperConfig();
+  EXPECT_EQ(SubgoalPolicyName(c), "whole_guard");
+  c.reachable_candidates = true;
+  EXPECT_EQ(SubgoalPolicyName(c), "reachable");
+  const auto ha = testing::Chain(2);
+  const auto sga = BuildSubgoalAutomaton(ha);
+  EXPECT_THROW(MakeSubgoalPolicy("sequence", ha, sga, c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace anticipate::learning
