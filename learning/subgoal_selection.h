@@ -1,6 +1,7 @@
 #pragma once
 // Paper Eq. 9: x_s = argmax over the guard of V_next(r(x)), by seeded uniform sampling
-// of the candidate set plus a pattern search; ties broken at random with the run's rng.
+// of the candidate set plus a pattern search; ties broken at random with the
+// given stream (the run's subgoal stream).
 #include <functional>
 
 #include "sim/polytope.h"

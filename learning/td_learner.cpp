@@ -126,7 +126,7 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     // what an earlier iteration learned), training could only make it worse.
     out.rollout = RunTrial(plant, value, goal, entry, config, greedy);
     account(out.rollout);
-    out.reached = out.rollout.end == TrialEnd::kReached;
+    out.reached = out.rollout.end == sim::RolloutEnd::kReached;
     if (out.reached) return out;
   }
   for (;;) {
@@ -138,7 +138,7 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     }
     out.rollout = RunTrial(plant, value, goal, entry, config, greedy);
     account(out.rollout);
-    out.reached = out.rollout.end == TrialEnd::kReached;
+    out.reached = out.rollout.end == sim::RolloutEnd::kReached;
     if (out.reached || !config.train_until_reached || out.trials + config.trials > config.max_trials ||
         seconds_left <= 0)
       return out;

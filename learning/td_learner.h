@@ -22,12 +22,10 @@ struct SubtaskGoal {
   bool Reached(const Vector& x) const;
 };
 
-// A trial ends as a rollout does (sim/simulator.h): one enum for both.
-using TrialEnd = sim::RolloutEnd;
 using sim::TrajectoryPoint;
 
 struct TrialResult {
-  TrialEnd end = TrialEnd::kTimeOut;
+  sim::RolloutEnd end = sim::RolloutEnd::kTimeOut;  // a trial ends as the rollout it is
   double seconds = 0;  // simulated
   long steps = 0;
   Vector state;        // last state (before any reset)
@@ -58,7 +56,8 @@ struct TrainingResult {
 // Alg. 2: config.trials trials of config.trial_seconds from `entry` (and, with
 // config.random_starts, from uniform states the location can reach from it), then a
 // greedy rollout. With config.train_until_reached, more batches follow until the
-// rollout reaches or config.max_trials is spent. Stops early once `seconds_left`
+// rollout reaches or config.max_trials is spent. `rng` draws the random starts (the
+// run's trial-start stream). Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
 // `on_trial`, where set, receives the trajectory of every trial and rollout.
 using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;

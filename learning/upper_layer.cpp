@@ -1,7 +1,6 @@
 #include "learning/upper_layer.h"
 
 #include <functional>
-#include <map>
 #include <stdexcept>
 
 #include "learning/planners.h"

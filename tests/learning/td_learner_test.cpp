@@ -92,7 +92,7 @@ TEST_P(SingleLocation, ReachingTaskIsLearned) {
   TrialOptions greedy;
   greedy.learn = false;
   if (!GetParam()) {
-    EXPECT_NE(RunTrial(plant, v, goal, Vector::Constant(1, 0.1), config, greedy).end, TrialEnd::kReached);
+    EXPECT_NE(RunTrial(plant, v, goal, Vector::Constant(1, 0.1), config, greedy).end, sim::RolloutEnd::kReached);
   }
   const auto result = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
   EXPECT_TRUE(result.reached) << ToString(result.rollout.end) << " at " << result.rollout.state[0];
