@@ -55,9 +55,17 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
   const int n = config_.centres;
   // Per dimension: first active centre, count, their Gaussians (row i of g, n wide),
   // derivatives, and sums.
-  Scratch<int, 16> first(d), count(d), j(d);
-  Scratch<double, 16> sums(d), dsums(d), dvalue(d);
-  Scratch<double, 256> g(static_cast<std::size_t>(d) * n), dg(static_cast<std::size_t>(d) * n);
+  const std::size_t grid = static_cast<std::size_t>(d) * n;
+  Scratch<int, 3 * 16> ints(3 * static_cast<std::size_t>(d));
+  Scratch<double, 3 * 16 + 2 * 256> doubles(3 * static_cast<std::size_t>(d) + 2 * grid);
+  int* const first = ints.data();
+  int* const count = first + d;
+  int* const j = count + d;
+  double* const sums = doubles.data();
+  double* const dsums = sums + d;
+  double* const dvalue = dsums + d;
+  double* const g = dvalue + d;
+  double* const dg = g + grid;
   double sum_all = 1.0;
   for (int i = 0; i < d; ++i) {
     const double xi = x[dims_[i]];
@@ -95,8 +103,8 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
   const double scale = config_.normalised ? 1.0 / sum_all : 1.0;
   const int last = d - 1;
   const int inner = count[last];
-  const double* g_last = g.data() + last * n;
-  const double* dg_last = dg.data() + last * n;
+  const double* g_last = g + last * n;
+  const double* dg_last = dg + last * n;
   std::size_t total = inner;
   for (int i = 0; i < last; ++i) total *= count[i];
   if (features) {
@@ -104,8 +112,8 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     features->value.resize(total);
   }
   double value = 0;
-  std::fill(dvalue.data(), dvalue.data() + d, 0.0);
-  std::fill(j.data(), j.data() + d, 0);
+  std::fill(dvalue, dvalue + d, 0.0);
+  std::fill(j, j + d, 0);
   std::size_t written = 0;
   for (;;) {
     // Outer product over dimensions 0..last-1, and with one factor differentiated.
