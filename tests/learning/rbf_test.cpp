@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+#include <vector>
+
 namespace anticipate::learning {
 namespace {
 
@@ -47,6 +50,49 @@ TEST(Rbf, CutOffSkipsFarCentres) {
   net.Evaluate(Vector::Zero(10000), Vector::Constant(4, 0.5), nullptr, &f);
   EXPECT_LE(f.index.size(), 5u * 5u * 5u * 5u);
   EXPECT_GE(f.index.size(), 4u * 4u * 4u * 4u);
+}
+
+TEST(Rbf, EvaluateIsSafeFromSeveralThreadsAtOnce) {
+  // One const network shared by four threads gives what one thread gives, bit for bit.
+  const RbfNetwork net(UnitBox(3), {0, 1, 2}, {8, 1.0, 3.0, true});
+  const Vector w = Vector::LinSpaced(net.Size(), -1.0, 1.0);
+  auto point = [](int i) { return (Vector(3) << (i % 17) / 17.0, (i % 5) / 5.0, (i % 11) / 11.0).finished(); };
+  constexpr int kPoints = 2000;
+  std::vector<double> serial(kPoints);
+  std::vector<Vector> serial_gradient(kPoints);
+  for (int i = 0; i < kPoints; ++i) serial[i] = net.Evaluate(w, point(i), &serial_gradient[i], nullptr);
+  std::vector<std::vector<double>> values(4, std::vector<double>(kPoints));
+  std::vector<std::vector<Vector>> gradients(4, std::vector<Vector>(kPoints));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      RbfFeatures features;
+      for (int i = 0; i < kPoints; ++i) values[t][i] = net.Evaluate(w, point(i), &gradients[t][i], &features);
+    });
+  for (auto& thread : threads) thread.join();
+  for (int t = 0; t < 4; ++t)
+    for (int i = 0; i < kPoints; ++i) {
+      ASSERT_EQ(values[t][i], serial[i]) << "thread " << t << ", point " << i;
+      ASSERT_EQ(gradients[t][i], serial_gradient[i]);
+    }
+}
+
+TEST(Rbf, ManyDimensionsUseHeapScratchAndStayConsistent) {
+  // 17 dimensions exceed the on-stack scratch; V must still be sum w_k phi_k.
+  const int n = 17;
+  std::vector<int> dims(n);
+  for (int i = 0; i < n; ++i) dims[i] = i;
+  const RbfNetwork net(UnitBox(n), dims, {2, 1.0, 1.2, true});
+  const Vector w = Vector::LinSpaced(net.Size(), 0.0, 1.0);
+  const Vector x = Vector::Constant(n, 0.3);
+  RbfFeatures f;
+  Vector gradient;
+  const double v = net.Evaluate(w, x, &gradient, &f);
+  double sum = 0;
+  for (std::size_t k = 0; k < f.index.size(); ++k) sum += w[f.index[k]] * f.value[k];
+  EXPECT_NEAR(v, sum, 1e-12);
+  EXPECT_EQ(gradient.size(), n);
+  EXPECT_TRUE(gradient.allFinite());
 }
 
 }  // namespace
