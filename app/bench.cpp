@@ -19,7 +19,7 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "learning/hierarchical_learner.h"
+#include "learning/run.h"
 #include "scenes/chain.h"
 #include "scenes/scene_loader.h"
 #include "sim/plants.h"
@@ -41,18 +41,19 @@ struct RunResult {
 
 RunResult RunOnce(const scenes::Scene& scene, const std::string& backend, const learning::LearnerConfig& config,
                   std::uint64_t seed) {
-  const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
-  const std::unique_ptr<sim::Plant> plant = sim::MakePlant(backend, scene.automaton, scene.world);
+  auto automaton = std::make_shared<const sim::HybridAutomaton>(scene.automaton);
+  auto sga = std::make_shared<const learning::SubgoalAutomaton>(learning::BuildSubgoalAutomaton(scene.automaton));
+  std::unique_ptr<sim::Plant> plant = sim::MakePlant(backend, *automaton, scene.world);
   const auto start = std::chrono::steady_clock::now();
-  learning::HierarchicalLearner learner(scene.automaton, sga, config, seed);
-  const auto r = learner.Solve(*plant);
+  learning::Run run(std::move(automaton), std::move(sga), config, seed, std::move(plant));
+  const auto r = run.Solve();
   RunResult out;
   out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.solved = r.solved;
   out.iterations = r.iterations;
   out.sim_seconds = r.sim_seconds;
   out.steps = r.sim_steps;
-  const sim::PhysicsWorld* physics = plant->Physics();
+  const sim::PhysicsWorld* physics = run.plant().Physics();
   out.physics_steps = physics ? physics->PhysicsSteps() : r.sim_steps;
   return out;
 }

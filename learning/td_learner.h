@@ -7,6 +7,8 @@
 
 #include "learning/value_function.h"
 #include "sim/plant.h"
+#include "sim/simulator.h"
+#include "sim/trajectory.h"
 
 namespace anticipate::learning {
 
@@ -20,18 +22,10 @@ struct SubtaskGoal {
   bool Reached(const Vector& x) const;
 };
 
-enum class TrialEnd { kReached, kLeftInvariant, kTimeOut };
-const char* ToString(TrialEnd end);
-
-struct TrajectoryPoint {
-  double t;      // s since the start of the run
-  int location;
-  Vector x;
-  Vector u;
-};
+using sim::TrajectoryPoint;
 
 struct TrialResult {
-  TrialEnd end = TrialEnd::kTimeOut;
+  sim::RolloutEnd end = sim::RolloutEnd::kTimeOut;  // a trial ends as the rollout it is
   double seconds = 0;  // simulated
   long steps = 0;
   Vector state;        // last state (before any reset)
@@ -45,9 +39,9 @@ struct TrialOptions {
   std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
 };
 
-// One trial from x0 in V's location: steps the plant with the control law of V until
+// One trial from x0 in V's location: a sim::Rollout with the control law of V until
 // the goal is reached, the invariant is left or time runs out, updating V's weights
-// when options.learn.
+// after every step when options.learn.
 TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
                      const LearnerConfig& config, const TrialOptions& options);
 
@@ -62,7 +56,8 @@ struct TrainingResult {
 // Alg. 2: config.trials trials of config.trial_seconds from `entry` (and, with
 // config.random_starts, from uniform states the location can reach from it), then a
 // greedy rollout. With config.train_until_reached, more batches follow until the
-// rollout reaches or config.max_trials is spent. Stops early once `seconds_left`
+// rollout reaches or config.max_trials is spent. `rng` draws the random starts (the
+// run's trial-start stream). Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
 // `on_trial`, where set, receives the trajectory of every trial and rollout.
 using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;
