@@ -226,7 +226,7 @@ int RunBench(const std::vector<std::string>& args) {
     rates = {120};
   }
   std::vector<scenes::Scene> scene_list;
-  for (const auto& path : Split(vm["scenes"].as<std::string>())) scene_list.push_back(scenes::LoadScene(path));
+  for (const auto& path : Split(vm["scenes"].as<std::string>())) scene_list.push_back(*scenes::LoadScene(path));
 
   const bool tty = isatty(STDERR_FILENO);
   std::vector<json> rows;
@@ -267,7 +267,7 @@ int RunBench(const std::vector<std::string>& args) {
     // The same seeds on one thread and on `threads`, analytic and Bullet alike.
     const auto& scene = scene_list.front();
     const std::string backend = scene.world.present ? "bullet" : "analytic";
-    learning::LearnerConfig config = scene.default_config;
+    learning::LearnerConfig config = scene.Config("default");
     const int n = std::max(seeds, 2 * threads);
     const int saved = threads;
     threads = 1;
@@ -284,22 +284,23 @@ int RunBench(const std::vector<std::string>& args) {
     // (early_stopping off) so that the learner's own cost shows.
     const auto& scene = scene_list.front();
     for (int c : centres) {
-      learning::LearnerConfig config = scene.default_config;
+      learning::LearnerConfig config = scene.Config("default");
       config.rbf_centres = c;
       config.early_stopping = false;
       if (quick) config.max_iterations = std::min(config.max_iterations, 4);
       group(scene, "analytic", config, "default", "centres=" + std::to_string(c), std::min(seeds, 5));
     }
     for (int r : rates) {
-      learning::LearnerConfig config = scene.default_config;
+      learning::LearnerConfig config = scene.Config("default");
       config.time_step = 1.0 / r;
       config.early_stopping = false;
       if (quick) config.max_iterations = std::min(config.max_iterations, 4);
       group(scene, "analytic", config, "default", "dt=1/" + std::to_string(r), std::min(seeds, 5));
     }
     for (int n : chains) {
-      const scenes::Scene chain = scenes::LoadSceneFromString(scenes::ChainSceneText(n), "chain" + std::to_string(n));
-      learning::LearnerConfig config = chain.default_config;  // as shipped: the chain's cost, not TD's
+      const auto compiled = scenes::Compile(scenes::ChainSceneSpec(n), "chain" + std::to_string(n));
+      const scenes::Scene& chain = *compiled;
+      learning::LearnerConfig config = chain.Config("default");  // as shipped: the chain's cost, not TD's
       config.max_iterations = 3;
       group(chain, "analytic", config, "default", "locations=" + std::to_string(n), std::min(seeds, 3));
     }

@@ -36,7 +36,8 @@ int RunCheck(const std::vector<std::string>& args) {
   if (!ParseScene("check", "Validates a scene file and prints its hybrid automaton and subgoal automaton.",
                          args, options, vm))
     return 0;
-  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const scenes::Scene& scene = *loaded;
   PrintAutomaton(std::cout, scene.automaton);
   PrintSubgoalAutomaton(std::cout, learning::BuildSubgoalAutomaton(scene.automaton));
   std::cout << "ok: " << scene.path << "\n";
@@ -51,7 +52,8 @@ int RunPlan(const std::vector<std::string>& args) {
   if (!ParseScene("plan", "Runs the first value iteration (Alg. 1) with every SGA reward at its initial value.",
                          args, options, vm))
     return 0;
-  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const scenes::Scene& scene = *loaded;
   const auto& config = scene.Config(vm["config"].as<std::string>());
   const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
   const std::vector<double> rewards(sga.edges.size(), config.initial_reward);
@@ -80,7 +82,7 @@ int RunChain(const std::vector<std::string>& args) {
   if (!vm.count("locations")) throw po::error("missing the N argument (see --help)");
   const int n = vm["locations"].as<int>();
   if (n < 2 || n > 1000) throw po::error("N must be in 2..1000, got " + std::to_string(n));
-  std::cout << scenes::ChainSceneText(n);
+  std::cout << scenes::WriteSceneYaml(scenes::ChainSceneSpec(n));
   return 0;
 }
 

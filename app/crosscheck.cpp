@@ -30,13 +30,14 @@ int RunCrosscheck(const std::vector<std::string>& args) {
   if (seed < 0) throw po::error("--seed must be >= 0");
   if (!(seconds > 0 && seconds <= 600)) throw po::error("--seconds must be in (0, 600]");
   if (!(tolerance > 0)) throw po::error("--tolerance must be > 0");
-  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const scenes::Scene& scene = *loaded;
   const auto& ha = scene.automaton;
   sim::AnalyticPlant analytic(ha);
   sim::BulletPlant bullet(ha, scene.world);
   sim::CrosscheckOptions o;
   o.seconds = seconds;
-  o.time_step = scene.default_config.time_step;
+  o.time_step = scene.Config("default").time_step;
   bool ok = true;
   std::cout << "location  seconds  max divergence  variable\n";
   for (const auto& d : sim::Crosscheck(ha, analytic, bullet, static_cast<std::uint64_t>(seed), o)) {

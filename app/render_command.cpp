@@ -48,7 +48,8 @@ int RunRender(const std::vector<std::string>& args) {
       throw std::runtime_error((dir / "summary.json").string() + ": " + e.what());
     }
   }
-  const scenes::Scene scene = scenes::LoadScene(scene_path);
+  const auto loaded = scenes::LoadScene(scene_path);
+  const scenes::Scene& scene = *loaded;
   const auto trajectory = ReadTrajectory((dir / "trajectory.csv").string(), scene.automaton);
   WriteFrames(scene, trajectory, dir, ParseFrameOptions(vm));
   return 0;

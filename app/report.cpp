@@ -58,7 +58,7 @@ void PrintAutomaton(std::ostream& out, const sim::HybridAutomaton& ha) {
     if (tr.guard_constraints.empty()) out << "the invariant";
     for (std::size_t i = 0; i < tr.guard_constraints.size(); ++i)
       out << (i ? " and " : "") << ConstraintText(ha, tr.guard_constraints[i]);
-    for (const auto& action : tr.reset.actions) out << ", " << action.verb << " " << action.object;
+    for (const auto& action : tr.reset.actions) out << ", " << sim::ToString(action.verb) << " " << action.object;
     if (!tr.reset.map.isIdentity() || !tr.reset.offset.isZero()) out << ", affine reset";
     out << "\n";
   }

@@ -132,7 +132,8 @@ int RunSolve(const std::vector<std::string>& args) {
   const std::string backend = vm["backend"].as<std::string>();
   if (backend != "analytic" && backend != "bullet")
     throw po::error("unknown --backend '" + backend + "' (available: bullet, analytic)");
-  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const scenes::Scene& scene = *loaded;
   learning::LearnerConfig config = scene.Config(vm["config"].as<std::string>());
   if (vm.count("planner")) {
     config.planner = vm["planner"].as<std::string>();

@@ -17,7 +17,7 @@ namespace {
 using namespace anticipate;
 
 const scenes::Scene& Arm2dof() {
-  static const scenes::Scene scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  static const scenes::Scene scene = *scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
   return scene;
 }
 
@@ -57,12 +57,12 @@ void RunLearnerSteps(benchmark::State& state, const learning::LearnerConfig& con
 }
 
 // The default configuration: V_model plus a 2-D RBF over (phi, phi_B).
-void BM_LearnerStepAnalytic(benchmark::State& state) { RunLearnerSteps(state, Arm2dof().default_config); }
+void BM_LearnerStepAnalytic(benchmark::State& state) { RunLearnerSteps(state, Arm2dof().Config("default")); }
 BENCHMARK(BM_LearnerStepAnalytic)->Unit(benchmark::kMillisecond);
 
 // An RBF over all four coordinates, 10 centres each (10^4 weights), cut-off 2 or 3 sigma.
 void BM_LearnerStep10kCentres(benchmark::State& state) {
-  learning::LearnerConfig config = Arm2dof().paper_config;
+  learning::LearnerConfig config = Arm2dof().Config("paper");
   config.rbf_centres = 10;
   config.rbf_cutoff = static_cast<double>(state.range(0));
   RunLearnerSteps(state, config);

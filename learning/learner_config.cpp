@@ -1,12 +1,21 @@
 #include "learning/learner_config.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <type_traits>
 #include <sstream>
 #include <stdexcept>
 
 namespace anticipate::learning {
 
 namespace {
+std::string Join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += std::string(out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 void Require(bool ok, const char* field, double value, const char* rule) {
   if (ok) return;
   std::ostringstream out;
@@ -35,8 +44,107 @@ void LearnerConfig::Validate() const {
   Require(finite(reach_tolerance) && reach_tolerance > 0, "reach_tolerance", reach_tolerance, "> 0");
   Require(finite(unremovable_weight) && unremovable_weight > 0, "unremovable_weight", unremovable_weight, "> 0");
   Require(max_trials >= trials, "max_trials", max_trials, ">= trials");
-  if (planner != "value_iteration" && planner != "random" && planner != "dirl")
-    throw std::invalid_argument("learner setting 'planner' = '" + planner + "' is unknown (value_iteration, random, dirl)");
+  const auto& planners = PlannerNames();
+  if (std::find(planners.begin(), planners.end(), planner) == planners.end())
+    throw std::invalid_argument("learner setting 'planner' = '" + planner + "' is unknown (" + Join(planners) + ")");
+}
+
+const std::vector<std::string>& PlannerNames() {
+  static const std::vector<std::string> names = {"value_iteration", "random", "dirl"};
+  return names;
+}
+
+namespace {
+
+std::string Text(bool v) { return v ? "true" : "false"; }
+std::string Text(int v) { return std::to_string(v); }
+// The shortest text that reads back to the same double (to_chars' guarantee).
+std::string Text(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, result.ptr);
+}
+std::string Text(const std::string& v) { return v; }
+
+const char* TypeName(bool) { return "bool"; }
+const char* TypeName(int) { return "int"; }
+const char* TypeName(double) { return "double"; }
+const char* TypeName(const std::string&) { return "string"; }
+
+// Parses the whole of `text`; false when any of it is left over or it is no value.
+bool Parse(const std::string& text, bool& out) {
+  if (text == "true" || text == "1") out = true;
+  else if (text == "false" || text == "0") out = false;
+  else return false;
+  return true;
+}
+bool Parse(const std::string& text, int& out) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end && !text.empty();
+}
+bool Parse(const std::string& text, double& out) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end && !text.empty();
+}
+bool Parse(const std::string& text, std::string& out) {
+  out = text;
+  return true;
+}
+
+struct ListArchive {
+  std::vector<Setting>* out;
+  template <class T>
+  void Visit(const char* name, const T& value, const char* doc) {
+    out->push_back({name, TypeName(value), Text(value), doc});
+  }
+};
+
+struct SetArchive {
+  const std::string& name;
+  const std::string& value;
+  bool found = false;
+  template <class T>
+  void Visit(const char* key, T& field, const char* /*doc*/) {
+    if (name != key) return;
+    found = true;
+    if (!Parse(value, field))
+      throw std::invalid_argument("learner setting '" + name + "': cannot read '" + value + "' as " + TypeName(field) +
+                                  (std::is_same_v<T, bool> ? " (true, false, 1 or 0)" : ""));
+  }
+};
+
+}  // namespace
+
+std::vector<Setting> Settings(const LearnerConfig& config) {
+  std::vector<Setting> out;
+  ListArchive archive{&out};
+  config.Serialize(archive);
+  return out;
+}
+
+void SetSetting(LearnerConfig& config, const std::string& name, const std::string& value) {
+  LearnerConfig changed = config;
+  SetArchive archive{name, value};
+  changed.Serialize(archive);
+  if (!archive.found) {
+    std::vector<std::string> names;
+    for (const Setting& s : Settings(changed)) names.push_back(s.name);
+    throw std::invalid_argument("unknown learner setting '" + name + "' (in '" + name + "=" + value +
+                                "'; known: " + Join(names) + ")");
+  }
+  changed.Validate();  // its message names the setting and the value
+  config = std::move(changed);
+}
+
+std::string SettingsMarkdownTable(const LearnerConfig& paper, const LearnerConfig& deflt) {
+  const std::vector<Setting> p = Settings(paper), d = Settings(deflt);
+  std::ostringstream out;
+  out << "| setting | paper | default | what |\n| --- | --- | --- | --- |\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out << "| `" << p[i].name << "` | " << p[i].value << " | " << d[i].value << " | " << p[i].doc << " |\n";
+  return out.str();
 }
 
 LearnerConfig PaperConfig() {

@@ -4,64 +4,117 @@
 // DefaultConfig() is the configuration that solves reliably. Each deviation from
 // the paper is one named switch below, documented in README.md ("Deviations").
 #include <string>
+#include <vector>
 
 namespace anticipate::learning {
 
+// The names of the upper layers (planners) a config may name, in one place; the
+// upper-layer registry uses the same names.
+const std::vector<std::string>& PlannerNames();
+
 struct LearnerConfig {
-  std::string name = "default";
+  std::string name = "default";  // which preset this is ("paper", "default"); not a setting
 
   // --- Upper layer (Alg. 1 and 3) ---
-  // Which planner picks the sequence: "value_iteration" (the paper's Alg. 1),
-  // "random" (a random simple SGA path) or "dirl" (shortest path, cost -log p).
   std::string planner = "value_iteration";
-  double initial_reward = -0.1;   // SGA transition reward before any learning (Sec. 5)
-  int max_iterations = 40;        // higher-layer iterations (Alg. 3 budget)
-  double max_sim_seconds = 2e4;   // s of simulated experience (Alg. 3 budget)
-  double failure_penalty = 1.0;   // subtracted from Eq. 8 when a subtask misses its subgoal
-  int subgoal_samples = 4000;     // Eq. 9: uniform guard samples
-  int subgoal_refine_steps = 24;  // Eq. 9: pattern-search halvings after sampling
+  double initial_reward = -0.1;
+  int max_iterations = 40;
+  double max_sim_seconds = 2e4;
+  double failure_penalty = 1.0;
+  int subgoal_samples = 4000;
+  int subgoal_refine_steps = 24;
 
   // --- Lower layer (Alg. 2, after Doya 2000) ---
-  int trials = 10;                // N
-  double trial_seconds = 10.0;    // P, s
-  double time_step = 0.01;        // dt, s (Euler TD and the plant step)
-  double tau = 5.0;               // discount time constant, s
-  double eta = 0.02;              // learning rate: fraction of the TD error removed per step (Eq. 6 normalised by |dDelta/dw|^2)
-  double nu = 0.01;               // control cost (Sec. 5)
-  int rbf_centres = 8;            // Gaussian centres per state dimension of the invariant box
-  double rbf_width = 1.0;         // sigma / centre spacing
-  double rbf_cutoff = 3.0;        // centres farther than this many sigma are skipped
-  bool rbf_normalised = true;     // normalised Gaussians (sum of features = 1)
-  double reach_tolerance = 0.01;  // subgoal reached: |x - x_s|_inf <= this (state units)
+  int trials = 10;
+  double trial_seconds = 10.0;
+  double time_step = 0.01;
+  double tau = 5.0;
+  double eta = 0.02;
+  double nu = 0.01;
+  int rbf_centres = 8;
+  double rbf_width = 1.0;
+  double rbf_cutoff = 3.0;
+  bool rbf_normalised = true;
+  double reach_tolerance = 0.01;
 
-  // --- Deviations from the paper (all false in PaperConfig) ---
-  // V = V_model + RBF: V_model is the discounted LQR value of the location's linear
-  // model for the quadratic reward; the RBF (trained by TD) learns the rest.
+  // --- Deviations from the paper (all false in PaperConfig; README "Deviations") ---
   bool model_prior = false;
-  // Scales V_model's cost of error the location cannot remove (its uncontrollable part).
   double unremovable_weight = 1.0;
-  // Trials after the first start from uniform states the location can reach from its
-  // entry, instead of all from the entry.
   bool random_starts = false;
-  // Greedy rollouts from the entry after every batch of `trials`; training stops at
-  // the first that reaches (or at max_trials).
   bool train_until_reached = false;
-  // Also a greedy rollout before any training: a value function that already reaches
-  // (its model part, or what an earlier iteration learned) is not trained further.
   bool early_stopping = false;
   int max_trials = 10;
-  // Eq. 9 candidates: guard ∩ {entry + span of what the location can move}, and the
-  // subgoals of a new sequence are first set from its end backwards.
   bool reachable_candidates = false;
-  // Skip learning a subtask whose subgoal the model says is out of reach from the
-  // entry (farther than reach_tolerance from entry + reachable directions).
   bool skip_unreachable = false;
-  // V and x_s kept per SGA edge (predecessor, state) rather than per state.
   bool per_edge = false;
+
+  // Every setting, named once with its doc text (and unit): the YAML reader, Settings(),
+  // SetSetting() and the README table all walk this list. `a.Visit(name, field, doc)`
+  // is called once per setting, in this order, with `field` a (const) reference to a
+  // bool, int, double or std::string member.
+  template <class Archive>
+  void Serialize(Archive& a) { SerializeFields(*this, a); }
+  template <class Archive>
+  void Serialize(Archive& a) const { SerializeFields(*this, a); }
 
   // Throws std::invalid_argument naming the field and value when out of range.
   void Validate() const;
+
+ private:
+  // One list for the const and the non-const visit.
+  template <class Self, class Archive>
+  static void SerializeFields(Self& c, Archive& a) {
+    a.Visit("initial_reward", c.initial_reward, "SGA transition reward before any learning (Sec. 5); < 0");
+    a.Visit("max_iterations", c.max_iterations, "budget: higher-layer iterations (Alg. 3)");
+    a.Visit("max_sim_seconds", c.max_sim_seconds, "budget: s of simulated experience (Alg. 3)");
+    a.Visit("failure_penalty", c.failure_penalty, "subtracted from the Eq. 8 reward when a subtask misses its subgoal");
+    a.Visit("subgoal_samples", c.subgoal_samples, "Eq. 9: uniform samples of the guard");
+    a.Visit("subgoal_refine_steps", c.subgoal_refine_steps, "Eq. 9: pattern-search halvings after sampling");
+    a.Visit("trials", c.trials, "N: training trials per subtask (per batch with train_until_reached)");
+    a.Visit("trial_seconds", c.trial_seconds, "P: length of one trial, s");
+    a.Visit("time_step", c.time_step, "dt: Euler TD step and control step, s");
+    a.Visit("tau", c.tau, "discount time constant, s");
+    a.Visit("eta", c.eta, "learning rate: fraction of the TD error removed per step (Eq. 6 normalised by the squared gradient)");
+    a.Visit("nu", c.nu, "control cost (Sec. 5)");
+    a.Visit("rbf_centres", c.rbf_centres, "Gaussian centres per state dimension of the invariant box");
+    a.Visit("rbf_width", c.rbf_width, "Gaussian sigma / centre spacing");
+    a.Visit("rbf_cutoff", c.rbf_cutoff, "centres farther than this many sigma are skipped");
+    a.Visit("rbf_normalised", c.rbf_normalised, "normalised Gaussians (the features sum to 1)");
+    a.Visit("reach_tolerance", c.reach_tolerance, "subgoal reached: max-norm distance to it at most this, state units");
+    a.Visit("model_prior", c.model_prior, "V = V_model (discounted LQR value of the location's linear model) + RBF learned by TD");
+    a.Visit("unremovable_weight", c.unremovable_weight, "weight of V_model's cost of error the location cannot remove");
+    a.Visit("random_starts", c.random_starts, "trials after the first start from uniform states reachable from the entry");
+    a.Visit("train_until_reached", c.train_until_reached, "greedy rollout after every batch of trials; stop at the first that reaches (or max_trials)");
+    a.Visit("max_trials", c.max_trials, "training trials per subtask at most, with train_until_reached; >= trials");
+    a.Visit("reachable_candidates", c.reachable_candidates, "Eq. 9 candidates: guard within entry + what the location can move; subgoals first set backwards");
+    a.Visit("skip_unreachable", c.skip_unreachable, "a subtask whose subgoal the model puts out of reach fails without training");
+    a.Visit("per_edge", c.per_edge, "V and x_s per SGA edge (predecessor, state) rather than per state");
+    a.Visit("early_stopping", c.early_stopping, "a greedy rollout before training too: a value function that already reaches is not trained");
+    a.Visit("planner", c.planner, "upper layer: value_iteration (Alg. 1), random (a random simple SGA path) or dirl (shortest path, cost -log p)");
+  }
 };
+
+// One setting as plain text, for JSON, tables and `--set` (learning/ stays free of
+// any serialisation library).
+struct Setting {
+  std::string name;
+  std::string type;   // "bool", "int", "double" or "string"
+  std::string value;  // bools true/false, doubles in the shortest form that reads back exactly
+  std::string doc;
+};
+
+// Every setting of `config`, in Serialize order.
+std::vector<Setting> Settings(const LearnerConfig& config);
+
+// Sets one setting from text (`--set name=value`), then Validate()s. Throws
+// std::invalid_argument naming the name and the value when the name is unknown (the
+// message lists the known ones), the whole text does not parse as the setting's type
+// (bools: true/false/1/0), or the result is out of range (Validate's message).
+// `config` is unchanged when it throws.
+void SetSetting(LearnerConfig& config, const std::string& name, const std::string& value);
+
+// `| setting | paper | default | what |`, one row per setting, for README.md.
+std::string SettingsMarkdownTable(const LearnerConfig& paper, const LearnerConfig& deflt);
 
 LearnerConfig PaperConfig();
 LearnerConfig DefaultConfig();

@@ -1,36 +1,25 @@
 #pragma once
-// Loads a scene file (YAML; schema in scenes/README.md): the hybrid automaton, the
-// task and the learner's settings. Validates everything; a bad file throws a
-// SceneError whose message names the file, the line, the field and the value.
-#include <stdexcept>
+// Loads a scene file (YAML; schema in scenes/README.md) into a SceneSpec and
+// compiles it. A bad file throws a SceneError whose message names the file, the line,
+// the field and the value: "file:line: field: problem".
+#include <memory>
 #include <string>
 
-#include "learning/learner_config.h"
-#include "sim/hybrid_automaton.h"
-#include "sim/world.h"
+#include "scenes/scene.h"
+#include "scenes/scene_spec.h"
 
 namespace anticipate::scenes {
 
-class SceneError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A loaded scene. Never changes while runs use it; many runs may share one.
-struct Scene {
-  std::string path;  // as given to LoadScene
-  std::string name;
-  std::string description;
-  sim::HybridAutomaton automaton;
-  sim::WorldSpec world;  // world.present is false without a `world:` section
-  learning::LearnerConfig paper_config;    // the paper's text and numbers
-  learning::LearnerConfig default_config;  // the configuration that solves reliably
-
-  const learning::LearnerConfig& Config(const std::string& which) const;  // "paper" | "default"
-};
-
-Scene LoadScene(const std::string& path);
+std::shared_ptr<const Scene> LoadScene(const std::string& path);
 // `origin` names the text in messages (a file name, or "<inline>").
-Scene LoadSceneFromString(const std::string& text, const std::string& origin = "<inline>");
+std::shared_ptr<const Scene> LoadSceneFromString(const std::string& text, const std::string& origin = "<inline>");
+
+// The spec of a scene file, checked as LoadScene checks it (same messages).
+SceneSpec LoadSceneSpecFromString(const std::string& text, const std::string& origin = "<inline>");
+
+// A scene file (our schema) that loads back to an identical spec: every number in the
+// shortest form that reads back exactly, every location's invariant and the final set
+// written out as boxes, and only the learner settings that differ from the presets.
+std::string WriteSceneYaml(const SceneSpec& spec);
 
 }  // namespace anticipate::scenes

@@ -162,7 +162,7 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
       const int b = spec.FindBody(a.object);
       if (b < 0) throw std::invalid_argument("world: no body '" + a.object + "'");
       object[b] = true;
-      auto& held = w.holds[a.verb == "attach" ? t.to : t.from];
+      auto& held = w.holds[a.verb == WorldAction::Verb::kAttach ? t.to : t.from];
       if (std::find(held.begin(), held.end(), b) == held.end()) held.push_back(b);
     }
 
@@ -418,7 +418,7 @@ bool BulletPlant::Take(int transition) {
   if (t.from != location_ || !automaton_.Guard(transition).Contains(x, 1e-9)) return false;
   for (const auto& a : t.reset.actions) {
     const int b = impl_->spec.FindBody(a.object);
-    if (a.verb == "attach") impl_->Attach(b);
+    if (a.verb == WorldAction::Verb::kAttach) impl_->Attach(b);
     else impl_->Detach(b);
   }
   location_ = t.to;

@@ -30,6 +30,23 @@ int HybridAutomaton::FindVariable(const std::string& name) const {
   return -1;
 }
 
+const char* ToString(WorldAction::Verb verb) {
+  switch (verb) {
+    case WorldAction::Verb::kAttach: return "attach";
+    case WorldAction::Verb::kDetach: return "detach";
+  }
+  return "?";
+}
+
+bool ParseVerb(const std::string& text, WorldAction::Verb& verb) {
+  for (WorldAction::Verb v : {WorldAction::Verb::kAttach, WorldAction::Verb::kDetach})
+    if (text == ToString(v)) {
+      verb = v;
+      return true;
+    }
+  return false;
+}
+
 namespace {
 bool PaperName(const std::string& name) {
   return name.size() >= 2 && name[0] == 'z' &&

@@ -41,9 +41,15 @@ struct Location {
 
 // A named action on a physics world, performed with a reset ("attach: ball").
 struct WorldAction {
-  std::string verb;    // "attach" or "detach"
+  enum class Verb { kAttach, kDetach };
+  Verb verb = Verb::kAttach;
   std::string object;  // a body name of the scene's world
 };
+
+// "attach" / "detach", as scene files spell them.
+const char* ToString(WorldAction::Verb verb);
+// False (and `verb` unchanged) when `text` names no verb.
+bool ParseVerb(const std::string& text, WorldAction::Verb& verb);
 
 // x+ = map * x + offset, and actions for a physics world.
 struct Reset {

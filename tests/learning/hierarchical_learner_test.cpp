@@ -16,7 +16,7 @@ TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   sim::AnalyticPlant plant(scene.automaton);
-  HierarchicalLearner learner(scene.automaton, sga, scene.default_config, GetParam());
+  HierarchicalLearner learner(scene.automaton, sga, scene.Config("default"), GetParam());
   const SolveResult r = learner.Solve(plant);
   ASSERT_TRUE(r.solved) << ToString(r.status);
   EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
@@ -31,7 +31,7 @@ TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   EXPECT_NEAR((s34 - (Vector(4) << 0.8, third, 0.8, third).finished()).lpNorm<Eigen::Infinity>(), 0, 0.01);
   EXPECT_TRUE(scene.automaton.task.final_set.Contains(r.final_state));
   EXPECT_EQ(r.final_location, 3);
-  EXPECT_LE(r.iterations, scene.default_config.max_iterations);
+  EXPECT_LE(r.iterations, scene.Config("default").max_iterations);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
@@ -40,7 +40,7 @@ TEST(HierarchicalLearner, PaperConfigurationEndsWithAnHonestStatusWithinBudget) 
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   sim::AnalyticPlant plant(scene.automaton);
-  LearnerConfig config = scene.paper_config;
+  LearnerConfig config = scene.Config("paper");
   config.max_iterations = 3;
   HierarchicalLearner learner(scene.automaton, sga, config, 1);
   const SolveResult r = learner.Solve(plant);
@@ -60,7 +60,7 @@ TEST(HierarchicalLearner, UnreachableGoalIsReportedNotSolved) {
   ts.erase(ts.begin());      // 12
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   sim::AnalyticPlant plant(scene.automaton);
-  LearnerConfig config = scene.default_config;
+  LearnerConfig config = scene.Config("default");
   config.max_iterations = 4;
   HierarchicalLearner learner(scene.automaton, sga, config, 1);
   const SolveResult r = learner.Solve(plant);
@@ -74,7 +74,7 @@ TEST(HierarchicalLearner, SameSeedSameTraceDifferentSeedDifferentTrace) {
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   auto run = [&](std::uint64_t seed) {
     sim::AnalyticPlant plant(scene.automaton);
-    return HierarchicalLearner(scene.automaton, sga, scene.default_config, seed).Solve(plant);
+    return HierarchicalLearner(scene.automaton, sga, scene.Config("default"), seed).Solve(plant);
   };
   const SolveResult a = run(3), b = run(3), c = run(4);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());

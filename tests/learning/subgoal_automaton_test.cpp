@@ -21,7 +21,7 @@ std::vector<std::string> Successors(const SubgoalAutomaton& sga, const std::stri
 }
 
 TEST(SubgoalAutomaton, PaperArm2dofStatesAndEdges) {
-  const auto sga = BuildSubgoalAutomaton(scenes::LoadScene(testing::ScenePath("paper_arm2dof.yaml")).automaton);
+  const auto sga = BuildSubgoalAutomaton(scenes::LoadScene(testing::ScenePath("paper_arm2dof.yaml"))->automaton);
   using V = std::vector<std::string>;
   EXPECT_EQ(Names(sga), (V{"s0", "s12", "s14", "s21", "s23", "s32", "s34", "s41", "s43", "sF"}));
   EXPECT_EQ(Successors(sga, "s0"), (V{"s12", "s14"}));
@@ -40,7 +40,7 @@ TEST(SubgoalAutomaton, PaperArm2dofStatesAndEdges) {
 }
 
 TEST(SubgoalAutomaton, InitialLocationEqualToFinalGivesStartToFinalEdge) {
-  const auto sga = BuildSubgoalAutomaton(scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml")).automaton);
+  const auto sga = BuildSubgoalAutomaton(scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml"))->automaton);
   using V = std::vector<std::string>;
   EXPECT_EQ(Names(sga), (V{"s0", "s12", "s21", "sF"}));
   EXPECT_EQ(Successors(sga, "s0"), (V{"s12", "sF"}));

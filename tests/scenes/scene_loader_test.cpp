@@ -69,11 +69,11 @@ task:
   initial: {location: a, state: [0]}
   final: {location: a, state: [1], tolerance: 0.1}
 )";
-  const Scene scene = LoadSceneFromString(base + "learning: {trials: 7, paper: {tau: 2}}\n");
-  EXPECT_EQ(scene.paper_config.trials, 7);
-  EXPECT_EQ(scene.default_config.trials, 7);
-  EXPECT_DOUBLE_EQ(scene.paper_config.tau, 2.0);
-  EXPECT_DOUBLE_EQ(scene.default_config.tau, learning::DefaultConfig().tau);
+  const auto scene = LoadSceneFromString(base + "learning: {trials: 7, paper: {tau: 2}}\n");
+  EXPECT_EQ(scene->Config("paper").trials, 7);
+  EXPECT_EQ(scene->Config("default").trials, 7);
+  EXPECT_DOUBLE_EQ(scene->Config("paper").tau, 2.0);
+  EXPECT_DOUBLE_EQ(scene->Config("default").tau, learning::DefaultConfig().tau);
   try {
     LoadSceneFromString(base + "learning: {eta: -1}\n", "x.yaml");
     FAIL();
@@ -88,8 +88,8 @@ task:
 }
 
 TEST(SceneLoader, PaperArm2dofReadsAsDesignSays) {
-  const Scene scene = LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
-  const auto& ha = scene.automaton;
+  const auto scene = LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  const auto& ha = scene->automaton;
   ASSERT_EQ(ha.StateDimension(), 4);
   ASSERT_EQ(ha.locations.size(), 4u);
   ASSERT_EQ(ha.transitions.size(), 8u);
@@ -100,7 +100,7 @@ TEST(SceneLoader, PaperArm2dofReadsAsDesignSays) {
   EXPECT_EQ(ha.task.initial_state, (sim::Vector(4) << 0.5, 0, 1.1, 0).finished());
   EXPECT_NEAR(ha.task.final_set.Center()[3], std::numbers::pi / 3, 1e-12);
   EXPECT_EQ(ha.transitions[0].reset.actions.size(), 1u);
-  EXPECT_EQ(ha.transitions[0].reset.actions[0].verb, "attach");
+  EXPECT_EQ(ha.transitions[0].reset.actions[0].verb, sim::WorldAction::Verb::kAttach);
   // g12: the gripper at the ball in both coordinates.
   const auto g12 = ha.Guard(0);
   EXPECT_TRUE(g12.Contains((sim::Vector(4) << 1.1, 0, 1.105, 0.005).finished()));
@@ -108,8 +108,8 @@ TEST(SceneLoader, PaperArm2dofReadsAsDesignSays) {
 }
 
 TEST(SceneLoader, PaperArm1dofHasTheMassesInItsFlows) {
-  const Scene scene = LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm1dof.yaml");
-  const auto& ha = scene.automaton;
+  const auto scene = LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm1dof.yaml");
+  const auto& ha = scene->automaton;
   EXPECT_DOUBLE_EQ(ha.locations[0].B(1, 0), 1.0);
   EXPECT_DOUBLE_EQ(ha.locations[1].B(1, 0), 1.0 / 1.5);
   EXPECT_DOUBLE_EQ(ha.locations[1].A(2, 1), 1.0);  // the carried ball moves with the arm

@@ -14,11 +14,11 @@ namespace anticipate::sim {
 namespace {
 
 const scenes::Scene& Arm2dof() {
-  static const scenes::Scene scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  static const scenes::Scene scene = *scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
   return scene;
 }
 const scenes::Scene& Arm1dof() {
-  static const scenes::Scene scene = scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm1dof.yaml");
+  static const scenes::Scene scene = *scenes::LoadScene(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm1dof.yaml");
   return scene;
 }
 

@@ -1,0 +1,57 @@
+// The `learning:` section of a scene file, read through LearnerConfig::Serialize so
+// that the keys are the settings' one declared list.
+#include "scenes/scene_yaml.h"
+
+namespace anticipate::scenes {
+namespace {
+
+struct KeyArchive {
+  std::vector<std::string>* keys;
+  template <class T>
+  void Visit(const char* name, const T&, const char*) { keys->push_back(name); }
+};
+
+struct YamlArchive {
+  const Field& section;
+  template <class T>
+  void Visit(const char* name, T& value, const char*) {
+    const Field f = section.Child(name);
+    if (f.Present()) Read(f, value);
+  }
+  static void Read(const Field& f, double& v) { v = f.Number(); }
+  static void Read(const Field& f, int& v) { v = f.Integer(0, 10000000); }
+  static void Read(const Field& f, bool& v) { v = f.Bool(); }
+  static void Read(const Field& f, std::string& v) { v = f.String(); }
+};
+
+void ReadConfig(const Field& f, learning::LearnerConfig& c) {
+  std::vector<std::string> keys = {"paper", "default"};
+  KeyArchive names{&keys};
+  c.Serialize(names);
+  f.Keys(keys);
+  if (f.path() != "learning" && (f.Child("paper").Present() || f.Child("default").Present()))
+    f.Fail("configurations do not nest");
+  YamlArchive archive{f};
+  c.Serialize(archive);
+  // A file that raises `trials` alone keeps max_trials >= trials.
+  if (c.max_trials < c.trials) c.max_trials = c.trials;
+  // Each section is checked as it is read, so the message names the section.
+  try {
+    c.Validate();
+  } catch (const std::invalid_argument& e) {
+    f.Fail(e.what());
+  }
+}
+
+}  // namespace
+
+void ReadLearning(const Field& f, SceneSpec& spec) {
+  learning::LearnerConfig& paper = spec.configs.at("paper");
+  learning::LearnerConfig& deflt = spec.configs.at("default");
+  ReadConfig(f, paper);
+  ReadConfig(f, deflt);
+  if (f.Child("paper").Present()) ReadConfig(f.Child("paper"), paper);
+  if (f.Child("default").Present()) ReadConfig(f.Child("default"), deflt);
+}
+
+}  // namespace anticipate::scenes

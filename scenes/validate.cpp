@@ -1,0 +1,295 @@
+#include "scenes/validate.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "scenes/message_text.h"
+#include "sim/polytope.h"
+
+namespace anticipate::scenes {
+
+std::string Str(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+std::string Str(const sim::Vector& v) {
+  std::ostringstream o;
+  o << "(";
+  for (int i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+  o << ")";
+  return o.str();
+}
+
+namespace {
+
+using Issues = std::vector<ValidationIssue>;
+
+std::string At(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+bool Positive(double v) { return std::isfinite(v) && v > 0; }
+bool InRange(int index, std::size_t size) { return index >= 0 && static_cast<std::size_t>(index) < size; }
+std::string UnknownIndex(const char* what, int index, std::size_t size) {
+  return std::string("unknown ") + what + " index " + std::to_string(index) + " (there are " + std::to_string(size) + ")";
+}
+
+// lo <= a.x <= hi over n variables.
+void CheckConstraint(const sim::LinearConstraint& c, long n, const std::string& path, Issues& out) {
+  if (c.a.size() != n) {
+    out.push_back({path, "expected " + std::to_string(n) + " coefficients (one per variable), got " + std::to_string(c.a.size())});
+    return;
+  }
+  if (!c.a.allFinite()) out.push_back({path + ".terms", "coefficients must be finite numbers"});
+  else if (c.a.isZero()) out.push_back({path + ".terms", "all coefficients are zero"});
+  if (std::isnan(c.lo) || std::isnan(c.hi)) out.push_back({path, "bounds must be numbers"});
+  else if (std::isinf(c.lo) && std::isinf(c.hi) && c.lo < c.hi) out.push_back({path, "give 'lo', 'hi' or 'equals'"});
+  else if (c.lo > c.hi) out.push_back({path, "inverted bounds lo = " + Str(c.lo) + " > hi = " + Str(c.hi)});
+  else if (c.lo == c.hi) out.push_back({path, "empty bounds lo = hi = " + Str(c.lo) + "; use 'equals' with a 'tolerance'"});
+}
+
+void CheckVariables(const sim::HybridAutomaton& ha, Issues& out) {
+  for (std::size_t i = 0; i < ha.variables.size(); ++i) {
+    const sim::StateVariable& v = ha.variables[i];
+    // 0 means "the learner's reach_tolerance"; the YAML layer rejects an explicit 0.
+    if (!(std::isfinite(v.reach_tolerance) && v.reach_tolerance >= 0))
+      out.push_back({At("variables", i) + ".reach_tolerance", "must be > 0, got " + Str(v.reach_tolerance)});
+    for (std::size_t j = 0; j < i; ++j)
+      if (ha.variables[j].name == v.name) {
+        out.push_back({At("variables", i) + ".name", "duplicate variable '" + v.name + "'"});
+        break;
+      }
+  }
+  if (ha.variables.empty()) out.push_back({"variables", "at least one state variable is needed"});
+}
+
+void CheckInputs(const sim::HybridAutomaton& ha, Issues& out) {
+  for (std::size_t i = 0; i < ha.inputs.size(); ++i) {
+    const sim::Input& u = ha.inputs[i];
+    if (!Positive(u.max)) out.push_back({At("inputs", i) + ".max", "input bound must be > 0, got " + Str(u.max)});
+    bool duplicate = ha.FindVariable(u.name) >= 0;
+    for (std::size_t j = 0; j < i; ++j) duplicate = duplicate || ha.inputs[j].name == u.name;
+    if (duplicate) out.push_back({At("inputs", i) + ".name", "duplicate name '" + u.name + "'"});
+  }
+  if (ha.inputs.empty()) out.push_back({"inputs", "at least one input is needed"});
+}
+
+void CheckLocations(const sim::HybridAutomaton& ha, Issues& out) {
+  const long n = ha.StateDimension(), m = ha.InputDimension();
+  for (std::size_t i = 0; i < ha.locations.size(); ++i) {
+    const sim::Location& z = ha.locations[i];
+    const std::string path = At("locations", i);
+    for (std::size_t j = 0; j < i; ++j)
+      if (ha.locations[j].name == z.name) {
+        out.push_back({path + ".name", "duplicate location '" + z.name + "'"});
+        break;
+      }
+    if (z.A.rows() != n || z.A.cols() != n || z.B.rows() != n || z.B.cols() != m || z.c.size() != n)
+      out.push_back({path + ".flow", "flow of location '" + z.name + "' has wrong dimensions"});
+    else if (!z.A.allFinite() || !z.B.allFinite() || !z.c.allFinite())
+      out.push_back({path + ".flow", "flow of location '" + z.name + "' has a coefficient that is not a finite number"});
+    const Issues box = ValidateBox(z.invariant, ha.variables, path + ".invariant");
+    out.insert(out.end(), box.begin(), box.end());
+    for (std::size_t j = 0; j < z.invariant_constraints.size(); ++j)
+      CheckConstraint(z.invariant_constraints[j], n, At(path + ".constraints", j), out);
+  }
+  if (ha.locations.empty()) out.push_back({"locations", "at least one location is needed"});
+}
+
+void CheckTransitions(const sim::HybridAutomaton& ha, Issues& out) {
+  const long n = ha.StateDimension();
+  const std::size_t nz = ha.locations.size();
+  for (std::size_t i = 0; i < ha.transitions.size(); ++i) {
+    const sim::Transition& t = ha.transitions[i];
+    const std::string path = At("transitions", i);
+    const std::size_t before = out.size();
+    if (!InRange(t.from, nz)) out.push_back({path + ".from", UnknownIndex("location", t.from, nz)});
+    if (!InRange(t.to, nz)) out.push_back({path + ".to", UnknownIndex("location", t.to, nz)});
+    if (out.size() != before) continue;
+    if (t.from == t.to) out.push_back({path, "a transition from '" + ha.locations[t.from].name + "' to itself"});
+    for (std::size_t j = 0; j < i; ++j)
+      if (ha.transitions[j].from == t.from && ha.transitions[j].to == t.to) {
+        out.push_back({path, "duplicate transition"});
+        break;
+      }
+    for (std::size_t j = 0; j < t.guard_constraints.size(); ++j)
+      CheckConstraint(t.guard_constraints[j], n, At(path + ".guard", j), out);
+    if (t.reset.map.rows() != n || t.reset.map.cols() != n || t.reset.offset.size() != n)
+      out.push_back({path + ".reset", "reset has wrong dimensions"});
+    else if (!t.reset.map.allFinite() || !t.reset.offset.allFinite())
+      out.push_back({path + ".reset", "reset has a coefficient that is not a finite number"});
+    if (out.size() != before) continue;
+    // The guard, within the source invariant, must not be empty.
+    sim::Rng rng(1);
+    if (sim::SampleUniform(ha.Guard(static_cast<int>(i)), 1, rng).empty())
+      out.push_back({path, "the guard is empty within the invariant of '" + ha.locations[t.from].name + "'"});
+  }
+}
+
+void CheckTask(const sim::HybridAutomaton& ha, Issues& out) {
+  const sim::Task& task = ha.task;
+  const long n = ha.StateDimension();
+  const std::size_t nz = ha.locations.size();
+  if (!InRange(task.initial_location, nz)) {
+    out.push_back({"task.initial.location", UnknownIndex("location", task.initial_location, nz)});
+  } else if (task.initial_state.size() != n) {
+    out.push_back({"task.initial.state", "expected " + std::to_string(n) + " values (one per variable), got " +
+                                             std::to_string(task.initial_state.size())});
+  } else {
+    const sim::Location& z0 = ha.locations[task.initial_location];
+    if (!task.initial_state.allFinite() || !z0.InvariantSet().Contains(task.initial_state, 1e-12))
+      out.push_back({"task.initial.state", "initial state " + Str(task.initial_state) +
+                                               " is outside the invariant of '" + z0.name + "'"});
+  }
+  if (!InRange(task.final_location, nz)) {
+    out.push_back({"task.final.location", UnknownIndex("location", task.final_location, nz)});
+    return;
+  }
+  const Issues box = ValidateBox(task.final_set, ha.variables, "task.final.box");
+  out.insert(out.end(), box.begin(), box.end());
+  if (!box.empty()) return;
+  const sim::Location& zf = ha.locations[task.final_location];
+  if (!zf.InvariantSet().Contains(task.final_set.Center(), 1e-12))
+    out.push_back({"task.final", "final state " + Str(task.final_set.Center()) + " is outside the invariant of '" +
+                                     zf.name + "'"});
+}
+
+void CheckColour(const sim::Vector3& c, const std::string& path, Issues& out) {
+  if (!c.allFinite() || (c.array() < 0).any() || (c.array() > 1).any())
+    out.push_back({path, "colour components must be in [0, 1]"});
+}
+
+void CheckWorld(const SceneSpec& spec, Issues& out) {
+  const sim::WorldSpec& w = spec.world;
+  const sim::HybridAutomaton& ha = spec.automaton;
+  if (!w.present) return;
+  if (!Positive(w.time_step)) out.push_back({"world.time_step", "must be > 0, got " + Str(w.time_step)});
+  else if (w.time_step > 0.1) out.push_back({"world.time_step", "must be <= 0.1 s, got " + Str(w.time_step)});
+  if (!w.table_size.allFinite() || (w.table_size.array() <= 0).any())
+    out.push_back({"world.table.size", "sizes must be > 0"});
+  if (!std::isfinite(w.table_top)) out.push_back({"world.table.top", "must be a finite number"});
+  CheckColour(w.table_colour, "world.table.colour", out);
+  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+    const sim::BodySpec& b = w.bodies[i];
+    const std::string path = At("world.bodies", i);
+    if (w.FindBody(b.name) != static_cast<int>(i)) out.push_back({path + ".name", "duplicate body '" + b.name + "'"});
+    const int want = b.shape == sim::BodySpec::Shape::kBox ? 3 : b.shape == sim::BodySpec::Shape::kCylinder ? 2 : 1;
+    for (int k = 0; k < want; ++k)
+      if (!Positive(b.size[k])) out.push_back({At(path + ".size", k), "must be > 0, got " + Str(b.size[k])});
+    if (!(std::isfinite(b.mass) && b.mass >= 0))
+      out.push_back({path + ".mass", "mass must be >= 0 (0: static), got " + Str(b.mass)});
+    if (!b.position.allFinite() || !std::isfinite(b.yaw)) out.push_back({path, "position and yaw must be finite numbers"});
+    CheckColour(b.colour, path + ".colour", out);
+  }
+  for (std::size_t i = 0; i < w.joints.size(); ++i) {
+    const sim::JointSpec& j = w.joints[i];
+    const std::string path = At("world.joints", i);
+    if (w.FindJoint(j.name) != static_cast<int>(i)) out.push_back({path + ".name", "duplicate joint '" + j.name + "'"});
+    const std::size_t before = out.size();
+    if (!InRange(j.parent, w.bodies.size())) out.push_back({path + ".parent", UnknownIndex("body", j.parent, w.bodies.size())});
+    if (!InRange(j.child, w.bodies.size())) out.push_back({path + ".child", UnknownIndex("body", j.child, w.bodies.size())});
+    if (out.size() == before) {
+      if (j.parent == j.child) out.push_back({path, "a joint needs two different bodies"});
+      for (std::size_t k = 0; k < i; ++k)
+        if (w.joints[k].child == j.child) {
+          out.push_back({path + ".child", "body '" + w.bodies[j.child].name + "' already has a joint"});
+          break;
+        }
+      if (!(w.bodies[j.child].mass > 0)) out.push_back({path + ".child", "the child of a joint must have mass > 0"});
+    }
+    if (!j.anchor.allFinite()) out.push_back({path + ".anchor", "must be finite numbers"});
+    if (!j.axis.allFinite() || j.axis.norm() < 1e-12) out.push_back({path + ".axis", "the axis must not be zero"});
+    if (std::isnan(j.lower) || std::isnan(j.upper) || j.lower >= j.upper)
+      out.push_back({path + ".limits", "inverted or empty limits [" + Str(j.lower) + ", " + Str(j.upper) + "]"});
+    if (!InRange(j.motor.input, ha.inputs.size()))
+      out.push_back({path + ".motor.input", UnknownIndex("input", j.motor.input, ha.inputs.size())});
+    if (!Positive(j.motor.max_force)) out.push_back({path + ".motor.max_force", "must be > 0, got " + Str(j.motor.max_force)});
+  }
+  if (!InRange(w.gripper, w.bodies.size())) out.push_back({"world.gripper", UnknownIndex("body", w.gripper, w.bodies.size())});
+  // Every variable is observed, exactly once.
+  if (w.observables.size() != ha.variables.size()) {
+    out.push_back({"world.observe", "expected one observable per variable (" + std::to_string(ha.variables.size()) +
+                                        "), got " + std::to_string(w.observables.size())});
+  } else {
+    for (std::size_t d = 0; d < w.observables.size(); ++d) {
+      const sim::ObservableSpec& o = w.observables[d];
+      const bool joint = o.kind == sim::ObservableSpec::Kind::kJointPosition ||
+                         o.kind == sim::ObservableSpec::Kind::kJointVelocity;
+      if (o.index < 0)
+        out.push_back({"world.observe", "no observable for variable '" + ha.variables[d].name + "'"});
+      else if (joint && !InRange(o.index, w.joints.size()))
+        out.push_back({"world.observe." + ha.variables[d].name + ".joint", UnknownIndex("joint", o.index, w.joints.size())});
+      else if (!joint && !InRange(o.index, w.bodies.size()))
+        out.push_back({"world.observe." + ha.variables[d].name + ".body", UnknownIndex("body", o.index, w.bodies.size())});
+    }
+  }
+  if (!w.camera_eye.allFinite() || !w.camera_target.allFinite())
+    out.push_back({"world.camera", "eye and target must be finite numbers"});
+  if (!Positive(w.camera_fov)) out.push_back({"world.camera.fov", "must be > 0, got " + Str(w.camera_fov)});
+  else if (w.camera_fov >= 180) out.push_back({"world.camera.fov", "must be < 180 degrees"});
+  // Bodies named by reset actions must exist.
+  for (std::size_t t = 0; t < ha.transitions.size(); ++t)
+    for (const auto& a : ha.transitions[t].reset.actions)
+      if (w.FindBody(a.object) < 0)
+        out.push_back({"world", "transition " + ha.TransitionLabel(static_cast<int>(t)) + " acts on unknown body '" +
+                                    a.object + "'"});
+}
+
+void CheckLearning(const SceneSpec& spec, Issues& out) {
+  for (const char* required : {"paper", "default"})
+    if (!spec.configs.count(required))
+      out.push_back({"learning", std::string("missing configuration '") + required + "'"});
+  for (const auto& [name, config] : spec.configs) {
+    try {
+      config.Validate();
+    } catch (const std::invalid_argument& e) {
+      out.push_back({"learning." + name, e.what()});
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<ValidationIssue> ValidateBox(const sim::Box& box, const std::vector<sim::StateVariable>& variables,
+                                         const std::string& path) {
+  Issues out;
+  const std::size_t n = variables.size();
+  if (static_cast<std::size_t>(box.lo.size()) != n || static_cast<std::size_t>(box.hi.size()) != n) {
+    out.push_back({path, "expected an interval for each of the " + std::to_string(n) + " variables"});
+    return out;
+  }
+  for (std::size_t d = 0; d < n; ++d) {
+    const double lo = box.lo[d], hi = box.hi[d];
+    const std::string where = path + "." + variables[d].name;
+    std::ostringstream text;
+    text << "[" << Str(lo) << ", " << Str(hi) << "]";
+    if (!std::isfinite(lo) || !std::isfinite(hi)) out.push_back({where, "interval " + text.str() + " is not finite"});
+    else if (lo > hi) out.push_back({where, "inverted interval " + text.str()});
+    else if (lo == hi) out.push_back({where, "empty interval " + text.str()});
+  }
+  return out;
+}
+
+std::vector<ValidationIssue> Validate(const SceneSpec& spec, ScenePart part) {
+  Issues out;
+  switch (part) {
+    case ScenePart::kVariables: CheckVariables(spec.automaton, out); break;
+    case ScenePart::kInputs: CheckInputs(spec.automaton, out); break;
+    case ScenePart::kLocations: CheckLocations(spec.automaton, out); break;
+    case ScenePart::kTransitions: CheckTransitions(spec.automaton, out); break;
+    case ScenePart::kTask: CheckTask(spec.automaton, out); break;
+    case ScenePart::kWorld: CheckWorld(spec, out); break;
+    case ScenePart::kLearning: CheckLearning(spec, out); break;
+  }
+  return out;
+}
+
+std::vector<ValidationIssue> Validate(const SceneSpec& spec) {
+  for (ScenePart part : {ScenePart::kVariables, ScenePart::kInputs, ScenePart::kLocations, ScenePart::kTransitions,
+                         ScenePart::kTask, ScenePart::kWorld, ScenePart::kLearning}) {
+    Issues issues = Validate(spec, part);
+    if (!issues.empty()) return issues;
+  }
+  return {};
+}
+
+}  // namespace anticipate::scenes
