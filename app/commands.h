@@ -19,5 +19,6 @@ int RunCrosscheck(const std::vector<std::string>& args);
 int RunRender(const std::vector<std::string>& args);
 int RunBench(const std::vector<std::string>& args);
 int RunChain(const std::vector<std::string>& args);
+int RunSettings(const std::vector<std::string>& args);
 
 }  // namespace anticipate::app

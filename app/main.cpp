@@ -1,4 +1,4 @@
-// anticipate: the command-line program. Commands: check, plan, solve, crosscheck, render, bench, chain.
+// anticipate: the command-line program. Commands: check, plan, solve, crosscheck, render, bench, chain, settings.
 #include <boost/program_options.hpp>
 
 #include <cstdio>
@@ -23,7 +23,8 @@ void PrintUsage() {
                "  crosscheck SCENE  drive the analytic and the Bullet plant alike; report divergence\n"
                "  render DIR    render the frames of a solved run again from DIR/trajectory.csv\n"
                "  bench         success rates and timings over seeds, planners, backends; scaling\n"
-               "  chain N       print a generated scene: a chain of N locations\n\n"
+               "  chain N       print a generated scene: a chain of N locations\n"
+               "  settings      print the learner settings (paper and default values) as a table\n\n"
                "Run 'anticipate COMMAND --help' for a command's options.\n";
 }
 
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     if (command == "render") return anticipate::app::RunRender(args);
     if (command == "bench") return anticipate::app::RunBench(args);
     if (command == "chain") return anticipate::app::RunChain(args);
+    if (command == "settings") return anticipate::app::RunSettings(args);
     std::cerr << "anticipate: unknown command '" << command << "'\n";
     PrintUsage();
     return 2;

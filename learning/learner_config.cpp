@@ -134,6 +134,8 @@ void SetSetting(LearnerConfig& config, const std::string& name, const std::strin
     throw std::invalid_argument("unknown learner setting '" + name + "' (in '" + name + "=" + value +
                                 "'; known: " + Join(names) + ")");
   }
+  // As in a scene file: raising `trials` alone keeps max_trials >= trials.
+  if (name == "trials" && changed.max_trials < changed.trials) changed.max_trials = changed.trials;
   changed.Validate();  // its message names the setting and the value
   config = std::move(changed);
 }

@@ -110,7 +110,8 @@ std::vector<Setting> Settings(const LearnerConfig& config);
 // std::invalid_argument naming the name and the value when the name is unknown (the
 // message lists the known ones), the whole text does not parse as the setting's type
 // (bools: true/false/1/0), or the result is out of range (Validate's message).
-// `config` is unchanged when it throws.
+// `config` is unchanged when it throws. Setting `trials` above max_trials raises
+// max_trials with it, as a scene file's `trials:` does.
 void SetSetting(LearnerConfig& config, const std::string& name, const std::string& value);
 
 // `| setting | paper | default | what |`, one row per setting, for README.md.

@@ -1,0 +1,23 @@
+// `anticipate settings`: the learner settings as the README's table, generated from
+// LearnerConfig::Serialize (a test keeps README.md equal to this output).
+#include <iostream>
+
+#include "app/commands.h"
+#include "learning/learner_config.h"
+
+namespace anticipate::app {
+
+int RunSettings(const std::vector<std::string>& args) {
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: anticipate settings\nPrints every learner setting with its paper and default value "
+                   "(a markdown table, as in README.md).\n";
+      return 0;
+    }
+    throw boost::program_options::error("unexpected argument '" + a + "' (see --help)");
+  }
+  std::cout << learning::SettingsMarkdownTable(learning::PaperConfig(), learning::DefaultConfig());
+  return 0;
+}
+
+}  // namespace anticipate::app
