@@ -33,8 +33,9 @@ SceneSpec LoadSceneSpecFromString(const std::string& text, const std::string& or
   ReadAutomaton(root, spec);
   if (root.Child("learning").Present()) ReadLearning(root.Child("learning"), spec);
   if (root.Child("world").Present()) ReadWorld(root.Child("world"), spec);
-  // Every part was checked as it was read; the whole spec once more, in case a part's
-  // checks depend on a later one, still with file:line messages.
+  // Each part was checked as it was read, so errors come in file order; the whole
+  // spec once more for what no part read checks (the two configurations exist),
+  // still with file:line messages.
   context.Check(Validate(spec));
   return spec;
 }

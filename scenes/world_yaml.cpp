@@ -1,5 +1,7 @@
 // The `world:` section of a scene file: bodies, joints, the gripper, what each
 // variable observes, the table and the camera.
+#include <initializer_list>
+
 #include "scenes/scene_yaml.h"
 
 namespace anticipate::scenes {
@@ -96,6 +98,13 @@ sim::ObservableSpec ReadObservable(const Field& o, const sim::WorldSpec& w) {
   return spec;
 }
 
+// The world's first issue among the fields under `prefixes`, if there is one.
+void CheckReadSoFar(const Field& f, const SceneSpec& scene, std::initializer_list<const char*> prefixes) {
+  for (const ValidationIssue& issue : Validate(scene, ScenePart::kWorld))
+    for (const char* prefix : prefixes)
+      if (issue.path.rfind(prefix, 0) == 0) f.context().Check({issue});
+}
+
 }  // namespace
 
 void ReadWorld(const Field& f, SceneSpec& scene) {
@@ -111,10 +120,13 @@ void ReadWorld(const Field& f, SceneSpec& scene) {
     if (t.Child("top").Present()) w.table_top = t.Child("top").Number();
     if (t.Child("colour").Present()) w.table_colour = Read3(t.Child("colour"));
   }
-  // A duplicated name resolves to its first body or joint until Validate names it.
+  // Names resolve to bodies and joints, so what is wrong with those (a duplicated
+  // name above all) is reported before anything that refers to them.
   for (const Field& b : f.Required("bodies").Items()) w.bodies.push_back(ReadBody(b));
+  CheckReadSoFar(f, scene, {"world.time_step", "world.table", "world.bodies"});
   if (f.Child("joints").Present())
     for (const Field& j : f.Child("joints").Items()) w.joints.push_back(ReadJoint(j, w));
+  CheckReadSoFar(f, scene, {"world.joints"});
   w.gripper = BodyIndex(f.Required("gripper"), w);
   // Every variable is observed, exactly once: index -1 marks one Validate reports.
   w.observables.assign(scene.automaton.variables.size(), {});
