@@ -12,6 +12,7 @@ namespace anticipate::learning {
 // upper-layer registry uses the same names.
 const std::vector<std::string>& PlannerNames();
 
+// The meaning and unit of each setting is its doc text in Serialize below.
 struct LearnerConfig {
   std::string name = "default";  // which preset this is ("paper", "default"); not a setting
 

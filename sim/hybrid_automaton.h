@@ -96,8 +96,9 @@ struct HybridAutomaton {
   std::string TransitionLabel(int transition) const;
 };
 
-// Checks dimensions and indices (the loader gives friendlier messages; this guards
-// automata built in code). Throws std::invalid_argument naming the problem.
+// Checks dimensions and indices of an automaton alone. Scenes are checked by
+// scenes::Validate (scenes/validate.h), which names field paths; this guards automata
+// that tests build without a scene. Throws std::invalid_argument naming the problem.
 void Validate(const HybridAutomaton& automaton);
 
 }  // namespace anticipate::sim
