@@ -20,6 +20,8 @@ SceneSpec LoadSceneSpecFromString(const std::string& text, const std::string& or
 // A scene file (our schema) that loads back to an identical spec: every number in the
 // shortest form that reads back exactly, every location's invariant and the final set
 // written out as boxes, and only the learner settings that differ from the presets.
+// `spec` must be valid (Validate(spec) empty); names and indices are looked up with
+// .at(), so an invalid one may throw std::out_of_range.
 std::string WriteSceneYaml(const SceneSpec& spec);
 
 }  // namespace anticipate::scenes
