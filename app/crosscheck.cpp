@@ -39,13 +39,14 @@ int RunCrosscheck(const std::vector<std::string>& args) {
   for (const std::string& name : {name_a, name_b})
     if (std::ranges::find(sim::PlantNames(), name) == sim::PlantNames().end())
       throw po::error("--backends must be two of " + sim::PlantNameList() + " as A,B, got '" + backends + "'");
-  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const scenes::Scene& scene = *loaded;
   const auto& ha = scene.automaton;
   const auto a = sim::MakePlant(name_a, ha, scene.world);
   const auto b = sim::MakePlant(name_b, ha, scene.world);
   sim::CrosscheckOptions o;
   o.seconds = seconds;
-  o.time_step = scene.default_config.time_step;
+  o.time_step = scene.Config("default").time_step;
   bool ok = true;
   std::cout << "location  seconds  max divergence  variable\n";
   for (const auto& d : sim::Crosscheck(ha, *a, *b, static_cast<std::uint64_t>(seed), o)) {

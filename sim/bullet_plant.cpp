@@ -301,7 +301,7 @@ bool BulletPlant::Take(int transition) {
   if (t.from != location_ || !automaton_.Guard(transition).Contains(x, 1e-9)) return false;
   for (const auto& a : t.reset.actions) {
     const int b = impl_->spec.FindBody(a.object);
-    if (a.verb == "attach") impl_->Attach(b);
+    if (a.verb == WorldAction::Verb::kAttach) impl_->Attach(b);
     else impl_->Detach(b);
   }
   location_ = t.to;

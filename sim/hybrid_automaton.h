@@ -41,9 +41,15 @@ struct Location {
 
 // A named action on a physics world, performed with a reset ("attach: ball").
 struct WorldAction {
-  std::string verb;    // "attach" or "detach"
+  enum class Verb { kAttach, kDetach };
+  Verb verb = Verb::kAttach;
   std::string object;  // a body name of the scene's world
 };
+
+// "attach" / "detach", as scene files spell them.
+const char* ToString(WorldAction::Verb verb);
+// False (and `verb` unchanged) when `text` names no verb.
+bool ParseVerb(const std::string& text, WorldAction::Verb& verb);
 
 // x+ = map * x + offset, and actions for a physics world.
 struct Reset {
@@ -90,8 +96,9 @@ struct HybridAutomaton {
   std::string TransitionLabel(int transition) const;
 };
 
-// Checks dimensions and indices (the loader gives friendlier messages; this guards
-// automata built in code). Throws std::invalid_argument naming the problem.
+// Checks dimensions and indices of an automaton alone. Scenes are checked by
+// scenes::Validate (scenes/validate.h), which names field paths; this guards automata
+// that tests build without a scene. Throws std::invalid_argument naming the problem.
 void Validate(const HybridAutomaton& automaton);
 
 }  // namespace anticipate::sim

@@ -24,7 +24,7 @@ namespace anticipate::sim {
 using Isometry = Eigen::Isometry3d;
 
 // Whether a world action grasps its object (else it releases it).
-inline bool Attaches(const WorldAction& action) { return action.verb == "attach"; }
+inline bool Attaches(const WorldAction& action) { return action.verb == WorldAction::Verb::kAttach; }
 
 // Every body placed: world-frame poses (m), linear velocities of the body origins
 // (m/s) and angular velocities (rad/s), per WorldSpec body.

@@ -19,7 +19,7 @@ const scenes::Scene& Arm2dof() {
   return scene;
 }
 const scenes::Scene& Arm1dof() {
-  static const scenes::Scene scene = scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml"));
+  static const scenes::Scene scene = *scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml"));
   return scene;
 }
 
