@@ -28,6 +28,7 @@ add_subdirectory(sim)
 add_subdirectory(learning)
 add_subdirectory(scenes)
 add_subdirectory(render)
+add_subdirectory(experiment)
 add_subdirectory(app)
 
 if(ANTICIPATE_BUILD_BENCH AND NOT ANTICIPATE_SANITIZE)

@@ -1,3 +1,3 @@
 add_executable(anticipate main.cpp check_plan.cpp report.cpp solve.cpp crosscheck.cpp frames.cpp plots.cpp render_command.cpp bench.cpp)
-target_link_libraries(anticipate PRIVATE anticipate_scenes anticipate_learning anticipate_bullet anticipate_render anticipate_sim
+target_link_libraries(anticipate PRIVATE anticipate_experiment anticipate_scenes anticipate_learning anticipate_bullet anticipate_render anticipate_sim
   Boost::program_options nlohmann_json::nlohmann_json)

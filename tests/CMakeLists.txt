@@ -4,7 +4,7 @@ include(GoogleTest)
 # Tests mirror the source folders: tests/sim/x_test.cpp tests sim/x.cpp.
 file(GLOB_RECURSE ANTICIPATE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(anticipate_tests ${ANTICIPATE_TEST_SOURCES})
-target_link_libraries(anticipate_tests PRIVATE anticipate_scenes anticipate_learning anticipate_bullet anticipate_render anticipate_sim
+target_link_libraries(anticipate_tests PRIVATE anticipate_experiment anticipate_scenes anticipate_learning anticipate_bullet anticipate_render anticipate_sim
   GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(anticipate_tests PRIVATE
   ANTICIPATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,63 @@
+#pragma once
+// A sweep is data: a RunSpec says what to run, a RunRecord what came of it. Records
+// are JSON lines (one per run); executors (serial, threads, later MPI and shards)
+// only decide where a spec runs, never what its record says, apart from the fields
+// marked "layout" below.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace anticipate::experiment {
+
+struct RunSpec {
+  std::string scene;             // a scene file path (later also a family instance)
+  std::string backend = "bullet";
+  std::string config = "default";  // a named configuration of the scene
+  // Learner settings applied over the named configuration, in order (`--set`, `--grid`).
+  std::vector<std::pair<std::string, std::string>> overrides;
+  std::uint64_t seed = 1;
+  std::string variant = "-";     // a label that groups runs in the aggregate (e.g. "centres=5")
+};
+
+struct RunRecord {
+  int index = -1;                // position of the spec in its sweep
+  RunSpec spec;
+  std::string scene_name;        // the scene's own name (tables use it)
+  std::string planner;           // as resolved
+  bool solved = false;
+  std::string status;            // the solver's status text, or "error"
+  std::string error;             // what was thrown, when status is "error"
+  int iterations = 0;
+  long steps = 0;                // plant (control) steps
+  long physics_steps = 0;        // fixed physics steps (Bullet); = steps on the analytic plant
+  double sim_seconds = 0;        // simulated seconds of experience
+  std::string trace_hash;        // FNV-1a of the trace and the final trajectory
+  std::vector<std::string> first_sequence, sequence;
+  nlohmann::json config = nlohmann::json::object();  // the fully resolved learner settings
+  // Layout: these depend on the machine and the executor, not on the spec.
+  double wall_seconds = 0;       // of the run itself
+  double started = 0, finished = 0;  // s since the sweep started
+  double peak_rss_mb = 0;        // of the process when the run finished
+  int worker = 0;                // thread (or rank) that ran it
+
+  bool failed() const { return status == "error"; }
+};
+
+nlohmann::json ToJson(const RunSpec& spec);
+RunSpec RunSpecFromJson(const nlohmann::json& j);  // throws nlohmann::json::exception on a bad record
+nlohmann::json ToJson(const RunRecord& record);
+RunRecord RunRecordFromJson(const nlohmann::json& j);
+
+// The record without the layout fields, as one canonical JSON text: equal for the
+// same spec on the same build whatever the executor (tested).
+std::string LayoutFreeText(const RunRecord& record);
+
+// Reads a JSON-lines file of records. A torn last line (no newline, or not valid
+// JSON) is skipped and counted in `torn`, when given; a bad line elsewhere throws
+// std::runtime_error naming the file and the line.
+std::vector<RunRecord> ReadRecords(const std::string& path, int* torn = nullptr);
+
+}  // namespace anticipate::experiment
