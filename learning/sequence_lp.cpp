@@ -1,0 +1,293 @@
+#include "learning/sequence_lp.h"
+
+#include <coin/ClpSimplex.hpp>
+#include <coin/CoinPackedMatrix.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace anticipate::learning {
+
+namespace {
+
+using sim::Matrix;
+
+const double kInf = COIN_DBL_MAX;
+
+// A sparse LP under construction: min cost'x, row_lo <= Mx <= row_hi, col bounds.
+class Lp {
+ public:
+  int AddColumn(double lo, double hi, double cost) {
+    col_lo_.push_back(lo);
+    col_hi_.push_back(hi);
+    cost_.push_back(cost);
+    return static_cast<int>(cost_.size()) - 1;
+  }
+  void SetBounds(int column, double lo, double hi) {
+    col_lo_[column] = lo;
+    col_hi_[column] = hi;
+  }
+  // sum terms = constant part moved to the bounds by the caller.
+  void AddRow(const std::vector<std::pair<int, double>>& terms, double lo, double hi) {
+    const int row = static_cast<int>(row_lo_.size());
+    for (const auto& [column, value] : terms)
+      if (value != 0.0) {
+        rows_.push_back(row);
+        cols_.push_back(column);
+        values_.push_back(value);
+      }
+    row_lo_.push_back(lo);
+    row_hi_.push_back(hi);
+  }
+  bool Solve(std::vector<double>& solution) const {
+    CoinPackedMatrix matrix(true, rows_.data(), cols_.data(), values_.data(),
+                            static_cast<CoinBigIndex>(values_.size()));
+    matrix.setDimensions(static_cast<int>(row_lo_.size()), static_cast<int>(cost_.size()));
+    ClpSimplex model;
+    model.setLogLevel(0);
+    model.loadProblem(matrix, col_lo_.data(), col_hi_.data(), cost_.data(), row_lo_.data(), row_hi_.data());
+    model.dual();
+    if (!model.isProvenOptimal()) return false;
+    const double* x = model.getColSolution();
+    solution.assign(x, x + cost_.size());
+    return true;
+  }
+
+ private:
+  std::vector<double> col_lo_, col_hi_, cost_, row_lo_, row_hi_;
+  std::vector<int> rows_, cols_;
+  std::vector<double> values_;
+};
+
+// An affine expression in LP columns: sum coef * column + constant.
+struct Affine {
+  std::vector<std::pair<int, double>> terms;
+  double constant = 0;
+};
+
+// The state at the entry of a step, coordinate-wise, as affine expressions.
+using AffineState = std::vector<Affine>;
+
+AffineState ConstantState(const Vector& x) {
+  AffineState s(x.size());
+  for (int d = 0; d < x.size(); ++d) s[d].constant = x[d];
+  return s;
+}
+
+AffineState ColumnsState(const std::vector<int>& columns) {
+  AffineState s(columns.size());
+  for (std::size_t d = 0; d < columns.size(); ++d) s[d].terms = {{columns[d], 1.0}};
+  return s;
+}
+
+// reset(y) = map * y + offset over the columns of y.
+AffineState ResetOf(const sim::Reset& reset, const std::vector<int>& y) {
+  const int n = static_cast<int>(y.size());
+  AffineState s(n);
+  for (int d = 0; d < n; ++d) {
+    for (int k = 0; k < n; ++k)
+      if (reset.map(d, k) != 0.0) s[d].terms.emplace_back(y[k], reset.map(d, k));
+    s[d].constant = reset.offset[d];
+  }
+  return s;
+}
+
+// a . expr in [lo, hi], shrunk by margin * half-width when `margin` >= 0 names a column.
+void AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi, int margin) {
+  std::vector<std::pair<int, double>> terms;
+  double constant = 0;
+  for (int d = 0; d < a.size(); ++d) {
+    if (a[d] == 0.0) continue;
+    for (const auto& [c, v] : x[d].terms) terms.emplace_back(c, a[d] * v);
+    constant += a[d] * x[d].constant;
+  }
+  const double half = 0.5 * (hi - lo);
+  const bool shrink = margin >= 0 && std::isfinite(half) && half < 1e6;
+  if (!shrink) {
+    lp.AddRow(terms, std::isfinite(lo) ? lo - constant : -kInf, std::isfinite(hi) ? hi - constant : kInf);
+    return;
+  }
+  auto lower = terms, upper = terms;
+  lower.emplace_back(margin, -half);  // a.x - s h >= lo
+  upper.emplace_back(margin, half);   // a.x + s h <= hi
+  lp.AddRow(lower, lo - constant, kInf);
+  lp.AddRow(upper, -kInf, hi - constant);
+}
+
+bool IsZero(const Matrix& m) { return m.size() == 0 || m.cwiseAbs().maxCoeff() == 0.0; }
+
+// Zero-order hold over dt: x+ = Phi x + Gamma u + gamma.
+void Discretise(const sim::Location& z, double dt, Matrix& phi, Matrix& gamma, Vector& drift) {
+  const int n = static_cast<int>(z.A.rows()), m = static_cast<int>(z.B.cols());
+  Matrix aug = Matrix::Zero(n + m + 1, n + m + 1);
+  aug.topLeftCorner(n, n) = z.A;
+  aug.block(0, n, n, m) = z.B;
+  aug.block(0, n + m, n, 1) = z.c;
+  const Matrix e = (aug * dt).exp();
+  phi = e.topLeftCorner(n, n);
+  gamma = e.block(0, n, n, m);
+  drift = e.block(0, n + m, n, 1);
+}
+
+struct Built {
+  Lp lp;
+  std::vector<std::vector<int>> ends;  // y columns per step
+  std::vector<int> margins;            // s column per step
+};
+
+Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& steps, const Vector& entry,
+            const SequenceLpOptions& o, const std::optional<Vector>& first_end) {
+  Built b;
+  Lp& lp = b.lp;
+  const int n = ha.StateDimension();
+  const Vector umax = ha.InputLimits();
+  AffineState e = ConstantState(entry);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const SequenceStep& step = steps[i];
+    const sim::Location& z = ha.locations[step.location];
+    const int margin = lp.AddColumn(o.min_margin, std::max(o.min_margin, o.margin_cap), -o.margin_weight);
+    b.margins.push_back(margin);
+    std::vector<int> y(n);
+    if (IsZero(z.A)) {
+      // y = e + c t + B w, |w_j| <= umax_j t, 0 <= t <= horizon.
+      const int t = lp.AddColumn(0, o.horizon, 0);
+      std::vector<int> w(z.B.cols(), -1);
+      for (int j = 0; j < z.B.cols(); ++j) {
+        if (z.B.col(j).cwiseAbs().maxCoeff() == 0.0) continue;
+        w[j] = lp.AddColumn(-kInf, kInf, 0);
+        const int a = lp.AddColumn(0, kInf, 1.0 / (umax[j] * o.horizon));  // |w_j|: the motion, minimised
+        lp.AddRow({{w[j], 1}, {t, -umax[j]}}, -kInf, 0);
+        lp.AddRow({{w[j], -1}, {t, -umax[j]}}, -kInf, 0);
+        lp.AddRow({{a, 1}, {w[j], -1}}, 0, kInf);
+        lp.AddRow({{a, 1}, {w[j], 1}}, 0, kInf);
+      }
+      for (int d = 0; d < n; ++d) {
+        y[d] = lp.AddColumn(z.invariant.lo[d], z.invariant.hi[d], 0);
+        std::vector<std::pair<int, double>> terms = {{y[d], 1.0}, {t, -z.c[d]}};
+        for (int j = 0; j < z.B.cols(); ++j)
+          if (w[j] >= 0) terms.emplace_back(w[j], -z.B(d, j));
+        for (const auto& [c, v] : e[d].terms) terms.emplace_back(c, -v);
+        lp.AddRow(terms, e[d].constant, e[d].constant);
+      }
+    } else {
+      // Transcription: x_0 = e, x_{k+1} = Phi x_k + Gamma u_k + gamma, invariant at knots.
+      const int knots = std::max(1, o.knots);
+      Matrix phi, gamma;
+      Vector drift;
+      Discretise(z, o.horizon / knots, phi, gamma, drift);
+      std::vector<int> x(n);
+      for (int d = 0; d < n; ++d) {
+        x[d] = lp.AddColumn(z.invariant.lo[d], z.invariant.hi[d], 0);
+        std::vector<std::pair<int, double>> terms = {{x[d], 1.0}};
+        for (const auto& [c, v] : e[d].terms) terms.emplace_back(c, -v);
+        lp.AddRow(terms, e[d].constant, e[d].constant);
+      }
+      for (int k = 0; k < knots; ++k) {
+        std::vector<int> u(z.B.cols());
+        for (int j = 0; j < z.B.cols(); ++j) {
+          u[j] = lp.AddColumn(-umax[j], umax[j], 0);
+          // |u_j|: the effort, minimised, so that a plan moves no faster than it must.
+          const int a = lp.AddColumn(0, kInf, 1.0 / (umax[j] * knots));
+          lp.AddRow({{a, 1}, {u[j], -1}}, 0, kInf);
+          lp.AddRow({{a, 1}, {u[j], 1}}, 0, kInf);
+        }
+        std::vector<int> next(n);
+        for (int d = 0; d < n; ++d) {
+          next[d] = lp.AddColumn(z.invariant.lo[d], z.invariant.hi[d], 0);
+          std::vector<std::pair<int, double>> terms = {{next[d], 1.0}};
+          for (int q = 0; q < n; ++q) terms.emplace_back(x[q], -phi(d, q));
+          for (int j = 0; j < z.B.cols(); ++j) terms.emplace_back(u[j], -gamma(d, j));
+          lp.AddRow(terms, drift[d], drift[d]);
+        }
+        for (const auto& c : z.invariant_constraints) AddSlab(lp, c.a, ColumnsState(next), c.lo, c.hi, -1);
+        x = next;
+      }
+      y = x;
+    }
+    b.ends.push_back(y);
+    const AffineState ys = ColumnsState(y);
+    const bool fixed = i == 0 && first_end.has_value();
+    if (fixed) {
+      for (int d = 0; d < n; ++d) lp.SetBounds(y[d], (*first_end)[d], (*first_end)[d]);
+      lp.SetBounds(margin, 0, 0);
+    }
+    const int m = fixed ? -1 : margin;
+    for (const auto& c : z.invariant_constraints) AddSlab(lp, c.a, ys, c.lo, c.hi, -1);
+    if (step.transition < 0) {
+      const sim::Box& f = ha.task.final_set;
+      for (int d = 0; d < n; ++d) AddSlab(lp, Vector::Unit(n, d), ys, f.lo[d], f.hi[d], m);
+      break;
+    }
+    const sim::Transition& t = ha.transitions[step.transition];
+    for (const auto& c : t.guard_constraints) AddSlab(lp, c.a, ys, c.lo, c.hi, m);
+    // The next location must hold after the reset: its box, and its constraints with a margin.
+    const AffineState next = ResetOf(t.reset, y);
+    const sim::Location& to = ha.locations[t.to];
+    for (int d = 0; d < n; ++d) AddSlab(lp, Vector::Unit(n, d), next, to.invariant.lo[d], to.invariant.hi[d], -1);
+    for (const auto& c : to.invariant_constraints) AddSlab(lp, c.a, next, c.lo, c.hi, m);
+    e = next;
+  }
+  return b;
+}
+
+std::string Describe(const sim::HybridAutomaton& ha, const SequenceStep& step) {
+  if (step.transition < 0) return "the final set (from " + ha.locations[step.location].name + ")";
+  return "the guard of " + ha.TransitionLabel(step.transition) + " (" + ha.locations[step.location].name + " -> " +
+         ha.locations[ha.transitions[step.transition].to].name + ")";
+}
+
+}  // namespace
+
+SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& steps,
+                                const Vector& entry, const SequenceLpOptions& options,
+                                const std::optional<Vector>& first_end) {
+  const int n = ha.StateDimension();
+  if (entry.size() != n) throw std::invalid_argument("sequence LP: entry has the wrong dimension");
+  if (first_end && first_end->size() != n) throw std::invalid_argument("sequence LP: first_end has the wrong dimension");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const auto& s = steps[i];
+    if (s.location < 0 || s.location >= static_cast<int>(ha.locations.size()))
+      throw std::invalid_argument("sequence LP: step " + std::to_string(i) + " has no valid location");
+    if (s.transition >= static_cast<int>(ha.transitions.size()) ||
+        (s.transition >= 0 && ha.transitions[s.transition].from != s.location))
+      throw std::invalid_argument("sequence LP: step " + std::to_string(i) + "'s transition does not leave its location");
+    if (s.transition < 0 && i + 1 != steps.size())
+      throw std::invalid_argument("sequence LP: only the last step may end in the final set");
+  }
+  SequenceLpResult result;
+  if (steps.empty()) return result;
+  const Built built = Build(ha, steps, entry, options, first_end);
+  std::vector<double> x;
+  if (built.lp.Solve(x)) {
+    result.feasible = true;
+    result.margin = INFINITY;
+    for (std::size_t i = 0; i < built.ends.size(); ++i) {
+      Vector y(n);
+      for (int d = 0; d < n; ++d) y[d] = x[built.ends[i][d]];
+      result.subgoals.push_back(y);
+      if (!(i == 0 && first_end)) result.margin = std::min(result.margin, x[built.margins[i]]);
+    }
+    if (!std::isfinite(result.margin)) result.margin = 0;
+    return result;
+  }
+  // Which step blocks: the shortest prefix without a plan (margins not demanded).
+  SequenceLpOptions relaxed = options;
+  relaxed.min_margin = 0;
+  for (std::size_t k = 1; k <= steps.size(); ++k) {
+    std::vector<SequenceStep> prefix(steps.begin(), steps.begin() + k);
+    // A prefix ends in a guard, not the final set: its last step's transition stays.
+    const Built b = Build(ha, prefix, entry, relaxed, first_end);
+    std::vector<double> ignored;
+    if (!b.lp.Solve(ignored)) {
+      result.blocking_step = static_cast<int>(k) - 1;
+      result.reason = "no plan of the model reaches " + Describe(ha, steps[k - 1]);
+      return result;
+    }
+  }
+  result.blocking_step = static_cast<int>(steps.size()) - 1;
+  result.reason = "no plan keeps the margin of " + std::to_string(options.min_margin);
+  return result;
+}
+
+}  // namespace anticipate::learning

@@ -1,0 +1,58 @@
+#pragma once
+// Anticipation over a whole sequence of subtasks: a linear program over the subgoal
+// states of a planned SGA sequence, posed on the automaton's linear model, that says
+// whether the sequence can be realised from the actual entry at all, and where each
+// subtask should end so that every later one stays possible.
+//
+// Each step i runs location z_i from its entry e_i (e_0 the given entry, e_i the
+// reset of the previous end) to an end y_i in the guard of its transition (or in the
+// final set). What z_i can do from e_i is modelled linearly:
+// - integrator flows (A = 0): y = e + c t + B w with 0 <= t <= horizon and
+//   |w_j| <= umax_j t (w the integrated input): exact for these flows;
+// - other flows: a zero-order-hold transcription with `knots` steps over `horizon`
+//   s, inputs within their bounds and the invariant held at every knot.
+// Coordinates a location cannot move therefore keep what its entry gives them, and
+// a later guard's demand on them reaches back to the subtask that still can move
+// them. Guards, the next invariant's constraints and the final set are shrunk by a
+// margin, a fraction s of each slab's half-width, and s is maximised (up to
+// `margin_cap`) before the motion is minimised, so subgoals keep away from faces.
+// The solver is COIN-OR CLP.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/hybrid_automaton.h"
+
+namespace anticipate::learning {
+
+using sim::Vector;
+
+struct SequenceStep {
+  int location = -1;
+  int transition = -1;  // taken at the end of the step; -1: the step ends in the final set
+};
+
+struct SequenceLpOptions {
+  double horizon = 10.0;      // s a subtask may take (the learner's trial_seconds)
+  int knots = 40;             // transcription steps for flows with A != 0
+  double margin_cap = 1.0;    // largest margin sought, as a fraction of a slab's half-width (1: its middle)
+  double margin_weight = 1e3; // objective weight of the margin against the motion
+  double min_margin = 0.0;    // a plan with a smaller margin counts as infeasible
+};
+
+struct SequenceLpResult {
+  bool feasible = false;
+  double margin = 0;              // s of the solution (fraction of half-widths)
+  std::vector<Vector> subgoals;   // y_i per step (before the step's reset)
+  int blocking_step = -1;         // infeasible: the first step whose end no plan meets
+  std::string reason;             // infeasible: which guard (or final set) blocks, in words
+};
+
+// Plans `steps` from `entry` (a state of steps[0].location). With `first_end`, the
+// end of step 0 is fixed there (to test one Eq. 9 candidate: can the rest follow?).
+// Throws std::invalid_argument on a malformed step list.
+SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& automaton, const std::vector<SequenceStep>& steps,
+                                const Vector& entry, const SequenceLpOptions& options,
+                                const std::optional<Vector>& first_end = std::nullopt);
+
+}  // namespace anticipate::learning
