@@ -1,0 +1,197 @@
+// The paper's 1-DOF carriage (Sec. 2.4) with other masses and ball positions, and the
+// chain of locations (scenes/chain.h) as a family with a size option.
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "scenes/chain.h"
+#include "scenes/embedded_scenes.h"
+#include "scenes/family_generators.h"
+#include "scenes/scene_loader.h"
+
+namespace anticipate::scenes {
+
+using family_detail::BaseSpec;
+using family_detail::Draw;
+using family_detail::VariableIndex;
+using sim::Vector;
+
+namespace {
+
+// The constraint of `constraints` on the single variable `d` (a = e_d), recentred.
+void Recentre(std::vector<sim::LinearConstraint>& constraints, int d, double centre) {
+  for (auto& c : constraints) {
+    bool only_d = c.a[d] != 0.0;
+    for (int k = 0; k < c.a.size(); ++k)
+      if (k != d && c.a[k] != 0.0) only_d = false;
+    if (!only_d) continue;
+    const double half = 0.5 * (c.hi - c.lo) / std::abs(c.a[d]);
+    c.lo = c.a[d] * centre - half * std::abs(c.a[d]);
+    c.hi = c.a[d] * centre + half * std::abs(c.a[d]);
+    return;
+  }
+  throw std::logic_error("carriage1dof: the base scene's guard has no constraint on one variable");
+}
+
+class Carriage1dof final : public Family {
+ public:
+  std::string name() const override { return "carriage1dof"; }
+  std::string description() const override {
+    return "The paper's 1-DOF carriage (scenes/paper_arm1dof.yaml): a force |u| <= 1 N pushes a carriage of mass m_a "
+           "from rest at x = 0 to the ball (mass m_b) at p0, carries it to p1, releases it there and comes to rest. "
+           "The flows' gains 1/m_a and 1/(m_a + m_b) and the world's masses follow the draw. Classes by index (k mod "
+           "2). Feasibility is decided per instance by the sequence LP on the model (the input bound against the "
+           "distance and the 10 s a subtask may take).";
+  }
+  std::vector<FamilyParameter> parameters() const override {
+    return {{"m_a", "carriage mass: uniform in [0.5, 3] kg"},
+            {"m_b", "ball mass: uniform in [0.2, 2] kg"},
+            {"p0, p1", "ball start and goal: uniform in [0.1, 0.9] m, |p0 - p1| >= 0.15 m (rejection)"},
+            {"forward", "p1 > p0"},
+            {"backward", "p1 < p0"}};
+  }
+  std::vector<RouteClass> route_classes() const override {
+    return {{"forward", "grab, carry forward, release, rest (s0 s12 s21 sF)"},
+            {"backward", "grab, carry backward, release, rest (s0 s12 s21 sF)"}};
+  }
+  FamilyInstance Generate(int index, Split split, const std::map<std::string, double>& options) const override {
+    family_detail::CheckIndex(index, name());
+    if (!options.empty()) throw std::invalid_argument("carriage1dof takes no options");
+    Draw draw(InstanceSeed(name(), split, index));
+    const bool forward = index % 2 == 0;
+    const double m_a = draw.Uniform(0.5, 3.0), m_b = draw.Uniform(0.2, 2.0);
+    double p0 = 0, p1 = 0;
+    do {
+      p0 = draw.Uniform(0.1, 0.9);
+      p1 = draw.Uniform(0.1, 0.9);
+    } while (std::abs(p1 - p0) < 0.15 || (p1 > p0) != forward);
+    FamilyInstance out;
+    out.spec = BaseSpec("paper_arm1dof");
+    SceneSpec& s = out.spec;
+    auto& ha = s.automaton;
+    const int x = VariableIndex(s, "x"), v = VariableIndex(s, "v"), xb = VariableIndex(s, "x_B");
+    const int z1 = family_detail::LocationIndex(s, "z1"), z2 = family_detail::LocationIndex(s, "z2");
+    ha.locations[z1].B(v, 0) = 1.0 / m_a;
+    ha.locations[z2].B(v, 0) = 1.0 / (m_a + m_b);
+    for (auto& t : ha.transitions) {
+      if (t.from == z1 && t.to == z2) Recentre(t.guard_constraints, x, p0);
+      if (t.from == z2 && t.to == z1) Recentre(t.guard_constraints, x, p1);
+    }
+    ha.task.initial_state = Vector::Zero(3);
+    ha.task.initial_state[xb] = p0;
+    Vector centre = Vector::Zero(3), tol(3);
+    centre[x] = p1;
+    centre[xb] = p1;
+    tol << 0.02, 0.05, 0.02;  // the paper scene's final tolerances (x, v, x_B)
+    family_detail::SetFinal(s, centre, tol);
+    if (s.world.present) {
+      s.world.bodies[family_detail::BodyIndex(s, "carriage")].mass = m_a;
+      auto& ball = s.world.bodies[family_detail::BodyIndex(s, "ball")];
+      ball.mass = m_b;
+      ball.position.x() = p0;
+    }
+    out.family = name();
+    out.split = split;
+    out.index = index;
+    out.route_class = forward ? "forward" : "backward";
+    out.drawn = {{"m_a", m_a}, {"m_b", m_b}, {"p0", p0}, {"p1", p1}};
+    s.name = name() + "_" + ToString(split) + "_" + std::to_string(index);
+    ha.name = s.name;
+    std::ostringstream d;
+    d << "carriage1dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): m_a " << m_a
+      << " kg, m_b " << m_b << " kg, ball from " << p0 << " m to " << p1 << " m";
+    s.description = d.str();
+    return out;
+  }
+};
+
+class ChainFamily final : public Family {
+ public:
+  std::string name() const override { return "chain"; }
+  std::string description() const override {
+    return "A chain of `size` locations z1 ... zn along one axis (scenes/chain.h): the guard of z_i -> z_{i+1} sits "
+           "near x = i and the task runs from x = 0 in z1 to near x = n - 0.5 in zn. Its SGA is a chain, so cost grows "
+           "with the size alone. Always feasible in the model.";
+  }
+  std::vector<FamilyParameter> parameters() const override {
+    return {{"size", "option, default 8: number of locations, 2..1000"},
+            {"guard shift", "each guard at x = i + uniform in [-0.3, 0.3]"},
+            {"goal", "x = n - 0.5 + uniform in [-0.2, 0.2]"}};
+  }
+  std::vector<RouteClass> route_classes() const override { return {{"chain", "s0 s12 s23 ... sF"}}; }
+  std::map<std::string, double> default_options() const override { return {{"size", 8}}; }
+  FamilyInstance Generate(int index, Split split, const std::map<std::string, double>& options) const override {
+    family_detail::CheckIndex(index, name());
+    auto all = default_options();
+    for (const auto& [k, v] : options) {
+      if (!all.count(k)) throw std::invalid_argument("chain: unknown option '" + k + "' (size)");
+      all[k] = v;
+    }
+    const double size = all["size"];
+    if (!(size >= 2 && size <= 1000) || size != std::floor(size))
+      throw std::invalid_argument("chain: option size = " + std::to_string(size) + " is not an integer in 2..1000");
+    const int n = static_cast<int>(size);
+    Draw draw(InstanceSeed(name(), split, index));
+    FamilyInstance out;
+    out.spec = ChainSceneSpec(n);
+    auto& ha = out.spec.automaton;
+    for (auto& t : ha.transitions) {
+      auto& c = t.guard_constraints.at(0);
+      const double shift = draw.Uniform(-0.3, 0.3);
+      c.lo += shift;
+      c.hi += shift;
+    }
+    const double goal = n - 0.5 + draw.Uniform(-0.2, 0.2);
+    Vector centre = Vector::Constant(1, goal), tol = Vector::Constant(1, 0.01);
+    family_detail::SetFinal(out.spec, centre, tol);
+    out.family = name();
+    out.split = split;
+    out.index = index;
+    out.route_class = "chain";
+    out.drawn = {{"size", size}, {"goal", goal}};
+    out.spec.name = name() + std::to_string(n) + "_" + ToString(split) + "_" + std::to_string(index);
+    ha.name = out.spec.name;
+    out.spec.description = "chain family, " + std::to_string(n) + " locations, " + ToString(split) + " instance " +
+                           std::to_string(index);
+    return out;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Family> MakeCarriage1dof() { return std::make_unique<Carriage1dof>(); }
+std::unique_ptr<Family> MakeChainFamily() { return std::make_unique<ChainFamily>(); }
+
+namespace family_detail {
+
+double Draw::LogUniform(double lo, double hi) { return std::exp(Uniform(std::log(lo), std::log(hi))); }
+
+SceneSpec BaseSpec(const std::string& name) {
+  return LoadSceneSpecFromString(EmbeddedSceneText(name), "scenes/" + name + ".yaml");
+}
+
+namespace {
+template <class List>
+int IndexByName(const List& list, const std::string& name, const char* what) {
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (list[i].name == name) return static_cast<int>(i);
+  throw std::logic_error(std::string("family base scene has no ") + what + " '" + name + "'");
+}
+}  // namespace
+
+int VariableIndex(const SceneSpec& s, const std::string& name) { return IndexByName(s.automaton.variables, name, "variable"); }
+int BodyIndex(const SceneSpec& s, const std::string& name) { return IndexByName(s.world.bodies, name, "body"); }
+int JointIndex(const SceneSpec& s, const std::string& name) { return IndexByName(s.world.joints, name, "joint"); }
+int LocationIndex(const SceneSpec& s, const std::string& name) { return IndexByName(s.automaton.locations, name, "location"); }
+
+void SetFinal(SceneSpec& spec, const Vector& centre, const Vector& tolerance) {
+  spec.automaton.task.final_set.lo = centre - tolerance;
+  spec.automaton.task.final_set.hi = centre + tolerance;
+}
+
+void CheckIndex(int index, const std::string& family) {
+  if (index < 0) throw std::invalid_argument(family + ": instance index must be >= 0, got " + std::to_string(index));
+}
+
+}  // namespace family_detail
+}  // namespace anticipate::scenes

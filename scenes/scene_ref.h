@@ -1,0 +1,16 @@
+#pragma once
+// What the command line accepts wherever a scene goes: a scene file, or a family
+// instance ("relocate2dof:test:3", scenes/families.h).
+#include <memory>
+#include <string>
+
+#include "scenes/scene.h"
+
+namespace anticipate::scenes {
+
+// A family instance is generated and compiled (origin: the reference itself); any
+// other text is a scene file path. Throws SceneError or std::invalid_argument naming
+// what is wrong.
+std::shared_ptr<const Scene> LoadSceneRef(const std::string& ref);
+
+}  // namespace anticipate::scenes
