@@ -1,0 +1,207 @@
+#include "experiment/execute.h"
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "scenes/scene_ref.h"
+#include "sim/plants.h"
+
+using nlohmann::json;
+
+namespace anticipate::experiment {
+
+namespace {
+
+json ToJson(const sim::Vector& x) {
+  json a = json::array();
+  for (int i = 0; i < x.size(); ++i) a.push_back(x[i]);
+  return a;
+}
+
+std::string EdgeName(const learning::SubgoalAutomaton& sga, int edge) {
+  const auto& e = sga.edges[edge];
+  return sga.states[e.from].name + "->" + sga.states[e.to].name;
+}
+
+std::vector<std::string> Names(const learning::SubgoalAutomaton& sga, const std::vector<int>& sequence) {
+  std::vector<std::string> out;
+  for (int s : sequence) out.push_back(sga.states[s].name);
+  return out;
+}
+
+std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning::SolveResult& r) {
+  std::string text;
+  for (const auto& it : r.trace) {
+    json line;
+    line["iteration"] = it.iteration;
+    json rewards = json::object(), values = json::object(), subgoals = json::object();
+    for (std::size_t e = 0; e < sga.edges.size(); ++e) rewards[EdgeName(sga, static_cast<int>(e))] = it.rewards[e];
+    for (std::size_t s = 0; s < sga.states.size(); ++s)
+      values[sga.states[s].name] = std::isinf(it.values[s]) ? json(nullptr) : json(it.values[s]);
+    for (const auto& [s, x] : it.subgoals) subgoals[sga.states[s].name] = ToJson(x);
+    line["rewards"] = rewards;
+    line["values"] = values;
+    line["sequence"] = Names(sga, it.sequence);
+    line["subgoals"] = subgoals;
+    json subtasks = json::array();
+    for (const auto& sub : it.subtasks)
+      subtasks.push_back({{"edge", EdgeName(sga, sub.edge)},
+                          {"outcome", learning::ToString(sub.outcome)},
+                          {"trials", sub.trials},
+                          {"steps", sub.steps},
+                          {"sim_seconds", sub.seconds},
+                          {"entry", ToJson(sub.entry)},
+                          {"target", sub.target.size() ? ToJson(sub.target) : json(nullptr)},
+                          {"end", ToJson(sub.end)}});
+    line["subtasks"] = subtasks;
+    text += line.dump() + "\n";
+  }
+  return text;
+}
+
+std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::SolveResult& r) {
+  std::ostringstream out;
+  out << std::setprecision(17) << "t,location";
+  for (const auto& v : ha.variables) out << "," << v.name;
+  for (const auto& u : ha.inputs) out << "," << u.name;
+  out << "\n";
+  for (const auto& p : r.trajectory) {
+    out << p.t << "," << ha.locations[p.location].name;
+    for (int i = 0; i < p.x.size(); ++i) out << "," << p.x[i];
+    for (int i = 0; i < p.u.size(); ++i) out << "," << p.u[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string Hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream out;
+  out << std::hex << std::setw(16) << std::setfill('0') << h;
+  return out.str();
+}
+
+learning::LearnerConfig ResolveConfig(const scenes::Scene& scene, const RunSpec& spec) {
+  learning::LearnerConfig config = scene.Config(spec.config);
+  for (const auto& [name, value] : spec.overrides) learning::SetSetting(config, name, value);
+  return config;
+}
+
+json SettingsJson(const learning::LearnerConfig& config) {
+  json j = json::object();
+  for (const auto& s : learning::Settings(config)) {
+    if (s.type == "bool") j[s.name] = s.value == "true";
+    else if (s.type == "int") j[s.name] = std::stoll(s.value);
+    else if (s.type == "double") j[s.name] = std::stod(s.value);
+    else j[s.name] = s.value;
+  }
+  return j;
+}
+
+RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spec, const ExecuteOptions& options) {
+  RunOutput out;
+  out.scene = scene;
+  out.config = ResolveConfig(*scene, spec);
+  // Aliasing pointers: the run keeps the whole scene alive through its automaton.
+  const std::shared_ptr<const sim::HybridAutomaton> automaton(scene, &scene->automaton);
+  const std::shared_ptr<const learning::SubgoalAutomaton> sga(scene, &scene->sga);
+  out.run = std::make_unique<learning::Run>(automaton, sga, out.config, spec.seed,
+                                            sim::MakePlant(spec.backend, scene->automaton, scene->world));
+  if (options.on_trial) out.run->SetTrialCallback(options.on_trial);
+  const auto start = std::chrono::steady_clock::now();
+  const learning::SolveResult& result = out.run->Solve(options.on_iteration);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::string lines = IterationLines(scene->sga, result);
+  out.trajectory_text = TrajectoryText(scene->automaton, result);
+  out.trace_hash = Hash(lines + out.trajectory_text);
+  const json header = {{"run", {{"scene", spec.scene},
+                                {"scene_name", scene->name},
+                                {"backend", spec.backend},
+                                {"config", spec.config},
+                                {"seed", spec.seed},
+                                {"settings", SettingsJson(out.config)}}}};
+  out.trace_text = header.dump() + "\n" + lines;
+
+  RunRecord& r = out.record;
+  r.spec = spec;
+  r.scene_name = scene->name;
+  r.planner = out.config.planner;
+  r.solved = result.solved;
+  r.status = learning::ToString(result.status);
+  r.iterations = result.iterations;
+  r.steps = result.sim_steps;
+  const sim::PhysicsWorld* physics = out.run->plant().Physics();
+  r.physics_steps = physics ? physics->PhysicsSteps() : result.sim_steps;
+  r.sim_seconds = result.sim_seconds;
+  r.trace_hash = out.trace_hash;
+  r.first_sequence = Names(scene->sga, result.first_sequence);
+  r.sequence = Names(scene->sga, result.sequence);
+  r.config = SettingsJson(out.config);
+  r.wall_seconds = wall;
+  return out;
+}
+
+json SummaryJson(const RunOutput& o, double wall) {
+  const auto& r = o.result();
+  const auto& sga = o.scene->sga;
+  const auto& ha = o.scene->automaton;
+  json summary;
+  summary["scene"] = o.record.spec.scene;
+  summary["scene_name"] = o.scene->name;
+  summary["solved"] = r.solved;
+  summary["status"] = learning::ToString(r.status);
+  summary["seed"] = o.record.spec.seed;
+  summary["config"] = o.record.spec.config;
+  summary["settings"] = SettingsJson(o.config);
+  summary["backend"] = o.record.spec.backend;
+  summary["iterations"] = r.iterations;
+  json subgoals = json::object();
+  for (const auto& [s, x] : r.subgoals) subgoals[sga.states[s].name] = ToJson(x);
+  summary["first_sequence"] = Names(sga, r.first_sequence);
+  summary["sequence"] = Names(sga, r.sequence);
+  summary["subgoals"] = subgoals;
+  summary["final_location"] = r.final_location >= 0 ? ha.locations[r.final_location].name : "";
+  summary["final_state"] = ToJson(r.final_state);
+  summary["final_error"] = r.final_error;
+  summary["sim_steps"] = r.sim_steps;
+  summary["sim_seconds"] = r.sim_seconds;
+  summary["wall_seconds"] = wall;
+  summary["steps_per_second"] = wall > 0 ? r.sim_steps / wall : 0.0;
+  summary["trace_hash"] = o.trace_hash;
+  if (const sim::PhysicsWorld* physics = o.run->plant().Physics()) {
+    summary["physics_steps"] = physics->PhysicsSteps();
+    json bodies = json::object();
+    const auto poses = physics->Poses();
+    for (std::size_t b = 0; b < poses.size(); ++b) {
+      const auto& p = poses[b];
+      bodies[o.scene->world.bodies[b].name] = {
+          {"position", {p.position.x(), p.position.y(), p.position.z()}},
+          {"orientation", {p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()}},
+          {"held", physics->Holding(static_cast<int>(b))}};
+    }
+    summary["bodies"] = bodies;
+  }
+  return summary;
+}
+
+std::shared_ptr<const scenes::Scene> SceneCache::Get(const std::string& ref) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = scenes_.find(ref);
+    if (it != scenes_.end()) return it->second;
+  }
+  auto scene = scenes::LoadSceneRef(ref);  // outside the lock: a slow load does not block the others
+  std::lock_guard<std::mutex> lock(mutex_);
+  return scenes_.emplace(ref, std::move(scene)).first->second;
+}
+
+}  // namespace anticipate::experiment

@@ -1,0 +1,63 @@
+#pragma once
+// One run from a RunSpec: the scene (shared, read-only), the resolved learner
+// configuration, a fresh plant from the registry, a learning::Run, and what comes
+// out of it as text and as a record. `solve` and every sweep (bench, later MPI and
+// Python) go through Execute, so a run's trace hash is the same whichever started it.
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "experiment/record.h"
+#include "learning/run.h"
+#include "scenes/scene.h"
+
+namespace anticipate::experiment {
+
+// The named configuration of the scene with the spec's overrides applied in order.
+// Throws std::invalid_argument naming the setting and the value.
+learning::LearnerConfig ResolveConfig(const scenes::Scene& scene, const RunSpec& spec);
+
+// The resolved settings as a JSON object (typed: bools, numbers, strings).
+nlohmann::json SettingsJson(const learning::LearnerConfig& config);
+
+struct ExecuteOptions {
+  std::function<void(const learning::IterationRecord&)> on_iteration;
+  learning::Run::TrialCallback on_trial;
+};
+
+struct RunOutput {
+  std::shared_ptr<const scenes::Scene> scene;
+  learning::LearnerConfig config;       // resolved
+  std::unique_ptr<learning::Run> run;   // owns the plant; for plots and the final poses
+  std::string trace_text;               // trace.jsonl: a header line, then one line per iteration
+  std::string trajectory_text;          // trajectory.csv of the final execution
+  std::string trace_hash;               // FNV-1a of the iteration lines and the trajectory
+  RunRecord record;                     // index and layout fields are the executor's to fill
+  const learning::SolveResult& result() const { return run->Result(); }
+};
+
+// Throws what the scene, the configuration or the plant throw (std::invalid_argument,
+// std::runtime_error); executors turn that into an error record.
+RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spec, const ExecuteOptions& options = {});
+
+// summary.json of a run, as `solve --out` writes it.
+nlohmann::json SummaryJson(const RunOutput& output, double wall_seconds);
+
+// FNV-1a (64 bit) as 16 hex digits.
+std::string Hash(const std::string& text);
+
+// Scenes by reference (file or family instance), each loaded once and shared by the
+// runs of a sweep. Thread-safe.
+class SceneCache {
+ public:
+  std::shared_ptr<const scenes::Scene> Get(const std::string& ref);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const scenes::Scene>> scenes_;
+};
+
+}  // namespace anticipate::experiment
