@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace anticipate::app {
@@ -12,6 +13,13 @@ namespace anticipate::app {
 bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
                 boost::program_options::options_description& options, boost::program_options::variables_map& vm);
 
+// `--NAME a=1 --NAME b=2` as (name, value) pairs, in order; po::error for an item
+// without '='.
+std::vector<std::pair<std::string, std::string>> ParseSettingList(const boost::program_options::variables_map& vm,
+                                                                  const std::string& option);
+// "a,b,,c" -> {a, b, c}.
+std::vector<std::string> SplitList(const std::string& list);
+
 int RunCheck(const std::vector<std::string>& args);
 int RunPlan(const std::vector<std::string>& args);
 int RunSolve(const std::vector<std::string>& args);
@@ -19,5 +27,7 @@ int RunCrosscheck(const std::vector<std::string>& args);
 int RunRender(const std::vector<std::string>& args);
 int RunBench(const std::vector<std::string>& args);
 int RunChain(const std::vector<std::string>& args);
+int RunFamily(const std::vector<std::string>& args);
+int RunAggregate(const std::vector<std::string>& args);
 
 }  // namespace anticipate::app

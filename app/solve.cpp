@@ -1,122 +1,40 @@
-// `anticipate solve`: Alg. 3 on a scene, printed as the paper's Table 1, with
-// machine-readable results under --out.
+// `anticipate solve`: Alg. 3 on a scene (or a family instance), printed as the
+// paper's Table 1, with machine-readable results under --out. The run itself is
+// experiment::Execute, the same core every sweep uses.
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <memory>
 #include <sstream>
 
 #include "app/commands.h"
 #include "app/frames.h"
 #include "app/plots.h"
 #include "app/report.h"
-#include "learning/hierarchical_learner.h"
-#include "scenes/scene_loader.h"
-#include "sim/analytic_plant.h"
-#include "sim/bullet_plant.h"
+#include "experiment/atomic_file.h"
+#include "experiment/execute.h"
+#include "scenes/scene_ref.h"
+#include "sim/plants.h"
 
 namespace po = boost::program_options;
 using nlohmann::json;
 
 namespace anticipate::app {
 
-namespace {
-
-json ToJson(const sim::Vector& x) {
-  json a = json::array();
-  for (int i = 0; i < x.size(); ++i) a.push_back(x[i]);
-  return a;
-}
-
-std::string Hash(const std::string& text) {  // FNV-1a, 64 bit
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  std::ostringstream out;
-  out << std::hex << std::setw(16) << std::setfill('0') << h;
-  return out.str();
-}
-
-// Writes via a temporary file and rename, so a reader never sees half a file.
-void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-std::string TraceText(const learning::SubgoalAutomaton& sga, const learning::SolveResult& r) {
-  std::string text;
-  for (const auto& it : r.trace) {
-    json line;
-    line["iteration"] = it.iteration;
-    json rewards = json::object(), values = json::object(), subgoals = json::object();
-    for (std::size_t e = 0; e < sga.edges.size(); ++e)
-      rewards[sga.states[sga.edges[e].from].name + "->" + sga.states[sga.edges[e].to].name] = it.rewards[e];
-    for (std::size_t s = 0; s < sga.states.size(); ++s)
-      values[sga.states[s].name] = std::isinf(it.values[s]) ? json(nullptr) : json(it.values[s]);
-    for (const auto& [s, x] : it.subgoals) subgoals[sga.states[s].name] = ToJson(x);
-    line["rewards"] = rewards;
-    line["values"] = values;
-    json seq = json::array();
-    for (int s : it.sequence) seq.push_back(sga.states[s].name);
-    line["sequence"] = seq;
-    line["subgoals"] = subgoals;
-    json subtasks = json::array();
-    for (const auto& sub : it.subtasks) {
-      const auto& e = sga.edges[sub.edge];
-      subtasks.push_back({{"edge", sga.states[e.from].name + "->" + sga.states[e.to].name},
-                          {"outcome", sub.outcome},
-                          {"trials", sub.trials},
-                          {"steps", sub.steps},
-                          {"sim_seconds", sub.seconds},
-                          {"entry", ToJson(sub.entry)},
-                          {"target", sub.target.size() ? ToJson(sub.target) : json(nullptr)},
-                          {"end", ToJson(sub.end)}});
-    }
-    line["subtasks"] = subtasks;
-    text += line.dump() + "\n";
-  }
-  return text;
-}
-
-std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::SolveResult& r) {
-  std::ostringstream out;
-  out << std::setprecision(17) << "t,location";
-  for (const auto& v : ha.variables) out << "," << v.name;
-  for (const auto& u : ha.inputs) out << "," << u.name;
-  out << "\n";
-  for (const auto& p : r.trajectory) {
-    out << p.t << "," << ha.locations[p.location].name;
-    for (int i = 0; i < p.x.size(); ++i) out << "," << p.x[i];
-    for (int i = 0; i < p.u.size(); ++i) out << "," << p.u[i];
-    out << "\n";
-  }
-  return out.str();
-}
-
-}  // namespace
-
 int RunSolve(const std::vector<std::string>& args) {
   po::options_description options("options");
-  options.add_options()("backend", po::value<std::string>()->default_value("bullet"), "plant: bullet | analytic")(
+  options.add_options()("backend", po::value<std::string>()->default_value("bullet"),
+                        ("plant: " + sim::PlantNameList()).c_str())(
       "seed", po::value<long long>()->default_value(1), "random seed (>= 0) of the run")(
       "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | default")(
       "planner", po::value<std::string>(), "upper layer: value_iteration (the paper's) | random | dirl")(
+      "set", po::value<std::vector<std::string>>()->composing(),
+      "learner setting NAME=VALUE over the configuration (repeatable; `anticipate settings` lists them)")(
       "out", po::value<std::string>(), "write summary.json, trace.jsonl and trajectory.csv into this folder")(
       "quiet,q", "print only the summary line")(
       "frames", "with --out: render the final execution to DIR/frames/000000.png ...")(
@@ -126,133 +44,95 @@ int RunSolve(const std::vector<std::string>& args) {
       "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)")(
       "plots", "with --out: the paper's Fig. 6 for this run in DIR/plots/ (needs gnuplot for the PNGs)");
   po::variables_map vm;
-  if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene.", args, options, vm)) return 0;
+  if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene file or a family instance (NAME:SPLIT:K).",
+                  args, options, vm))
+    return 0;
+  experiment::RunSpec spec;
+  spec.scene = vm["scene"].as<std::string>();
   const long long seed = vm["seed"].as<long long>();
   if (seed < 0) throw po::error("--seed must be >= 0, got " + std::to_string(seed));
-  const std::string backend = vm["backend"].as<std::string>();
-  if (backend != "analytic" && backend != "bullet")
-    throw po::error("unknown --backend '" + backend + "' (available: bullet, analytic)");
-  const scenes::Scene scene = scenes::LoadScene(vm["scene"].as<std::string>());
-  learning::LearnerConfig config = scene.Config(vm["config"].as<std::string>());
-  if (vm.count("planner")) {
-    config.planner = vm["planner"].as<std::string>();
-    try {
-      config.Validate();
-    } catch (const std::invalid_argument& e) {
-      throw po::error(std::string("--planner: ") + e.what());
-    }
-  }
+  spec.seed = static_cast<std::uint64_t>(seed);
+  spec.backend = vm["backend"].as<std::string>();
+  if (std::ranges::find(sim::PlantNames(), spec.backend) == sim::PlantNames().end())
+    throw po::error("unknown --backend '" + spec.backend + "' (available: " + sim::PlantNameList() + ")");
+  spec.config = vm["config"].as<std::string>();
+  spec.overrides = ParseSettingList(vm, "set");
+  if (vm.count("planner")) spec.overrides.emplace_back("planner", vm["planner"].as<std::string>());
   const bool quiet = vm.count("quiet") > 0;
   const FrameOptions frame_options = ParseFrameOptions(vm);
   if ((vm.count("frames") || vm.count("frames-all") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
     throw po::error("--frames, --frames-all, --video and --plots need --out DIR");
-  if (vm.count("frames-all") && !scene.world.present) throw po::error("--frames-all needs a scene with a world: section");
-  if (vm.count("frames") && !scene.world.present)
-    throw po::error("--frames needs a scene with a world: section");
   std::filesystem::path out_dir;
   if (vm.count("out")) {
     out_dir = vm["out"].as<std::string>();
-    std::filesystem::create_directories(out_dir);
+    if (out_dir.empty()) throw po::error("--out must name a folder");
+    if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
+      throw po::error("--out '" + out_dir.string() + "' exists and is not a folder");
   }
 
-  const auto& ha = scene.automaton;
-  const auto sga = learning::BuildSubgoalAutomaton(ha);
-  // A fresh world per run.
-  std::unique_ptr<sim::Plant> plant_owner;
-  sim::BulletPlant* bullet = nullptr;
-  if (backend == "bullet") {
-    auto p = std::make_unique<sim::BulletPlant>(ha, scene.world);
-    bullet = p.get();
-    plant_owner = std::move(p);
-  } else {
-    plant_owner = std::make_unique<sim::AnalyticPlant>(ha);
+  const auto scene = scenes::LoadSceneRef(spec.scene);
+  try {
+    experiment::ResolveConfig(*scene, spec);  // bad --config / --set: exit 2 before any work
+  } catch (const std::invalid_argument& e) {
+    throw po::error(e.what());
   }
-  sim::Plant& plant = *plant_owner;
-  learning::HierarchicalLearner learner(ha, sga, config, static_cast<std::uint64_t>(seed));
+  if ((vm.count("frames") || vm.count("frames-all")) && !scene->world.present)
+    throw po::error("--frames and --frames-all need a scene with a world: section");
+  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+
+  const auto& sga = scene->sga;
+  experiment::ExecuteOptions run_options;
   int trials_rendered = 0;
   if (vm.count("frames-all")) {
     std::filesystem::remove_all(out_dir / "frames_all");
-    learner.SetTrialCallback([&](int iteration, int edge, int trial, const std::vector<learning::TrajectoryPoint>& points) {
+    run_options.on_trial = [&](int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>& points) {
       if (points.empty()) return;
       std::ostringstream name;
       name << std::setfill('0') << std::setw(3) << iteration << "_" << sga.states[sga.edges[edge].from].name << "-"
            << sga.states[sga.edges[edge].to].name << "_" << std::setw(4) << trial;
-      RenderTrajectory(scene, points, (out_dir / "frames_all" / name.str()).string(), frame_options);
+      RenderTrajectory(*scene, points, (out_dir / "frames_all" / name.str()).string(), frame_options);
       ++trials_rendered;
-    });
+    };
   }
   const bool tty = isatty(STDERR_FILENO);
-  const auto start = std::chrono::steady_clock::now();
-  const auto result = learner.Solve(plant, [&](const learning::IterationRecord& it) {
+  int max_iterations = 0;
+  run_options.on_iteration = [&](const learning::IterationRecord& it) {
     if (!quiet) {
       std::cout << "iteration " << it.iteration << ": sequence " << SequenceText(sga, it.sequence) << "\n";
       PrintValueTable(std::cout, sga, {it.values}, {it.sequence}, {"W^" + std::to_string(it.iteration - 1)});
       for (const auto& sub : it.subtasks)
-        std::cout << "  " << sga.states[sga.edges[sub.edge].from].name << " -> " << sga.states[sga.edges[sub.edge].to].name
-                  << ": " << sub.outcome << " (" << sub.trials << " trials, " << sub.steps << " steps), target "
+        std::cout << "  " << sga.states[sga.edges[sub.edge].from].name << " -> "
+                  << sga.states[sga.edges[sub.edge].to].name << ": " << learning::ToString(sub.outcome) << " ("
+                  << sub.trials << " trials, " << sub.steps << " steps), target "
                   << (sub.target.size() ? VectorText(sub.target) : "-") << ", end " << VectorText(sub.end) << "\n";
     } else if (tty) {
-      std::cerr << "\riteration " << it.iteration << "/" << config.max_iterations << std::flush;
+      std::cerr << "\riteration " << it.iteration << "/" << max_iterations << std::flush;
     }
-  });
+  };
+  max_iterations = experiment::ResolveConfig(*scene, spec).max_iterations;
+  const auto start = std::chrono::steady_clock::now();
+  const experiment::RunOutput output = experiment::Execute(scene, spec, run_options);
   if (quiet && tty) std::cerr << "\r" << std::string(30, ' ') << "\r";
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const learning::SolveResult& result = output.result();
 
-  const std::string trace = TraceText(sga, result);
-  const std::string trajectory = TrajectoryText(ha, result);
-  const std::string hash = Hash(trace + trajectory);
   std::cout << std::setprecision(4) << (result.solved ? "SOLVED" : "NOT SOLVED") << ": " << ToString(result.status)
-            << "; seed " << seed << ", config " << config.name << ", backend " << backend << ", "
-            << result.iterations << " iterations, sequence " << SequenceText(sga, result.sequence)
-            << ", final state " << VectorText(result.final_state) << " (error " << result.final_error << "), "
-            << result.sim_steps << " steps, " << result.sim_seconds << " s simulated, " << wall << " s wall, "
-            << std::fixed << std::setprecision(0) << (wall > 0 ? result.sim_steps / wall : 0.0)
-            << " steps/s, trace " << hash << "\n";
+            << "; seed " << spec.seed << ", config " << output.config.name << ", backend " << spec.backend << ", "
+            << result.iterations << " iterations, sequence " << SequenceText(sga, result.sequence) << ", final state "
+            << VectorText(result.final_state) << " (error " << result.final_error << "), " << result.sim_steps
+            << " steps, " << result.sim_seconds << " s simulated, " << wall << " s wall, " << std::fixed
+            << std::setprecision(0) << (wall > 0 ? result.sim_steps / wall : 0.0) << " steps/s, trace "
+            << output.trace_hash << "\n";
 
   if (!out_dir.empty()) {
-    json summary;
-    summary["scene"] = scene.path;
-    summary["solved"] = result.solved;
-    summary["status"] = ToString(result.status);
-    summary["seed"] = seed;
-    summary["config"] = config.name;
-    summary["backend"] = backend;
-    summary["iterations"] = result.iterations;
-    json first = json::array(), seq = json::array(), subgoals = json::object();
-    for (int s : result.first_sequence) first.push_back(sga.states[s].name);
-    for (int s : result.sequence) seq.push_back(sga.states[s].name);
-    for (const auto& [s, x] : result.subgoals) subgoals[sga.states[s].name] = ToJson(x);
-    summary["first_sequence"] = first;
-    summary["sequence"] = seq;
-    summary["subgoals"] = subgoals;
-    summary["final_location"] = result.final_location >= 0 ? ha.locations[result.final_location].name : "";
-    summary["final_state"] = ToJson(result.final_state);
-    summary["final_error"] = result.final_error;
-    summary["sim_steps"] = result.sim_steps;
-    summary["sim_seconds"] = result.sim_seconds;
-    summary["wall_seconds"] = wall;
-    summary["steps_per_second"] = wall > 0 ? result.sim_steps / wall : 0.0;
-    summary["trace_hash"] = hash;
-    if (bullet) {
-      summary["physics_steps"] = bullet->PhysicsSteps();
-      json bodies = json::object();
-      const auto poses = bullet->Poses();
-      for (std::size_t b = 0; b < poses.size(); ++b) {
-        const auto& p = poses[b];
-        bodies[scene.world.bodies[b].name] = {{"position", {p.position.x(), p.position.y(), p.position.z()}},
-                                               {"orientation", {p.orientation.w(), p.orientation.x(), p.orientation.y(), p.orientation.z()}},
-                                               {"held", bullet->Holding(static_cast<int>(b))}};
-      }
-      summary["bodies"] = bodies;
-    }
-    WriteAtomically(out_dir / "trace.jsonl", trace);
-    WriteAtomically(out_dir / "trajectory.csv", trajectory);
-    WriteAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
+    experiment::WriteFileAtomically(out_dir / "trace.jsonl", output.trace_text);
+    experiment::WriteFileAtomically(out_dir / "trajectory.csv", output.trajectory_text);
+    experiment::WriteFileAtomically(out_dir / "summary.json", experiment::SummaryJson(output, wall).dump(2) + "\n");
     if (vm.count("frames") || vm.count("frames-all") || vm.count("video"))
-      WriteFrames(scene, result.trajectory, out_dir, frame_options);
+      WriteFrames(*scene, result.trajectory, out_dir, frame_options);
     if (vm.count("frames-all"))
       std::cout << "frames-all: " << trials_rendered << " trials in " << (out_dir / "frames_all").string() << "\n";
-    if (vm.count("plots")) std::cout << WritePlots(scene, sga, learner, result, (out_dir / "plots").string()) << "\n";
+    if (vm.count("plots")) std::cout << WritePlots(*scene, sga, *output.run, result, (out_dir / "plots").string()) << "\n";
   }
   return result.solved ? 0 : 3;
 }

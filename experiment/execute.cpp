@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "scenes/families.h"
+#include "scenes/feasibility.h"
 #include "scenes/scene_ref.h"
 #include "sim/plants.h"
 
@@ -193,15 +195,42 @@ json SummaryJson(const RunOutput& o, double wall) {
   return summary;
 }
 
-std::shared_ptr<const scenes::Scene> SceneCache::Get(const std::string& ref) {
+SceneEntry LoadEntry(const std::string& ref) {
+  SceneEntry entry;
+  if (scenes::IsFamilyRef(ref)) {
+    const scenes::FamilyInstance instance = scenes::Generate(scenes::ParseFamilyRef(ref));
+    entry.scene = scenes::Compile(instance.spec, ref);
+    entry.family = instance.family;
+    entry.split = scenes::ToString(instance.split);
+    entry.route_class = instance.route_class;
+    entry.instance = instance.index;
+    const scenes::ModelFeasibility check = scenes::CheckFeasibility(*entry.scene, entry.scene->Config("default"));
+    entry.feasible = check.feasible;
+    entry.feasibility = check.summary;
+  } else {
+    entry.scene = scenes::LoadSceneRef(ref);
+  }
+  return entry;
+}
+
+void Tag(RunRecord& r, const SceneEntry& e) {
+  r.family = e.family;
+  r.split = e.split;
+  r.route_class = e.route_class;
+  r.instance = e.instance;
+  r.feasible = e.feasible;
+  r.feasibility = e.feasibility;
+}
+
+const SceneEntry& SceneCache::Get(const std::string& ref) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = scenes_.find(ref);
-    if (it != scenes_.end()) return it->second;
+    const auto it = entries_.find(ref);
+    if (it != entries_.end()) return *it->second;
   }
-  auto scene = scenes::LoadSceneRef(ref);  // outside the lock: a slow load does not block the others
+  auto entry = std::make_unique<SceneEntry>(LoadEntry(ref));  // outside the lock: loads run in parallel
   std::lock_guard<std::mutex> lock(mutex_);
-  return scenes_.emplace(ref, std::move(scene)).first->second;
+  return *entries_.emplace(ref, std::move(entry)).first->second;
 }
 
 }  // namespace anticipate::experiment

@@ -49,15 +49,31 @@ nlohmann::json SummaryJson(const RunOutput& output, double wall_seconds);
 // FNV-1a (64 bit) as 16 hex digits.
 std::string Hash(const std::string& text);
 
-// Scenes by reference (file or family instance), each loaded once and shared by the
-// runs of a sweep. Thread-safe.
+// A scene by reference with what a sweep records about it.
+struct SceneEntry {
+  std::shared_ptr<const scenes::Scene> scene;
+  std::string family, split, route_class;  // family instances only
+  int instance = -1;
+  bool feasible = true;
+  std::string feasibility;
+};
+
+// Loads a scene file or generates a family instance (then also checks its
+// feasibility in the model, with the scene's default configuration).
+SceneEntry LoadEntry(const std::string& ref);
+
+// Copies an entry's family fields into a record.
+void Tag(RunRecord& record, const SceneEntry& entry);
+
+// Scenes by reference, each loaded (and checked) once and shared by the runs of a
+// sweep. Thread-safe.
 class SceneCache {
  public:
-  std::shared_ptr<const scenes::Scene> Get(const std::string& ref);
+  const SceneEntry& Get(const std::string& ref);
 
  private:
   std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const scenes::Scene>> scenes_;
+  std::map<std::string, std::unique_ptr<SceneEntry>> entries_;
 };
 
 }  // namespace anticipate::experiment

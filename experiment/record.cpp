@@ -47,6 +47,9 @@ json ToJson(const RunRecord& r) {
             {"peak_rss_mb", r.peak_rss_mb},
             {"worker", r.worker}};
   if (!r.error.empty()) j["error"] = r.error;
+  if (!r.family.empty())
+    j["family"] = {{"name", r.family}, {"split", r.split}, {"instance", r.instance}, {"route_class", r.route_class},
+                   {"feasible", r.feasible}, {"feasibility", r.feasibility}};
   return j;
 }
 
@@ -72,6 +75,15 @@ RunRecord RunRecordFromJson(const json& j) {
   r.finished = j.at("finished").get<double>();
   r.peak_rss_mb = j.at("peak_rss_mb").get<double>();
   r.worker = j.at("worker").get<int>();
+  if (j.contains("family")) {
+    const json& f = j.at("family");
+    r.family = f.at("name").get<std::string>();
+    r.split = f.at("split").get<std::string>();
+    r.instance = f.at("instance").get<int>();
+    r.route_class = f.at("route_class").get<std::string>();
+    r.feasible = f.at("feasible").get<bool>();
+    r.feasibility = f.at("feasibility").get<std::string>();
+  }
   return r;
 }
 

@@ -36,6 +36,11 @@ struct RunRecord {
   double sim_seconds = 0;        // simulated seconds of experience
   std::string trace_hash;        // FNV-1a of the trace and the final trajectory
   std::vector<std::string> first_sequence, sequence;
+  // A family instance's identity and its model check (empty family for scene files).
+  std::string family, split, route_class;
+  int instance = -1;
+  bool feasible = true;      // in the model (scenes/feasibility.h); true for scene files
+  std::string feasibility;   // the check's one-line summary
   nlohmann::json config = nlohmann::json::object();  // the fully resolved learner settings
   // Layout: these depend on the machine and the executor, not on the spec.
   double wall_seconds = 0;       // of the run itself

@@ -1,6 +1,7 @@
 #pragma once
 // What the command line accepts wherever a scene goes: a scene file, or a family
-// instance ("relocate2dof:test:3", scenes/families.h).
+// instance ("relocate2dof:test:3", scenes/families.h), or "chainN" (the generated chain
+// of N locations, scenes/chain.h) where no such file exists.
 #include <memory>
 #include <string>
 

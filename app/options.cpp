@@ -1,0 +1,30 @@
+// Option helpers shared by the commands.
+#include <sstream>
+
+#include "app/commands.h"
+
+namespace po = boost::program_options;
+
+namespace anticipate::app {
+
+std::vector<std::pair<std::string, std::string>> ParseSettingList(const po::variables_map& vm, const std::string& option) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!vm.count(option)) return out;
+  for (const auto& item : vm[option].as<std::vector<std::string>>()) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw po::error("--" + option + " '" + item + "': expected NAME=VALUE");
+    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+  }
+  return out;
+}
+
+std::vector<std::string> SplitList(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace anticipate::app
