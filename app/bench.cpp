@@ -1,29 +1,28 @@
-// `anticipate bench`: success rate, iterations, experience and time to solve, per
-// scene x backend x configuration x planner over a set of seeds; thread scaling;
-// and how the cost grows with RBF centres, chain length and time step.
+// `anticipate bench`: a sweep plus an aggregation. The sweep is a list of RunSpecs
+// (scene or family instance x backend x configuration x planner x --grid values x
+// seed), run by the thread executor, one JSON line per run in DIR/runs.jsonl; the
+// tables are computed from those records (experiment/aggregate.h), so `anticipate
+// aggregate DIR/runs.jsonl` gives the same tables from the file alone.
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "app/commands.h"
-#include "learning/hierarchical_learner.h"
-#include "scenes/chain.h"
-#include "scenes/scene_loader.h"
-#include "sim/analytic_plant.h"
-#include "sim/bullet_plant.h"
+#include "experiment/aggregate.h"
+#include "experiment/atomic_file.h"
+#include "experiment/execute.h"
+#include "experiment/executor.h"
+#include "experiment/family_report.h"
+#include "scenes/families.h"
+#include "sim/plants.h"
 
 namespace po = boost::program_options;
 using nlohmann::json;
@@ -31,139 +30,9 @@ using nlohmann::json;
 namespace anticipate::app {
 namespace {
 
-struct RunResult {
-  bool solved = false;
-  int iterations = 0;
-  double sim_seconds = 0;
-  long steps = 0;          // plant (control) steps
-  long physics_steps = 0;  // fixed physics steps (Bullet); = steps on the analytic plant
-  double wall = 0;
-};
-
-RunResult RunOnce(const scenes::Scene& scene, const std::string& backend, const learning::LearnerConfig& config,
-                  std::uint64_t seed) {
-  const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
-  std::unique_ptr<sim::Plant> plant;
-  sim::BulletPlant* bullet = nullptr;
-  if (backend == "bullet") {
-    auto p = std::make_unique<sim::BulletPlant>(scene.automaton, scene.world);
-    bullet = p.get();
-    plant = std::move(p);
-  } else {
-    plant = std::make_unique<sim::AnalyticPlant>(scene.automaton);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  learning::HierarchicalLearner learner(scene.automaton, sga, config, seed);
-  const auto r = learner.Solve(*plant);
-  RunResult out;
-  out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.solved = r.solved;
-  out.iterations = r.iterations;
-  out.sim_seconds = r.sim_seconds;
-  out.steps = r.sim_steps;
-  out.physics_steps = bullet ? bullet->PhysicsSteps() : r.sim_steps;
-  return out;
-}
-
-struct Group {
-  std::string scene, backend, config, planner, variant;
-  std::vector<RunResult> runs;
-  double wall_total = 0;     // s, wall clock of the whole group
-  long peak_rss_kb = 0;      // process peak so far
-};
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-// Runs `seeds` seeds on `threads` threads, one world per run.
-Group RunGroup(const scenes::Scene& scene, const std::string& backend, const learning::LearnerConfig& config,
-               int seeds, int threads) {
-  Group g;
-  g.runs.resize(seeds);
-  std::atomic<int> next{0};
-  const auto start = std::chrono::steady_clock::now();
-  auto work = [&] {
-    for (int i; (i = next++) < seeds;) g.runs[i] = RunOnce(scene, backend, config, static_cast<std::uint64_t>(i + 1));
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  g.wall_total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  g.peak_rss_kb = usage.ru_maxrss;
-  return g;
-}
-
-json Summarise(const Group& g) {
-  std::vector<double> wall, iterations, sim, steps, physics;
-  int solved = 0;
-  long all_steps = 0;
-  double all_wall = 0;
-  for (const auto& r : g.runs) {
-    all_steps += r.steps;
-    all_wall += r.wall;
-    if (!r.solved) continue;
-    ++solved;
-    wall.push_back(r.wall);
-    iterations.push_back(r.iterations);
-    sim.push_back(r.sim_seconds);
-    steps.push_back(static_cast<double>(r.steps));
-    physics.push_back(static_cast<double>(r.physics_steps));
-  }
-  json j = {{"scene", g.scene}, {"backend", g.backend}, {"config", g.config}, {"planner", g.planner},
-            {"variant", g.variant}, {"seeds", g.runs.size()}, {"solved", solved},
-            {"iterations_median", Median(iterations)}, {"sim_seconds_median", Median(sim)},
-            {"steps_median", Median(steps)}, {"physics_steps_median", Median(physics)}, {"steps_per_second", all_wall > 0 ? all_steps / all_wall : 0.0},
-            {"wall_median", Median(wall)},
-            {"wall_min", wall.empty() ? NAN : *std::min_element(wall.begin(), wall.end())},
-            {"wall_max", wall.empty() ? NAN : *std::max_element(wall.begin(), wall.end())},
-            {"wall_total", g.wall_total}, {"peak_rss_mb", g.peak_rss_kb / 1024.0}};
-  return j;
-}
-
-std::string Cell(double v, int precision) {
-  if (std::isnan(v)) return "-";
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(precision) << v;
-  return o.str();
-}
-
-void PrintRow(const json& j) {
-  std::cout << std::left << std::setw(15) << j["scene"].get<std::string>() << std::setw(9) << j["backend"].get<std::string>()
-            << std::setw(8) << j["config"].get<std::string>() << std::setw(16) << j["planner"].get<std::string>()
-            << std::setw(18) << j["variant"].get<std::string>() << std::right << std::setw(4) << j["solved"].get<int>()
-            << "/" << std::left << std::setw(3) << j["seeds"].get<int>() << std::right << std::setw(6)
-            << Cell(j["iterations_median"], 1) << std::setw(10) << Cell(j["sim_seconds_median"], 1) << std::setw(10)
-            << Cell(j["steps_median"], 0) << std::setw(10) << Cell(j["physics_steps_median"], 0) << std::setw(10) << Cell(j["steps_per_second"].get<double>() / 1000, 0)
-            << std::setw(9) << Cell(j["wall_median"], 3) << std::setw(9) << Cell(j["wall_min"], 3) << std::setw(9)
-            << Cell(j["wall_max"], 3) << std::setw(8) << Cell(j["peak_rss_mb"], 0) << std::endl;  // rows as they finish
-}
-
-void PrintHeader() {
-  std::cout << std::left << std::setw(15) << "scene" << std::setw(9) << "backend" << std::setw(8) << "config"
-            << std::setw(16) << "planner" << std::setw(18) << "variant" << std::right << std::setw(8) << "solved"
-            << std::setw(6) << "iter" << std::setw(10) << "sim s" << std::setw(10) << "steps" << std::setw(10) << "phys st" << std::setw(10)
-            << "kstep/s" << std::setw(9) << "wall med" << std::setw(9) << "min" << std::setw(9) << "max" << std::setw(8)
-            << "RSS MB" << "\n";
-}
-
-std::vector<std::string> Split(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 std::vector<int> SplitInts(const std::string& option, const std::string& list, int lo, int hi) {
   std::vector<int> out;
-  for (const auto& item : Split(list)) {
+  for (const auto& item : SplitList(list)) {
     std::size_t used = 0;
     int v = 0;
     try {
@@ -178,46 +47,153 @@ std::vector<int> SplitInts(const std::string& option, const std::string& list, i
   return out;
 }
 
+std::string Shortest(double v) {
+  std::ostringstream o;
+  o << std::setprecision(17) << v;
+  return o.str();
+}
+
+// --grid a=1,2 --grid b=x,y: every combination, as overrides and a variant label.
+std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> GridCombinations(
+    const std::vector<std::pair<std::string, std::string>>& grid) {
+  std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> combos = {{{}, ""}};
+  for (const auto& [name, list] : grid) {
+    const auto values = SplitList(list);
+    if (values.empty()) throw po::error("--grid " + name + "=: no values");
+    std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> next;
+    for (const auto& [overrides, label] : combos)
+      for (const auto& v : values) {
+        auto o = overrides;
+        o.emplace_back(name, v);
+        next.emplace_back(o, label + (label.empty() ? "" : ",") + name + "=" + v);
+      }
+    combos = std::move(next);
+  }
+  return combos;
+}
+
+// The bench's state: the scenes, the executor, the records and where they go.
+class Bench {
+ public:
+  Bench(int threads, const std::filesystem::path& out_dir) : threads_(threads) {
+    if (!out_dir.empty()) writer_ = std::make_unique<experiment::LineWriter>(out_dir / "runs.jsonl", false);
+  }
+
+  // Runs one group of specs on `threads` threads and prints its row(s).
+  void Group(const std::vector<experiment::RunSpec>& specs, int threads, const std::string& label) {
+    const bool tty = isatty(STDERR_FILENO);
+    int done = 0;
+    const auto sink = [&](const experiment::RunRecord& r) {
+      experiment::RunRecord record = r;
+      record.index = static_cast<int>(records_.size());
+      if (writer_) writer_->Append(experiment::ToJson(record).dump());
+      records_.push_back(std::move(record));
+      if (tty) std::cerr << "\r" << label << " " << ++done << "/" << specs.size() << "   " << std::flush;
+    };
+    const std::size_t first = records_.size();
+    experiment::ThreadExecutor executor(threads);
+    executor.Run(specs, [&](const experiment::RunSpec& spec) { return RunOne(spec); }, sink);
+    if (tty) std::cerr << "\r" << std::string(80, ' ') << "\r";
+    const std::vector<experiment::RunRecord> group(records_.begin() + static_cast<long>(first), records_.end());
+    for (const auto& row : experiment::AggregateRows(group)) experiment::PrintRow(std::cout, row);
+  }
+
+  const std::vector<experiment::RunRecord>& records() const { return records_; }
+  int threads() const { return threads_; }
+  experiment::SceneCache& scenes() { return scenes_; }
+
+ private:
+  experiment::RunRecord RunOne(const experiment::RunSpec& spec) {
+    const experiment::SceneEntry& entry = scenes_.Get(spec.scene);
+    experiment::RunOutput out = experiment::Execute(entry.scene, spec);
+    experiment::Tag(out.record, entry);
+    return out.record;
+  }
+
+  int threads_;
+  std::unique_ptr<experiment::LineWriter> writer_;
+  experiment::SceneCache scenes_;
+  std::vector<experiment::RunRecord> records_;
+};
+
+std::vector<experiment::RunSpec> Seeds(experiment::RunSpec base, int seeds) {
+  std::vector<experiment::RunSpec> specs;
+  for (int s = 1; s <= seeds; ++s) {
+    base.seed = static_cast<std::uint64_t>(s);
+    specs.push_back(base);
+  }
+  return specs;
+}
+
 }  // namespace
 
 int RunBench(const std::vector<std::string>& args) {
   po::options_description options("options");
   options.add_options()("help,h", "show this help")(
       "scenes", po::value<std::string>()->default_value("scenes/paper_arm2dof.yaml,scenes/paper_arm1dof.yaml"),
-      "comma-separated scene files")(
-      "backends", po::value<std::string>()->default_value("bullet,analytic"), "bullet and/or analytic")(
-      "configs", po::value<std::string>()->default_value("default,paper"), "default and/or paper")(
+      "comma-separated scene files or family instances")(
+      "family", po::value<std::string>(), "a task family instead of --scenes: instances 0..N-1 of --split")(
+      "split", po::value<std::string>()->default_value("test"), "with --family: train | test")(
+      "instances", po::value<int>()->default_value(50), "with --family: how many instances")(
+      "backends", po::value<std::string>()->default_value("bullet,analytic"), ("of: " + sim::PlantNameList()).c_str())(
+      "configs", po::value<std::string>()->default_value("default,paper"), "named configurations")(
       "planners", po::value<std::string>()->default_value("value_iteration,random,dirl"), "upper-layer planners")(
+      "set", po::value<std::vector<std::string>>()->composing(), "learner setting NAME=VALUE for every run (repeatable)")(
+      "grid", po::value<std::vector<std::string>>()->composing(),
+      "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable)")(
       "seeds", po::value<int>()->default_value(20), "seeds 1..N per group")(
       "threads", po::value<int>()->default_value(1), "runs in parallel (one world each); > 1 also times 1 thread")(
       "rbf-centres", po::value<std::string>()->default_value("5,8,12"), "scaling: RBF centres per dimension")(
       "chains", po::value<std::string>()->default_value("2,4,8,16,32"), "scaling: chain scenes of these lengths")(
       "time-steps", po::value<std::string>()->default_value("60,120,240"), "scaling: control steps per second")(
       "no-scaling", "skip the scaling runs")("quick", "a smoke run in well under a minute (what CI runs)")(
-      "out", po::value<std::string>(), "write bench.json and bench.csv into this folder");
+      "out", po::value<std::string>(), "write runs.jsonl, bench.json and bench.csv into this folder");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(options).run(), vm);
   po::notify(vm);
   if (vm.count("help")) {
     std::cout << "usage: anticipate bench [options]\nSolves every scene x backend x configuration x planner for seeds "
-                 "1..N and\nprints success rate, iterations, experience, time to solve and memory side by side.\n\n"
+                 "1..N and\nprints success rate, iterations, experience, time to solve and memory side by side.\n"
+                 "With --family, the scenes are a family's instances and a per-family report follows.\n\n"
               << options;
     return 0;
   }
   const bool quick = vm.count("quick") > 0;
-  int seeds = vm["seeds"].as<int>(), threads = vm["threads"].as<int>();
+  int seeds = vm["seeds"].as<int>();
+  const int threads = vm["threads"].as<int>();
   if (seeds < 1 || seeds > 10000) throw po::error("--seeds must be in 1..10000");
   if (threads < 1 || threads > 256) throw po::error("--threads must be in 1..256");
-  auto configs = Split(vm["configs"].as<std::string>());
-  auto planners = Split(vm["planners"].as<std::string>());
-  auto backends = Split(vm["backends"].as<std::string>());
+  auto configs = SplitList(vm["configs"].as<std::string>());
+  auto planners = SplitList(vm["planners"].as<std::string>());
+  const auto backends = SplitList(vm["backends"].as<std::string>());
   for (const auto& b : backends)
-    if (b != "bullet" && b != "analytic") throw po::error("--backends: unknown backend '" + b + "'");
-  for (const auto& c : configs)
-    if (c != "default" && c != "paper") throw po::error("--configs: unknown configuration '" + c + "'");
+    if (std::ranges::find(sim::PlantNames(), b) == sim::PlantNames().end())
+      throw po::error("--backends: unknown backend '" + b + "' (available: " + sim::PlantNameList() + ")");
+  for (const auto& p : planners)
+    if (std::ranges::find(learning::PlannerNames(), p) == learning::PlannerNames().end())
+      throw po::error("--planners: unknown planner '" + p + "'");
   auto centres = SplitInts("--rbf-centres", vm["rbf-centres"].as<std::string>(), 2, 64);
   auto chains = SplitInts("--chains", vm["chains"].as<std::string>(), 2, 1000);
   auto rates = SplitInts("--time-steps", vm["time-steps"].as<std::string>(), 10, 10000);
+  const auto sets = ParseSettingList(vm, "set");
+  const auto grid = GridCombinations(ParseSettingList(vm, "grid"));
+  const bool family_mode = vm.count("family") > 0;
+  std::vector<std::string> scene_refs;
+  if (family_mode) {
+    const std::string family = vm["family"].as<std::string>();
+    const int instances = vm["instances"].as<int>();
+    if (instances < 1 || instances > 100000) throw po::error("--instances must be in 1..100000");
+    try {
+      scenes::FindFamily(family);
+      scenes::ParseSplit(vm["split"].as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      throw po::error(e.what());
+    }
+    for (int k = 0; k < instances; ++k)
+      scene_refs.push_back(family + ":" + vm["split"].as<std::string>() + ":" + std::to_string(k));
+  } else {
+    scene_refs = SplitList(vm["scenes"].as<std::string>());
+  }
   if (quick) {
     seeds = std::min(seeds, 2);
     configs = {"default"};
@@ -225,110 +201,175 @@ int RunBench(const std::vector<std::string>& args) {
     chains = {2, 4};
     rates = {120};
   }
-  std::vector<scenes::Scene> scene_list;
-  for (const auto& path : Split(vm["scenes"].as<std::string>())) scene_list.push_back(scenes::LoadScene(path));
-
-  const bool tty = isatty(STDERR_FILENO);
-  std::vector<json> rows;
-  PrintHeader();
-  auto record = [&](Group g) {
-    json j = Summarise(g);
-    PrintRow(j);
-    rows.push_back(j);
-    return j;
-  };
-  auto group = [&](const scenes::Scene& scene, const std::string& backend, learning::LearnerConfig config,
-                   const std::string& config_name, const std::string& variant, int n) {
-    if (tty) std::cerr << "\r" << scene.name << " " << backend << " " << config_name << " " << config.planner << " " << variant << "...   " << std::flush;
-    Group g = RunGroup(scene, backend, config, n, threads);
-    if (tty) std::cerr << "\r" << std::string(80, ' ') << "\r";
-    g.scene = scene.name;
-    g.backend = backend;
-    g.config = config_name;
-    g.planner = config.planner;
-    g.variant = variant;
-    return record(std::move(g));
-  };
-  for (const auto& scene : scene_list)
-    for (const auto& backend : backends) {
-      if (backend == "bullet" && !scene.world.present) continue;
-      for (const auto& config_name : configs)
-        for (const auto& planner : planners) {
-          learning::LearnerConfig config = scene.Config(config_name);
-          config.planner = planner;
-          config.Validate();
-          if (quick) config.max_iterations = std::min(config.max_iterations, 4);
-          group(scene, backend, config, config_name, "-", seeds);
-        }
-    }
-
-  json scaling = json::object();
-  if (threads > 1 && !scene_list.empty()) {
-    // The same seeds on one thread and on `threads`, analytic and Bullet alike.
-    const auto& scene = scene_list.front();
-    const std::string backend = scene.world.present ? "bullet" : "analytic";
-    learning::LearnerConfig config = scene.default_config;
-    const int n = std::max(seeds, 2 * threads);
-    const int saved = threads;
-    threads = 1;
-    const json one = group(scene, backend, config, "default", "threads=1", n);
-    threads = saved;
-    const json many = group(scene, backend, config, "default", "threads=" + std::to_string(threads), n);
-    const double speedup = one["wall_total"].get<double>() / many["wall_total"].get<double>();
-    std::cout << "thread scaling: " << std::setprecision(3) << speedup << "x with " << threads << " threads ("
-              << std::thread::hardware_concurrency() << " hardware threads)\n";
-    scaling["threads"] = {{"threads", threads}, {"speedup", speedup}, {"hardware_threads", std::thread::hardware_concurrency()}};
+  std::filesystem::path out_dir;
+  if (vm.count("out")) {  // checked before any work: a bad folder must not cost a whole benchmark
+    out_dir = vm["out"].as<std::string>();
+    if (out_dir.empty()) throw po::error("--out must name a folder");
+    if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
+      throw po::error("--out '" + out_dir.string() + "' exists and is not a folder");
+    std::filesystem::create_directories(out_dir);
   }
-  if (!vm.count("no-scaling") && !scene_list.empty()) {
+
+  Bench bench(threads, out_dir);
+  // Load (and check) every scene first: a bad file or setting fails before any run.
+  for (const auto& ref : scene_refs) {
+    const auto& scene = *bench.scenes().Get(ref).scene;
+    for (const auto& c : configs) {
+      experiment::RunSpec probe;
+      probe.scene = ref;
+      probe.config = c;
+      probe.overrides = sets;
+      for (const auto& [overrides, label] : grid) {
+        auto p = probe;
+        p.overrides.insert(p.overrides.end(), overrides.begin(), overrides.end());
+        try {
+          experiment::ResolveConfig(scene, p);
+        } catch (const std::invalid_argument& e) {
+          throw po::error(e.what());
+        }
+      }
+    }
+  }
+
+  experiment::PrintHeader(std::cout);
+  for (const auto& ref : scene_refs) {
+    const auto& scene = *bench.scenes().Get(ref).scene;
+    for (const auto& backend : backends) {
+      if (sim::PlantNeedsWorld(backend) && !scene.world.present) continue;
+      for (const auto& config : configs)
+        for (const auto& planner : planners)
+          for (const auto& [overrides, label] : grid) {
+            experiment::RunSpec base;
+            base.scene = ref;
+            base.backend = backend;
+            base.config = config;
+            base.overrides = sets;
+            base.overrides.emplace_back("planner", planner);
+            base.overrides.insert(base.overrides.end(), overrides.begin(), overrides.end());
+            if (quick) base.overrides.emplace_back("max_iterations", "4");
+            base.variant = label.empty() ? "-" : label;
+            bench.Group(Seeds(base, seeds), threads, scene.name + " " + backend + " " + config + " " + planner);
+          }
+    }
+  }
+
+  if (!family_mode && threads > 1 && !scene_refs.empty()) {
+    // The same seeds on one thread and on `threads`.
+    const auto& scene = *bench.scenes().Get(scene_refs.front()).scene;
+    experiment::RunSpec base;
+    base.scene = scene_refs.front();
+    base.backend = scene.world.present ? "bullet" : "analytic";
+    base.overrides = sets;
+    const int n = std::max(seeds, 2 * threads);
+    base.variant = "threads=1";
+    bench.Group(Seeds(base, n), 1, "threads=1");
+    base.variant = "threads=" + std::to_string(threads);
+    bench.Group(Seeds(base, n), threads, base.variant);
+    const json scaling = experiment::AggregateJson(bench.records())["scaling"];
+    if (scaling.contains("threads"))
+      std::cout << "thread scaling: " << std::setprecision(3) << scaling["threads"]["speedup"].get<double>() << "x with "
+                << threads << " threads (" << std::thread::hardware_concurrency() << " hardware threads)\n";
+  }
+  if (!family_mode && !vm.count("no-scaling") && !scene_refs.empty()) {
     // How time per solved task grows. For centres and time steps TD trials are forced
     // (early_stopping off) so that the learner's own cost shows.
-    const auto& scene = scene_list.front();
+    experiment::RunSpec base;
+    base.scene = scene_refs.front();
+    base.backend = "analytic";
+    base.overrides = sets;
+    base.overrides.emplace_back("early_stopping", "false");
+    if (quick) base.overrides.emplace_back("max_iterations", "4");
     for (int c : centres) {
-      learning::LearnerConfig config = scene.default_config;
-      config.rbf_centres = c;
-      config.early_stopping = false;
-      if (quick) config.max_iterations = std::min(config.max_iterations, 4);
-      group(scene, "analytic", config, "default", "centres=" + std::to_string(c), std::min(seeds, 5));
+      auto spec = base;
+      spec.overrides.emplace_back("rbf_centres", std::to_string(c));
+      spec.variant = "centres=" + std::to_string(c);
+      bench.Group(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
     }
     for (int r : rates) {
-      learning::LearnerConfig config = scene.default_config;
-      config.time_step = 1.0 / r;
-      config.early_stopping = false;
-      if (quick) config.max_iterations = std::min(config.max_iterations, 4);
-      group(scene, "analytic", config, "default", "dt=1/" + std::to_string(r), std::min(seeds, 5));
+      auto spec = base;
+      spec.overrides.emplace_back("time_step", Shortest(1.0 / r));
+      spec.variant = "dt=1/" + std::to_string(r);
+      bench.Group(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
     }
     for (int n : chains) {
-      const scenes::Scene chain = scenes::LoadSceneFromString(scenes::ChainSceneText(n), "chain" + std::to_string(n));
-      learning::LearnerConfig config = chain.default_config;  // as shipped: the chain's cost, not TD's
-      config.max_iterations = 3;
-      group(chain, "analytic", config, "default", "locations=" + std::to_string(n), std::min(seeds, 3));
+      experiment::RunSpec spec;
+      spec.scene = "chain" + std::to_string(n);  // as shipped: the chain's cost, not TD's
+      spec.backend = "analytic";
+      spec.overrides = sets;
+      spec.overrides.emplace_back("max_iterations", "3");
+      spec.variant = "locations=" + std::to_string(n);
+      bench.Group(Seeds(spec, std::min(seeds, 3)), threads, spec.variant);
     }
   }
 
+  const auto& records = bench.records();
+  std::vector<json> family_rows;
+  if (family_mode) {
+    family_rows = experiment::FamilyRows(records);
+    std::cout << "\n";
+    experiment::PrintFamilyReport(std::cout, family_rows);
+  }
+  if (!out_dir.empty()) {
+    json all = experiment::AggregateJson(records);
+    if (family_mode) all["families"] = family_rows;
+    experiment::WriteFileAtomically(out_dir / "bench.json", all.dump(2) + "\n");
+    experiment::WriteFileAtomically(out_dir / "bench.csv", experiment::CsvText(all["rows"]));
+    if (family_mode) experiment::WriteFileAtomically(out_dir / "families.md", experiment::FamilyMarkdown(family_rows));
+    std::cout << "wrote " << (out_dir / "runs.jsonl").string() << ", " << (out_dir / "bench.json").string() << " and "
+              << (out_dir / "bench.csv").string() << "\n";
+  }
+  const auto failures = experiment::FailureLines(records);
+  if (!failures.empty()) {
+    std::cerr << "anticipate bench: " << failures.size() << " of " << records.size() << " runs failed:\n";
+    for (const auto& f : failures) std::cerr << "  " << f << "\n";
+    return 4;
+  }
+  return 0;
+}
+
+int RunAggregate(const std::vector<std::string>& args) {
+  po::options_description options("options");
+  options.add_options()("help,h", "show this help")(
+      "records", po::value<std::vector<std::string>>(), "JSON-lines files of run records (runs.jsonl, shards)")(
+      "out", po::value<std::string>(), "write bench.json and bench.csv (and families.md) into this folder");
+  po::positional_options_description positional;
+  positional.add("records", -1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << "usage: anticipate aggregate RUNS.jsonl... [--out DIR]\nThe bench tables from run records alone.\n\n"
+              << options;
+    return 0;
+  }
+  if (!vm.count("records")) throw po::error("missing RUNS.jsonl (see --help)");
+  std::vector<experiment::RunRecord> records;
+  for (const auto& path : vm["records"].as<std::vector<std::string>>()) {
+    int torn = 0;
+    auto part = experiment::ReadRecords(path, &torn);
+    if (torn) std::cerr << path << ": skipped a torn last line (a run that was cut off)\n";
+    records.insert(records.end(), part.begin(), part.end());
+  }
+  experiment::PrintHeader(std::cout);
+  const json all = experiment::AggregateJson(records);
+  for (const auto& row : all["rows"]) experiment::PrintRow(std::cout, row);
+  const auto family_rows = experiment::FamilyRows(records);
+  if (!family_rows.empty()) {
+    std::cout << "\n";
+    experiment::PrintFamilyReport(std::cout, family_rows);
+  }
   if (vm.count("out")) {
     const std::filesystem::path dir = vm["out"].as<std::string>();
     std::filesystem::create_directories(dir);
-    json all = {{"rows", rows}, {"scaling", scaling}, {"hardware_threads", std::thread::hardware_concurrency()}};
-    std::ofstream(dir / "bench.json.tmp") << all.dump(2) << "\n";
-    std::filesystem::rename(dir / "bench.json.tmp", dir / "bench.json");
-    std::ofstream csv(dir / "bench.csv.tmp");
-    const char* keys[] = {"scene", "backend", "config", "planner", "variant", "seeds", "solved", "iterations_median",
-                          "sim_seconds_median", "steps_median", "physics_steps_median", "steps_per_second", "wall_median", "wall_min", "wall_max",
-                          "wall_total", "peak_rss_mb"};
-    for (std::size_t k = 0; k < std::size(keys); ++k) csv << (k ? "," : "") << keys[k];
-    csv << "\n";
-    for (const auto& row : rows) {
-      for (std::size_t k = 0; k < std::size(keys); ++k) {
-        const json& v = row[keys[k]];
-        csv << (k ? "," : "") << (v.is_string() ? v.get<std::string>() : v.is_null() ? "" : v.dump());
-      }
-      csv << "\n";
-    }
-    csv.close();
-    std::filesystem::rename(dir / "bench.csv.tmp", dir / "bench.csv");
-    std::cout << "wrote " << (dir / "bench.json").string() << " and " << (dir / "bench.csv").string() << "\n";
+    json out = all;
+    if (!family_rows.empty()) out["families"] = family_rows;
+    experiment::WriteFileAtomically(dir / "bench.json", out.dump(2) + "\n");
+    experiment::WriteFileAtomically(dir / "bench.csv", experiment::CsvText(all["rows"]));
+    if (!family_rows.empty()) experiment::WriteFileAtomically(dir / "families.md", experiment::FamilyMarkdown(family_rows));
   }
-  return 0;
+  const auto failures = experiment::FailureLines(records);
+  for (const auto& f : failures) std::cerr << "failed: " << f << "\n";
+  return failures.empty() ? 0 : 4;
 }
 
 }  // namespace anticipate::app
