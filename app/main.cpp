@@ -1,4 +1,5 @@
-// anticipate: the command-line program. Commands: check, plan, solve, crosscheck, render, bench, chain, settings.
+// anticipate: the command-line program. Commands: check, plan, solve, crosscheck, render, bench,
+// aggregate, family, chain, settings.
 #include <boost/program_options.hpp>
 
 #include <cstdio>
@@ -22,7 +23,9 @@ void PrintUsage() {
                "  solve SCENE   run the hierarchical learner (Alg. 3) and report the result\n"
                "  crosscheck SCENE  drive the analytic and the Bullet plant alike; report divergence\n"
                "  render DIR    render the frames of a solved run again from DIR/trajectory.csv\n"
-               "  bench         success rates and timings over seeds, planners, backends; scaling\n"
+               "  bench         success rates and timings over seeds, planners, backends, families\n"
+               "  aggregate R   the bench tables again from run records (runs.jsonl)\n"
+               "  family ...    task families: list, show NAME, generate NAME --instance K [--split S]\n"
                "  chain N       print a generated scene: a chain of N locations\n"
                "  settings      print the learner settings (paper and default values) as a table\n\n"
                "Run 'anticipate COMMAND --help' for a command's options.\n";
@@ -50,6 +53,8 @@ int main(int argc, char** argv) {
     if (command == "bench") return anticipate::app::RunBench(args);
     if (command == "chain") return anticipate::app::RunChain(args);
     if (command == "settings") return anticipate::app::RunSettings(args);
+    if (command == "family") return anticipate::app::RunFamily(args);
+    if (command == "aggregate") return anticipate::app::RunAggregate(args);
     std::cerr << "anticipate: unknown command '" << command << "'\n";
     PrintUsage();
     return 2;

@@ -14,5 +14,11 @@ add_library(anticipate_learning
   outcomes.cpp
   upper_layer.cpp
   subgoal_policy.cpp
+  sequence_lp.cpp
+  route_feasibility.cpp
   run.cpp)
 target_link_libraries(anticipate_learning PUBLIC anticipate_sim)
+# COIN-OR CLP solves the sequence LP (learning/sequence_lp.h); private to this target.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+target_link_libraries(anticipate_learning PRIVATE PkgConfig::CLP)

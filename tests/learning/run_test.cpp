@@ -23,7 +23,7 @@ class Arm2dof : public ::testing::TestWithParam<int> {};
 TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
-  learning::Run run = MakeRun(scene.automaton, scene.default_config, GetParam());
+  learning::Run run = MakeRun(scene.automaton, scene.Config("default"), GetParam());
   const SolveResult r = run.Solve();
   ASSERT_TRUE(r.solved) << ToString(r.status);
   EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
@@ -38,7 +38,7 @@ TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   EXPECT_NEAR((s34 - (Vector(4) << 0.8, third, 0.8, third).finished()).lpNorm<Eigen::Infinity>(), 0, 0.01);
   EXPECT_TRUE(scene.automaton.task.final_set.Contains(r.final_state));
   EXPECT_EQ(r.final_location, 3);
-  EXPECT_LE(r.iterations, scene.default_config.max_iterations);
+  EXPECT_LE(r.iterations, scene.Config("default").max_iterations);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
 TEST(Run, PaperConfigurationEndsWithAnHonestStatusWithinBudget) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
-  LearnerConfig config = scene.paper_config;
+  LearnerConfig config = scene.Config("paper");
   config.max_iterations = 3;
   learning::Run run = MakeRun(scene.automaton, config, 1);
   const SolveResult r = run.Solve();
@@ -64,7 +64,7 @@ TEST(Run, UnreachableGoalIsReportedNotSolved) {
   auto& ts = scene.automaton.transitions;
   ts.erase(ts.begin() + 7);  // 43
   ts.erase(ts.begin());      // 12
-  LearnerConfig config = scene.default_config;
+  LearnerConfig config = scene.Config("default");
   config.max_iterations = 4;
   learning::Run run = MakeRun(scene.automaton, config, 1);
   const SolveResult r = run.Solve();
@@ -75,7 +75,7 @@ TEST(Run, UnreachableGoalIsReportedNotSolved) {
 
 TEST(Run, SameSeedSameTraceDifferentSeedDifferentTrace) {
   const auto scene = testing::PaperArm2dof();
-  auto run = [&](std::uint64_t seed) { return MakeRun(scene.automaton, scene.default_config, seed).Solve(); };
+  auto run = [&](std::uint64_t seed) { return MakeRun(scene.automaton, scene.Config("default"), seed).Solve(); };
   const SolveResult a = run(3), b = run(3), c = run(4);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
@@ -88,7 +88,7 @@ TEST(Run, SameSeedSameTraceDifferentSeedDifferentTrace) {
 
 TEST(Run, IterateStepsOneIterationAndSolveFinishesTheSameRun) {
   const auto scene = testing::PaperArm2dof();
-  learning::Run stepped = MakeRun(scene.automaton, scene.default_config, 2);
+  learning::Run stepped = MakeRun(scene.automaton, scene.Config("default"), 2);
   const IterationRecord& first = stepped.Iterate();
   EXPECT_EQ(first.iteration, 1);
   EXPECT_EQ(stepped.sga().SequenceNames(first.sequence), "s0 s14 sF");
@@ -100,7 +100,7 @@ TEST(Run, IterateStepsOneIterationAndSolveFinishesTheSameRun) {
   const SolveResult rest = stepped.Solve([&](const IterationRecord& it) { EXPECT_EQ(it.iteration, 2 + seen++); });
   EXPECT_TRUE(stepped.Done());
   EXPECT_THROW(stepped.Iterate(), std::logic_error);
-  const SolveResult whole = MakeRun(scene.automaton, scene.default_config, 2).Solve();
+  const SolveResult whole = MakeRun(scene.automaton, scene.Config("default"), 2).Solve();
   EXPECT_EQ(rest.iterations, whole.iterations);
   EXPECT_EQ(rest.iterations, seen + 1);
   EXPECT_EQ(rest.sim_steps, whole.sim_steps);
@@ -113,8 +113,8 @@ TEST(Run, RejectsAMissingPlantOrAnUnknownPlanner) {
   const auto scene = testing::PaperArm2dof();
   auto ha = std::make_shared<const sim::HybridAutomaton>(scene.automaton);
   auto sga = std::make_shared<const SubgoalAutomaton>(BuildSubgoalAutomaton(*ha));
-  EXPECT_THROW(learning::Run(ha, sga, scene.default_config, 1, nullptr), std::invalid_argument);
-  LearnerConfig config = scene.default_config;
+  EXPECT_THROW(learning::Run(ha, sga, scene.Config("default"), 1, nullptr), std::invalid_argument);
+  LearnerConfig config = scene.Config("default");
   config.planner = "nonsense";
   EXPECT_THROW(learning::Run(ha, sga, config, 1, std::make_unique<sim::AnalyticPlant>(*ha)), std::invalid_argument);
 }

@@ -33,7 +33,7 @@ Problem MakeProblem(const std::string& automaton) {
   } else {
     const auto scene = testing::PaperArm2dof();
     s.ha = scene.automaton;
-    s.config = scene.default_config;
+    s.config = scene.Config("default");
     sequence = "s0 s12 s23 s34 sF";
   }
   s.config.subgoal_samples = 300;  // enough for the contract, quick

@@ -18,7 +18,7 @@ std::pair<int, int> TwoEdgesIntoOneState(const SubgoalAutomaton& sga) {
 TEST(ValueStore, MakesOnFirstUseInTheEdgesLocationAndKeepsWeights) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
-  ValueStore store(scene.automaton, sga, scene.default_config);
+  ValueStore store(scene.automaton, sga, scene.Config("default"));
   EXPECT_EQ(store.ValueOf(0), nullptr);
   EXPECT_EQ(store.Size(), 0);
   for (std::size_t e = 0; e < sga.edges.size(); ++e) {
@@ -36,7 +36,7 @@ TEST(ValueStore, SharesPerStateUnlessPerEdge) {
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   const auto [a, b] = TwoEdgesIntoOneState(sga);
   ASSERT_GE(a, 0);
-  LearnerConfig config = scene.default_config;
+  LearnerConfig config = scene.Config("default");
   config.per_edge = false;
   ValueStore shared(scene.automaton, sga, config);
   EXPECT_EQ(&shared.ValueFor(a), &shared.ValueFor(b));
