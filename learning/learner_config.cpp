@@ -44,6 +44,7 @@ void LearnerConfig::Validate() const {
   Require(finite(reach_tolerance) && reach_tolerance > 0, "reach_tolerance", reach_tolerance, "> 0");
   Require(finite(unremovable_weight) && unremovable_weight > 0, "unremovable_weight", unremovable_weight, "> 0");
   Require(max_trials >= trials, "max_trials", max_trials, ">= trials");
+  Require(subgoal_candidates >= 0 && subgoal_candidates <= 100000, "subgoal_candidates", subgoal_candidates, "0..1e5");
   const auto& planners = PlannerNames();
   if (std::find(planners.begin(), planners.end(), planner) == planners.end())
     throw std::invalid_argument("learner setting 'planner' = '" + planner + "' is unknown (" + Join(planners) + ")");
@@ -169,6 +170,9 @@ LearnerConfig DefaultConfig() {
   c.early_stopping = true;
   c.reachable_candidates = true;
   c.per_edge = true;
+  c.model_routes = true;
+  c.sequence_subgoals = true;
+  c.repeated_failures = true;
   c.skip_unreachable = true;
   c.reach_tolerance = 0.002;
   return c;

@@ -48,6 +48,11 @@ struct LearnerConfig {
   bool reachable_candidates = false;
   bool skip_unreachable = false;
   bool per_edge = false;
+  // Anticipation over the whole sequence (README "Deviations"):
+  bool model_routes = false;       // plan only SGA routes the linear model can realise; none: infeasible
+  bool sequence_subgoals = false;  // all subgoals of a sequence at once by the sequence LP, from the entry
+  int subgoal_candidates = 16;     // Eq. 9 candidates the sequence policy ranks by V_next
+  bool repeated_failures = false;  // failure penalties grow with repeated failures, per edge and per route
 
   // Every setting, named once with its doc text (and unit): the YAML reader, Settings(),
   // SetSetting() and the README table all walk this list. `a.Visit(name, field, doc)`
@@ -91,6 +96,10 @@ struct LearnerConfig {
     a.Visit("skip_unreachable", c.skip_unreachable, "a subtask whose subgoal the model puts out of reach fails without training");
     a.Visit("per_edge", c.per_edge, "V and x_s per SGA edge (predecessor, state) rather than per state");
     a.Visit("early_stopping", c.early_stopping, "a greedy rollout before training too: a value function that already reaches is not trained");
+    a.Visit("model_routes", c.model_routes, "plan only SGA routes the linear model can realise (sequence LP); if there is none, the run ends at once: infeasible in the model");
+    a.Visit("sequence_subgoals", c.sequence_subgoals, "the subgoals of the rest of the sequence at once, from the actual entry, by the sequence LP (centred in guards); Eq. 9's V_next ranks candidates it allows");
+    a.Visit("subgoal_candidates", c.subgoal_candidates, "with sequence_subgoals: Eq. 9 candidates ranked by V_next, each checked by the LP");
+    a.Visit("repeated_failures", c.repeated_failures, "the Eq. 8 failure penalty grows with an edge's consecutive failures, and a route's with its failures");
     a.Visit("planner", c.planner, "upper layer: value_iteration (Alg. 1), random (a random simple SGA path) or dirl (shortest path, cost -log p)");
   }
 };

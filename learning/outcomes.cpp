@@ -10,6 +10,7 @@ const char* ToString(SubtaskOutcome outcome) {
     case SubtaskOutcome::kNoCandidate: return "not reached: no reachable point in the guard";
     case SubtaskOutcome::kModelUnreachable: return "not reached: the model puts the subgoal out of reach";
     case SubtaskOutcome::kPlantRefused: return "not reached: the plant refused the transition";
+    case SubtaskOutcome::kNoPlan: return "not reached: no plan of the model realises the rest of the sequence from here";
   }
   return "?";
 }

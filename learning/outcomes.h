@@ -11,12 +11,14 @@ enum class SubtaskOutcome {
   kNoCandidate,       // the subgoal policy found no point of the guard to aim at
   kModelUnreachable,  // the policy's model puts the subgoal out of reach from the entry
   kPlantRefused,      // reached, but the plant refused the transition
+  kNoPlan,            // the sequence LP finds no way to realise the rest of the sequence from this entry
 };
 
 // "reached", "not reached: time out", "not reached: left invariant",
 // "not reached: no reachable point in the guard",
 // "not reached: the model puts the subgoal out of reach",
-// "not reached: the plant refused the transition".
+// "not reached: the plant refused the transition",
+// "not reached: no plan of the model realises the rest of the sequence from here".
 const char* ToString(SubtaskOutcome outcome);
 
 // The outcome of an execution that ended as `end`.

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "learning/route_feasibility.h"
 #include "learning/value_iteration.h"
 
 namespace anticipate::learning {
@@ -12,6 +13,7 @@ const char* ToString(SolveStatus status) {
     case SolveStatus::kIterationBudget: return "not solved: iteration budget spent";
     case SolveStatus::kTimeBudget: return "not solved: simulated-time budget spent";
     case SolveStatus::kNoSequence: return "not solved: no SGA sequence reaches sF";
+    case SolveStatus::kInfeasible: return "not solved: infeasible in the model";
   }
   return "?";
 }
@@ -58,6 +60,25 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
   steps_before_ = plant_->Steps();
   seconds_left_ = config_.max_sim_seconds;
   done_ = config_.max_iterations <= 0;
+  failures_.assign(sga_->edges.size(), 0);
+  if (config_.model_routes) {
+    // Which routes the model can realise at all, before any trial: a task none of
+    // whose routes it can ends here, honestly, instead of spending its budget.
+    SequenceLpOptions options;
+    options.horizon = config_.trial_seconds;
+    const FeasibilityReport report = CheckRoutes(*automaton_, *sga_, options);
+    for (const auto& r : report.feasible_routes) routes_.push_back(r.sequence);
+    route_failures_.assign(routes_.size(), 0);
+    failed_under_.assign(routes_.size(), {});
+    if (!report.feasible) {
+      done_ = true;
+      result_.status = SolveStatus::kInfeasible;
+      result_.infeasible_reason = report.blocked_by;
+      result_.final_state = automaton_->task.initial_state;
+      result_.final_location = automaton_->task.initial_location;
+      UpdateTotals();
+    }
+  }
 }
 
 const IterationRecord& Run::Iterate() {
@@ -72,10 +93,31 @@ const IterationRecord& Run::Iterate() {
   record.rewards.assign(sga.edges.size(), config_.initial_reward);
   for (std::size_t e = 0; e < sga.edges.size(); ++e)
     if (tried_[e])
-      record.rewards[e] =
-          values_.ValueFor(static_cast<int>(e)).Value(entries_[e]) - (failed_[e] ? config_.failure_penalty : 0.0);
+      record.rewards[e] = values_.ValueFor(static_cast<int>(e)).Value(entries_[e]) -
+                          (!failed_[e]                    ? 0.0
+                           : config_.repeated_failures ? config_.failure_penalty * failures_[e]
+                                                       : config_.failure_penalty);
   record.values = RunValueIteration(sga, record.rewards).values;  // the table is printed for every planner
-  record.sequence = upper_->Plan(sga, record.rewards, planner_rng_);
+  int route = -1;
+  if (config_.model_routes) {
+    // Among the routes the model can realise, leaving out those that failed under
+    // exactly these rewards (nothing learned since: they would fail the same way).
+    std::vector<std::vector<int>> candidates;
+    std::vector<double> penalties;
+    std::vector<int> index;
+    for (int pass = 0; pass < 2 && candidates.empty(); ++pass)
+      for (std::size_t r = 0; r < routes_.size(); ++r) {
+        if (pass == 0 && failed_under_[r] == record.rewards) continue;
+        candidates.push_back(routes_[r]);
+        penalties.push_back(config_.repeated_failures ? config_.failure_penalty * route_failures_[r] : 0.0);
+        index.push_back(static_cast<int>(r));
+      }
+    record.sequence = upper_->PlanAmong(sga, record.rewards, candidates, penalties, planner_rng_);
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      if (candidates[c] == record.sequence) route = index[c];
+  } else {
+    record.sequence = upper_->Plan(sga, record.rewards, planner_rng_);
+  }
   if (iteration == 1) result_.first_sequence = record.sequence;
   result_.iterations = iteration;
   result_.sequence = record.sequence;
@@ -115,7 +157,7 @@ const IterationRecord& Run::Iterate() {
       record.subtasks.push_back(sub);
     };
     if (!decision.found) {
-      give_up(SubtaskOutcome::kNoCandidate);
+      give_up(decision.no_plan ? SubtaskOutcome::kNoPlan : SubtaskOutcome::kNoCandidate);
       break;
     }
     ValueFunction& value = values_.ValueFor(edge);
@@ -151,6 +193,7 @@ const IterationRecord& Run::Iterate() {
     upper_->Record(edge, reached);
     if (!reached) break;
     failed_[edge] = false;
+    failures_[edge] = 0;
     if (e.transition < 0) {
       solved = true;
       break;
@@ -161,6 +204,11 @@ const IterationRecord& Run::Iterate() {
       break;
     }
     entry = plant.State();
+  }
+  if (!solved && !record.subtasks.empty()) ++failures_[record.subtasks.back().edge];  // the edge that failed
+  if (!solved && route >= 0) {
+    ++route_failures_[route];
+    failed_under_[route] = record.rewards;
   }
   result_.final_state = plant.State();
   result_.final_location = plant.Location();

@@ -26,7 +26,7 @@
 
 namespace anticipate::learning {
 
-enum class SolveStatus { kSolved, kIterationBudget, kTimeBudget, kNoSequence };
+enum class SolveStatus { kSolved, kIterationBudget, kTimeBudget, kNoSequence, kInfeasible };
 const char* ToString(SolveStatus status);
 
 struct SubtaskRecord {
@@ -59,6 +59,7 @@ struct SolveResult {
   Vector final_state;                 // where the last execution ended
   int final_location = -1;
   double final_error = 0;             // |x - x_F|_inf against the final set's centre
+  std::string infeasible_reason;      // kInfeasible: which route got farthest and which guard blocks it
   long sim_steps = 0;                 // plant steps, all trials and rollouts
   double sim_seconds = 0;             // simulated seconds, all trials and rollouts
   std::vector<IterationRecord> trace;
@@ -125,7 +126,13 @@ class Run {
   // Eq. 8's record per edge.
   std::vector<bool> tried_;      // executed at least once
   std::vector<bool> failed_;     // the last execution missed its subgoal
+  std::vector<int> failures_;    // consecutive failed executions (config.repeated_failures)
   std::vector<Vector> entries_;  // entry state of the last execution
+  // config.model_routes: the SGA sequences the linear model can realise, how often
+  // each failed, and the rewards it last failed under (not planned again unchanged).
+  std::vector<std::vector<int>> routes_;
+  std::vector<int> route_failures_;
+  std::vector<std::vector<double>> failed_under_;
   TrialCallback on_trial_;
 };
 

@@ -93,8 +93,15 @@ AffineState ResetOf(const sim::Reset& reset, const std::vector<int>& y) {
   return s;
 }
 
-// a . expr in [lo, hi], shrunk by margin * half-width when `margin` >= 0 names a column.
-void AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi, int margin) {
+struct MarginSpec {
+  bool on = false;
+  double lo = 0, hi = 1, weight = 0;
+};
+
+// a . expr in [lo, hi]; with margin.on shrunk by s * half-width, s a new column of
+// its own (each slab keeps its own margin: one tight slab does not loosen the others).
+// Returns s's column, or -1.
+int AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi, const MarginSpec& margin) {
   std::vector<std::pair<int, double>> terms;
   double constant = 0;
   for (int d = 0; d < a.size(); ++d) {
@@ -103,16 +110,18 @@ void AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi
     constant += a[d] * x[d].constant;
   }
   const double half = 0.5 * (hi - lo);
-  const bool shrink = margin >= 0 && std::isfinite(half) && half < 1e6;
+  const bool shrink = margin.on && std::isfinite(half) && half < 1e6;
   if (!shrink) {
     lp.AddRow(terms, std::isfinite(lo) ? lo - constant : -kInf, std::isfinite(hi) ? hi - constant : kInf);
-    return;
+    return -1;
   }
+  const int s = lp.AddColumn(margin.lo, margin.hi, -margin.weight);
   auto lower = terms, upper = terms;
-  lower.emplace_back(margin, -half);  // a.x - s h >= lo
-  upper.emplace_back(margin, half);   // a.x + s h <= hi
+  lower.emplace_back(s, -half);  // a.x - s h >= lo
+  upper.emplace_back(s, half);   // a.x + s h <= hi
   lp.AddRow(lower, lo - constant, kInf);
   lp.AddRow(upper, -kInf, hi - constant);
+  return s;
 }
 
 bool IsZero(const Matrix& m) { return m.size() == 0 || m.cwiseAbs().maxCoeff() == 0.0; }
@@ -133,7 +142,7 @@ void Discretise(const sim::Location& z, double dt, Matrix& phi, Matrix& gamma, V
 struct Built {
   Lp lp;
   std::vector<std::vector<int>> ends;  // y columns per step
-  std::vector<int> margins;            // s column per step
+  std::vector<std::vector<int>> margins;  // s columns per step
 };
 
 Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& steps, const Vector& entry,
@@ -146,8 +155,9 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const SequenceStep& step = steps[i];
     const sim::Location& z = ha.locations[step.location];
-    const int margin = lp.AddColumn(o.min_margin, std::max(o.min_margin, o.margin_cap), -o.margin_weight);
-    b.margins.push_back(margin);
+    const MarginSpec margin{true, o.min_margin, std::max(o.min_margin, o.margin_cap), o.margin_weight};
+    const MarginSpec none{};
+    b.margins.emplace_back();
     std::vector<int> y(n);
     if (IsZero(z.A)) {
       // y = e + c t + B w, |w_j| <= umax_j t, 0 <= t <= horizon.
@@ -200,7 +210,7 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
           for (int j = 0; j < z.B.cols(); ++j) terms.emplace_back(u[j], -gamma(d, j));
           lp.AddRow(terms, drift[d], drift[d]);
         }
-        for (const auto& c : z.invariant_constraints) AddSlab(lp, c.a, ColumnsState(next), c.lo, c.hi, -1);
+        for (const auto& c : z.invariant_constraints) AddSlab(lp, c.a, ColumnsState(next), c.lo, c.hi, none);
         x = next;
       }
       y = x;
@@ -208,24 +218,25 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
     b.ends.push_back(y);
     const AffineState ys = ColumnsState(y);
     const bool fixed = i == 0 && first_end.has_value();
-    if (fixed) {
+    if (fixed)
       for (int d = 0; d < n; ++d) lp.SetBounds(y[d], (*first_end)[d], (*first_end)[d]);
-      lp.SetBounds(margin, 0, 0);
-    }
-    const int m = fixed ? -1 : margin;
-    for (const auto& c : z.invariant_constraints) AddSlab(lp, c.a, ys, c.lo, c.hi, -1);
+    const MarginSpec& m = fixed ? none : margin;
+    auto keep = [&](int column) {
+      if (column >= 0) b.margins.back().push_back(column);
+    };
+    for (const auto& c : z.invariant_constraints) AddSlab(lp, c.a, ys, c.lo, c.hi, none);
     if (step.transition < 0) {
       const sim::Box& f = ha.task.final_set;
-      for (int d = 0; d < n; ++d) AddSlab(lp, Vector::Unit(n, d), ys, f.lo[d], f.hi[d], m);
+      for (int d = 0; d < n; ++d) keep(AddSlab(lp, Vector::Unit(n, d), ys, f.lo[d], f.hi[d], m));
       break;
     }
     const sim::Transition& t = ha.transitions[step.transition];
-    for (const auto& c : t.guard_constraints) AddSlab(lp, c.a, ys, c.lo, c.hi, m);
+    for (const auto& c : t.guard_constraints) keep(AddSlab(lp, c.a, ys, c.lo, c.hi, m));
     // The next location must hold after the reset: its box, and its constraints with a margin.
     const AffineState next = ResetOf(t.reset, y);
     const sim::Location& to = ha.locations[t.to];
-    for (int d = 0; d < n; ++d) AddSlab(lp, Vector::Unit(n, d), next, to.invariant.lo[d], to.invariant.hi[d], -1);
-    for (const auto& c : to.invariant_constraints) AddSlab(lp, c.a, next, c.lo, c.hi, m);
+    for (int d = 0; d < n; ++d) AddSlab(lp, Vector::Unit(n, d), next, to.invariant.lo[d], to.invariant.hi[d], none);
+    for (const auto& c : to.invariant_constraints) keep(AddSlab(lp, c.a, next, c.lo, c.hi, m));
     e = next;
   }
   return b;
@@ -266,7 +277,7 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vecto
       Vector y(n);
       for (int d = 0; d < n; ++d) y[d] = x[built.ends[i][d]];
       result.subgoals.push_back(y);
-      if (!(i == 0 && first_end)) result.margin = std::min(result.margin, x[built.margins[i]]);
+      for (int column : built.margins[i]) result.margin = std::min(result.margin, x[column]);
     }
     if (!std::isfinite(result.margin)) result.margin = 0;
     return result;

@@ -14,7 +14,7 @@
 // Coordinates a location cannot move therefore keep what its entry gives them, and
 // a later guard's demand on them reaches back to the subtask that still can move
 // them. Guards, the next invariant's constraints and the final set are shrunk by a
-// margin, a fraction s of each slab's half-width, and s is maximised (up to
+// margin, a fraction s of each slab's half-width (every slab its own s), and each s is maximised (up to
 // `margin_cap`) before the motion is minimised, so subgoals keep away from faces.
 // The solver is COIN-OR CLP.
 #include <optional>
@@ -42,7 +42,7 @@ struct SequenceLpOptions {
 
 struct SequenceLpResult {
   bool feasible = false;
-  double margin = 0;              // s of the solution (fraction of half-widths)
+  double margin = 0;              // the smallest s of the solution (fraction of half-widths)
   std::vector<Vector> subgoals;   // y_i per step (before the step's reset)
   int blocking_step = -1;         // infeasible: the first step whose end no plan meets
   std::string reason;             // infeasible: which guard (or final set) blocks, in words

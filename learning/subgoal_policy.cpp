@@ -4,7 +4,10 @@
 #include <functional>
 #include <stdexcept>
 
+#include <cmath>
+
 #include "learning/linear_model.h"
+#include "learning/sequence_lp.h"
 #include "learning/subgoal_selection.h"
 
 namespace anticipate::learning {
@@ -114,12 +117,97 @@ class ReachablePolicy : public Eq9Policy {
   }
 };
 
+// The guard with every finite constraint shrunk by `fraction` of its half-width.
+sim::Polytope Shrunk(sim::Polytope set, double fraction) {
+  for (auto& c : set.constraints) {
+    const double half = 0.5 * (c.hi - c.lo);
+    if (!std::isfinite(half) || half > 1e6) continue;
+    c.lo += fraction * half;
+    c.hi -= fraction * half;
+  }
+  return set;
+}
+
+class SequencePolicy : public Eq9Policy {
+ public:
+  SequencePolicy(const sim::HybridAutomaton& ha, const SubgoalAutomaton& sga, const LearnerConfig& config)
+      : Eq9Policy(ha, sga, config) {
+    options_.horizon = config.trial_seconds;
+  }
+
+  // The whole sequence's plan from the task's entry: every target set ahead, so that
+  // Eq. 9's V_next below already aims at this sequence.
+  void BeginSequence(const std::vector<int>& edges, const Vector& entry, ValueStore& values, sim::Rng&) override {
+    const SequenceLpResult plan = PlanSequenceLp(ha_, StepsFrom(edges, 0), entry, options_);
+    if (!plan.feasible) return;
+    for (std::size_t i = 0; i < edges.size(); ++i) values.ValueFor(edges[i]).SetTarget(plan.subgoals[i]);
+  }
+
+  SubgoalDecision Choose(const std::vector<int>& edges, int index, const Vector& entry, ValueStore& values,
+                         sim::Rng& rng) override {
+    SubgoalDecision d;
+    const std::vector<SequenceStep> steps = StepsFrom(edges, index);
+    const SequenceLpResult plan = PlanSequenceLp(ha_, steps, entry, options_);  // from where we actually are
+    if (!plan.feasible) {
+      d.no_plan = true;
+      return d;
+    }
+    const int edge = edges[index];
+    const SgaEdge& e = sga_.edges[edge];
+    Vector best = plan.subgoals[0];
+    const int next = index + 1 < static_cast<int>(edges.size()) ? edges[index + 1] : -1;
+    if (e.transition >= 0 && next >= 0 && config_.subgoal_candidates > 0) {
+      // Eq. 9 among plans: the learned V of the next subtask ranks candidates of the
+      // guard (kept half the plan's margin inside it) that the location can reach.
+      const sim::Transition& t = ha_.transitions[e.transition];
+      const ValueFunction& v_next = values.ValueFor(next);
+      const auto objective = [&](const Vector& x) { return v_next.Value(t.reset.Apply(x)); };
+      std::vector<Vector> candidates =
+          sim::SampleUniform(Shrunk(ha_.Guard(e.transition), 0.5 * plan.margin), entry,
+                             ReachableBasis(ha_.locations[e.location]), config_.subgoal_candidates, rng);
+      std::vector<std::pair<double, int>> ranked;
+      for (std::size_t c = 0; c < candidates.size(); ++c) ranked.emplace_back(objective(candidates[c]), static_cast<int>(c));
+      std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      const double at_plan = objective(best);
+      for (const auto& [value, c] : ranked) {
+        if (value <= at_plan) break;
+        if (PlanSequenceLp(ha_, steps, entry, options_, candidates[c]).feasible) {
+          best = candidates[c];
+          break;
+        }
+      }
+    }
+    d.found = true;
+    d.target = best;
+    d.goal = GoalOf(ha_, e, best, config_);
+    if (e.transition < 0) {
+      // Into sF: what the location moves ends within half the final set's half-width,
+      // not on its face (a carriage still rolling at the edge of the velocity band).
+      const Vector half = 0.5 * (ha_.task.final_set.hi - ha_.task.final_set.lo);
+      for (int dim : MovableCoordinates(ha_.locations[e.location]))
+        d.goal.tolerance[dim] = std::min(d.goal.tolerance[dim], 0.5 * half[dim]);
+    }
+    return d;
+  }
+
+ private:
+  std::vector<SequenceStep> StepsFrom(const std::vector<int>& edges, int first) const {
+    std::vector<SequenceStep> steps;
+    for (std::size_t i = first; i < edges.size(); ++i)
+      steps.push_back({sga_.edges[edges[i]].location, sga_.edges[edges[i]].transition});
+    return steps;
+  }
+
+  SequenceLpOptions options_;
+};
+
 using Factory = std::function<std::unique_ptr<SubgoalPolicy>(const sim::HybridAutomaton&, const SubgoalAutomaton&,
                                                              const LearnerConfig&)>;
 const std::vector<std::pair<std::string, Factory>>& Registry() {
   static const std::vector<std::pair<std::string, Factory>> registry = {
       {"whole_guard", [](const auto& ha, const auto& sga, const auto& c) { return std::make_unique<WholeGuardPolicy>(ha, sga, c); }},
       {"reachable", [](const auto& ha, const auto& sga, const auto& c) { return std::make_unique<ReachablePolicy>(ha, sga, c); }},
+      {"sequence", [](const auto& ha, const auto& sga, const auto& c) { return std::make_unique<SequencePolicy>(ha, sga, c); }},
   };
   return registry;
 }
@@ -143,6 +231,7 @@ std::vector<std::string> SubgoalPolicyNames() {
 }
 
 std::string SubgoalPolicyName(const LearnerConfig& config) {
+  if (config.sequence_subgoals) return "sequence";
   return config.reachable_candidates ? "reachable" : "whole_guard";
 }
 

@@ -3,10 +3,17 @@
 // the default's refinements), and whether the subtask is worth learning at all.
 // Implementations (learning/subgoal_policy.cpp):
 //   "whole_guard"  the paper: Eq. 9 over the whole guard, per subtask
-//   "reachable"    the default: Eq. 9 over guard ∩ {entry + what the location can
-//                  move}, after a backward pass over each new sequence that sets every
-//                  subtask's target from the end, so that Eq. 9's V_next already aims
-//                  at this sequence
+//   "reachable"    Eq. 9 over guard ∩ {entry + what the location can move}, after a
+//                  backward pass over each new sequence that sets every subtask's
+//                  target from the end, so that Eq. 9's V_next already aims at this
+//                  sequence
+//   "sequence"     the default (config.sequence_subgoals): all subgoals of the rest of
+//                  the sequence at once, from the actual entry, by the sequence LP
+//                  (learning/sequence_lp.h): consistent with what each location can
+//                  reach and what later guards demand, centred in guards and next
+//                  invariants; Eq. 9's V_next then ranks sampled candidates, and one
+//                  that beats the LP's point wins if the LP can still realise the rest
+//                  from it
 // Both veto a subgoal the linear model puts out of reach when config.skip_unreachable.
 // A policy that plans all subgoals of a sequence at once does so in BeginSequence and
 // hands them out in Choose. To add one: implement SubgoalPolicy, add it to the registry
@@ -27,6 +34,7 @@ struct SubgoalDecision {
   Vector target;        // x_s, inside the edge's guard (the final set's centre into sF)
   SubtaskGoal goal;     // where the subtask counts as done
   bool vetoed = false;  // the model puts `target` out of reach from the entry (kModelUnreachable)
+  bool no_plan = false; // with !found: the sequence LP cannot realise the rest from this entry (kNoPlan)
 };
 
 class SubgoalPolicy {
@@ -46,8 +54,9 @@ class SubgoalPolicy {
 // outlive it). Throws std::invalid_argument for an unknown name.
 std::unique_ptr<SubgoalPolicy> MakeSubgoalPolicy(const std::string& name, const sim::HybridAutomaton& automaton,
                                                  const SubgoalAutomaton& sga, const LearnerConfig& config);
-std::vector<std::string> SubgoalPolicyNames();  // "whole_guard", "reachable"
-// The policy `config` selects: "reachable" with config.reachable_candidates, else "whole_guard".
+std::vector<std::string> SubgoalPolicyNames();  // "whole_guard", "reachable", "sequence"
+// The policy `config` selects: "sequence" with config.sequence_subgoals, else "reachable"
+// with config.reachable_candidates, else "whole_guard".
 std::string SubgoalPolicyName(const LearnerConfig& config);
 
 // Where the subtask of `edge` aiming at `target` ends: within the tolerance

@@ -23,6 +23,14 @@ class UpperLayer {
   // `rewards`: c per SGA edge (sga.edges order). `rng`: the run's planner stream, the
   // only randomness a planner may use (not kept).
   virtual std::vector<int> Plan(const SubgoalAutomaton& sga, const std::vector<double>& rewards, sim::Rng& rng) = 0;
+  // Like Plan, but choosing among `routes` only (SGA sequences the linear model can
+  // realise, config.model_routes; not empty); `penalties` per route (its repeated
+  // failures). The default is value iteration's objective restricted to the routes:
+  // the route with the largest sum of rewards less its penalty; ties to the shorter,
+  // then to the earlier route.
+  virtual std::vector<int> PlanAmong(const SubgoalAutomaton& sga, const std::vector<double>& rewards,
+                                     const std::vector<std::vector<int>>& routes, const std::vector<double>& penalties,
+                                     sim::Rng& rng);
   // The lower layer attempted `edge`; `reached`: its execution reached the subgoal.
   virtual void Record(int /*edge*/, bool /*reached*/) {}
 };

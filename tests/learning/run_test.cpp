@@ -20,13 +20,24 @@ Run MakeRun(const sim::HybridAutomaton& automaton, const LearnerConfig& config, 
 
 class Arm2dof : public ::testing::TestWithParam<int> {};
 
+// The default without the whole-sequence switches: the course the paper's Table 1
+// starts with (first s0 s14 sF, which fails), then the four-subtask route.
+LearnerConfig WithoutAnticipation(LearnerConfig c) {
+  c.model_routes = false;
+  c.sequence_subgoals = false;
+  c.repeated_failures = false;
+  return c;
+}
+
 TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   learning::Run run = MakeRun(scene.automaton, scene.Config("default"), GetParam());
   const SolveResult r = run.Solve();
   ASSERT_TRUE(r.solved) << ToString(r.status);
-  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
+  // The model rules out s0 s14 sF (z4 cannot move the ball): the first plan is the paper's final one.
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s12 s23 s34 sF");
+  EXPECT_EQ(r.iterations, 1);
   EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s12 s23 s34 sF");
   const double third = std::numbers::pi / 3;
   // x_s12 at l = 1.1 (the ball); x_s23 about (0.8, 0, 0.8, 0); x_s34 about (0.8, pi/3, 0.8, pi/3).
@@ -39,6 +50,16 @@ TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   EXPECT_TRUE(scene.automaton.task.final_set.Contains(r.final_state));
   EXPECT_EQ(r.final_location, 3);
   EXPECT_LE(r.iterations, scene.Config("default").max_iterations);
+}
+
+TEST_P(Arm2dof, WithoutAnticipationTheFirstPlanIsTable1s) {
+  const auto scene = testing::PaperArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  const SolveResult r = MakeRun(scene.automaton, WithoutAnticipation(scene.Config("default")), GetParam()).Solve();
+  ASSERT_TRUE(r.solved) << ToString(r.status);
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
+  EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s12 s23 s34 sF");
+  EXPECT_GE(r.iterations, 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
@@ -64,7 +85,7 @@ TEST(Run, UnreachableGoalIsReportedNotSolved) {
   auto& ts = scene.automaton.transitions;
   ts.erase(ts.begin() + 7);  // 43
   ts.erase(ts.begin());      // 12
-  LearnerConfig config = scene.Config("default");
+  LearnerConfig config = WithoutAnticipation(scene.Config("default"));
   config.max_iterations = 4;
   learning::Run run = MakeRun(scene.automaton, config, 1);
   const SolveResult r = run.Solve();
@@ -73,9 +94,49 @@ TEST(Run, UnreachableGoalIsReportedNotSolved) {
   EXPECT_GT(r.final_error, 0.5);
 }
 
+TEST(Run, InfeasibleTaskEndsAtOnceNamingWhatBlocksIt) {
+  // As above, with the default: the model check finds no route and the run ends
+  // before any trial, saying which guard the farthest route cannot reach.
+  auto scene = testing::PaperArm2dof();
+  auto& ts = scene.automaton.transitions;
+  ts.erase(ts.begin() + 7);  // 43
+  ts.erase(ts.begin());      // 12
+  learning::Run run = MakeRun(scene.automaton, scene.Config("default"), 1);
+  EXPECT_TRUE(run.Done());
+  const SolveResult r = run.Solve();
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible);
+  EXPECT_STREQ(ToString(r.status), "not solved: infeasible in the model");
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.sim_steps, 0);
+  EXPECT_NE(r.infeasible_reason.find("no plan of the model reaches"), std::string::npos) << r.infeasible_reason;
+  EXPECT_EQ(r.final_state, scene.automaton.task.initial_state);
+}
+
+TEST(Run, OnlyTheLongestRouteSolvesAndIsFoundFirst) {
+  // The ball off the start axis and to another radius: only rotate, grab while
+  // rotating, rotate back, carry, rotate, release (six subtasks) can do it.
+  auto scene = testing::PaperArm2dof();
+  auto& task = scene.automaton.task;
+  task.initial_state << 0.5, 0, 0.9, 1.0;
+  task.final_set.lo << 0.69, -0.02, 0.69, -0.52;
+  task.final_set.hi << 0.71, 0.02, 0.71, -0.48;
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  const SolveResult r = MakeRun(scene.automaton, scene.Config("default"), 1).Solve();
+  ASSERT_TRUE(r.solved) << ToString(r.status);
+  EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s14 s43 s32 s23 s34 sF");
+  EXPECT_EQ(r.iterations, 1);
+  // Without anticipation that route is never planned within the budget.
+  LearnerConfig old = WithoutAnticipation(scene.Config("default"));
+  const SolveResult before = MakeRun(scene.automaton, old, 1).Solve();
+  EXPECT_FALSE(before.solved);
+}
+
 TEST(Run, SameSeedSameTraceDifferentSeedDifferentTrace) {
   const auto scene = testing::PaperArm2dof();
-  auto run = [&](std::uint64_t seed) { return MakeRun(scene.automaton, scene.Config("default"), seed).Solve(); };
+  // Training forced, so that random starts and Eq. 9 draws decide the course.
+  LearnerConfig config = scene.Config("default");
+  config.early_stopping = false;
+  auto run = [&](std::uint64_t seed) { return MakeRun(scene.automaton, config, seed).Solve(); };
   const SolveResult a = run(3), b = run(3), c = run(4);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
@@ -88,7 +149,8 @@ TEST(Run, SameSeedSameTraceDifferentSeedDifferentTrace) {
 
 TEST(Run, IterateStepsOneIterationAndSolveFinishesTheSameRun) {
   const auto scene = testing::PaperArm2dof();
-  learning::Run stepped = MakeRun(scene.automaton, scene.Config("default"), 2);
+  const LearnerConfig config = WithoutAnticipation(scene.Config("default"));
+  learning::Run stepped = MakeRun(scene.automaton, config, 2);
   const IterationRecord& first = stepped.Iterate();
   EXPECT_EQ(first.iteration, 1);
   EXPECT_EQ(stepped.sga().SequenceNames(first.sequence), "s0 s14 sF");
@@ -100,7 +162,7 @@ TEST(Run, IterateStepsOneIterationAndSolveFinishesTheSameRun) {
   const SolveResult rest = stepped.Solve([&](const IterationRecord& it) { EXPECT_EQ(it.iteration, 2 + seen++); });
   EXPECT_TRUE(stepped.Done());
   EXPECT_THROW(stepped.Iterate(), std::logic_error);
-  const SolveResult whole = MakeRun(scene.automaton, scene.Config("default"), 2).Solve();
+  const SolveResult whole = MakeRun(scene.automaton, config, 2).Solve();
   EXPECT_EQ(rest.iterations, whole.iterations);
   EXPECT_EQ(rest.iterations, seen + 1);
   EXPECT_EQ(rest.sim_steps, whole.sim_steps);

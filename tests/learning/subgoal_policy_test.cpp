@@ -90,7 +90,7 @@ TEST_P(SubgoalPolicyContract, SubgoalsLieInTheirGuardsAndVetoesMatchTheModel) {
     if (e.transition >= 0) {
       EXPECT_TRUE(s.ha.Guard(e.transition).Contains(d.target, 1e-9)) << "subtask " << i;
     } else {
-      EXPECT_EQ(d.target, s.ha.task.final_set.Center());
+      EXPECT_TRUE(s.ha.task.final_set.Contains(d.target, 1e-9)) << "into sF";
     }
     EXPECT_TRUE(d.goal.Reached(d.target)) << "the goal holds at its own target, subtask " << i;
     // Not vetoed means the model can reach it from the entry; vetoed means it cannot.
@@ -149,14 +149,17 @@ TEST(SubgoalPolicy, ReachableBackwardPassSetsEveryTargetBeforeExecution) {
 }
 
 TEST(SubgoalPolicy, RegistryAndConfigSelection) {
-  EXPECT_EQ(SubgoalPolicyNames(), (std::vector<std::string>{"whole_guard", "reachable"}));
+  EXPECT_EQ(SubgoalPolicyNames(), (std::vector<std::string>{"whole_guard", "reachable", "sequence"}));
   LearnerConfig c = PaperConfig();
   EXPECT_EQ(SubgoalPolicyName(c), "whole_guard");
   c.reachable_candidates = true;
   EXPECT_EQ(SubgoalPolicyName(c), "reachable");
+  c.sequence_subgoals = true;
+  EXPECT_EQ(SubgoalPolicyName(c), "sequence");
+  EXPECT_EQ(SubgoalPolicyName(DefaultConfig()), "sequence");
   const auto ha = testing::Chain(2);
   const auto sga = BuildSubgoalAutomaton(ha);
-  EXPECT_THROW(MakeSubgoalPolicy("sequence", ha, sga, c), std::invalid_argument);
+  EXPECT_THROW(MakeSubgoalPolicy("nonsense", ha, sga, c), std::invalid_argument);
 }
 
 }  // namespace
