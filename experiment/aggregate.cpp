@@ -121,7 +121,7 @@ json AggregateJson(const std::vector<RunRecord>& records) {
 }
 
 void PrintHeader(std::ostream& out) {
-  out << std::left << std::setw(15) << "scene" << std::setw(9) << "backend" << std::setw(8) << "config"
+  out << std::left << std::setw(24) << "scene" << std::setw(9) << "backend" << std::setw(8) << "config"
       << std::setw(16) << "planner" << std::setw(18) << "variant" << std::right << std::setw(8) << "solved"
       << std::setw(6) << "iter" << std::setw(10) << "sim s" << std::setw(10) << "steps" << std::setw(10) << "phys st"
       << std::setw(10) << "kstep/s" << std::setw(9) << "wall med" << std::setw(9) << "min" << std::setw(9) << "max"
@@ -129,7 +129,7 @@ void PrintHeader(std::ostream& out) {
 }
 
 void PrintRow(std::ostream& out, const json& j) {
-  out << std::left << std::setw(15) << j["scene"].get<std::string>() << std::setw(9) << j["backend"].get<std::string>()
+  out << std::left << std::setw(24) << j["scene"].get<std::string>() << std::setw(9) << j["backend"].get<std::string>()
       << std::setw(8) << j["config"].get<std::string>() << std::setw(16) << j["planner"].get<std::string>()
       << std::setw(18) << j["variant"].get<std::string>() << std::right << std::setw(4) << j["solved"].get<int>()
       << "/" << std::left << std::setw(3) << j["seeds"].get<int>() << std::right << std::setw(6)

@@ -217,6 +217,21 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
     }
     b.ends.push_back(y);
     const AffineState ys = ColumnsState(y);
+    if (!IsZero(z.A)) {
+      // Prefer ends where the location's drift A y + c is small (near a rest point):
+      // a subgoal a closed loop can settle on, not one it must sweep through.
+      for (int d = 0; d < n; ++d) {
+        if (z.A.row(d).cwiseAbs().maxCoeff() == 0.0) continue;
+        const int a = lp.AddColumn(0, kInf, o.drift_weight);
+        std::vector<std::pair<int, double>> up = {{a, 1}}, down = {{a, 1}};
+        for (int k = 0; k < n; ++k) {
+          up.emplace_back(y[k], -z.A(d, k));
+          down.emplace_back(y[k], z.A(d, k));
+        }
+        lp.AddRow(up, z.c[d], kInf);     // a >= (A y + c)_d
+        lp.AddRow(down, -z.c[d], kInf);  // a >= -(A y + c)_d
+      }
+    }
     const bool fixed = i == 0 && first_end.has_value();
     if (fixed)
       for (int d = 0; d < n; ++d) lp.SetBounds(y[d], (*first_end)[d], (*first_end)[d]);

@@ -15,7 +15,9 @@
 // a later guard's demand on them reaches back to the subtask that still can move
 // them. Guards, the next invariant's constraints and the final set are shrunk by a
 // margin, a fraction s of each slab's half-width (every slab its own s), and each s is maximised (up to
-// `margin_cap`) before the motion is minimised, so subgoals keep away from faces.
+// `margin_cap`) before the motion is minimised, so subgoals keep away from faces;
+// for flows with A != 0 the drift A y + c at an end is kept small too (a double
+// integrator arrives nearly at rest rather than sweeping through its subgoal).
 // The solver is COIN-OR CLP.
 #include <optional>
 #include <string>
@@ -38,6 +40,7 @@ struct SequenceLpOptions {
   double margin_cap = 1.0;    // largest margin sought, as a fraction of a slab's half-width (1: its middle)
   double margin_weight = 1e3; // objective weight of the margin against the motion
   double min_margin = 0.0;    // a plan with a smaller margin counts as infeasible
+  double drift_weight = 100;  // objective weight of |A y + c| at ends of flows with A != 0 (state units / s)
 };
 
 struct SequenceLpResult {

@@ -169,8 +169,15 @@ class SequencePolicy : public Eq9Policy {
       for (std::size_t c = 0; c < candidates.size(); ++c) ranked.emplace_back(objective(candidates[c]), static_cast<int>(c));
       std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
       const double at_plan = objective(best);
+      // Only candidates no farther from rest than the plan's point (for flows with
+      // A != 0): V_next prefers arriving with the next subtask's velocity already, which
+      // a closed loop aiming at a point cannot deliver.
+      const sim::Location& z = ha_.locations[e.location];
+      const auto drift = [&](const Vector& x) { return (z.A * x + z.c).lpNorm<Eigen::Infinity>(); };
+      const double plan_drift = drift(best);
       for (const auto& [value, c] : ranked) {
         if (value <= at_plan) break;
+        if (drift(candidates[c]) > plan_drift + 1e-3) continue;
         if (PlanSequenceLp(ha_, steps, entry, options_, candidates[c]).feasible) {
           best = candidates[c];
           break;
