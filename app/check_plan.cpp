@@ -10,6 +10,7 @@
 #include "learning/value_iteration.h"
 #include "scenes/chain.h"
 #include "scenes/scene_loader.h"
+#include "scenes/scene_ref.h"
 
 namespace po = boost::program_options;
 
@@ -36,7 +37,7 @@ int RunCheck(const std::vector<std::string>& args) {
   if (!ParseScene("check", "Validates a scene file and prints its hybrid automaton and subgoal automaton.",
                          args, options, vm))
     return 0;
-  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadSceneRef(vm["scene"].as<std::string>());
   const scenes::Scene& scene = *loaded;
   PrintAutomaton(std::cout, scene.automaton);
   PrintSubgoalAutomaton(std::cout, learning::BuildSubgoalAutomaton(scene.automaton));
@@ -52,7 +53,7 @@ int RunPlan(const std::vector<std::string>& args) {
   if (!ParseScene("plan", "Runs the first value iteration (Alg. 1) with every SGA reward at its initial value.",
                          args, options, vm))
     return 0;
-  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadSceneRef(vm["scene"].as<std::string>());
   const scenes::Scene& scene = *loaded;
   const auto& config = scene.Config(vm["config"].as<std::string>());
   const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);

@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "scenes/scene_loader.h"
+#include "scenes/scene_ref.h"
 #include "sim/crosscheck.h"
 #include "sim/plants.h"
 
@@ -39,7 +40,7 @@ int RunCrosscheck(const std::vector<std::string>& args) {
   for (const std::string& name : {name_a, name_b})
     if (std::ranges::find(sim::PlantNames(), name) == sim::PlantNames().end())
       throw po::error("--backends must be two of " + sim::PlantNameList() + " as A,B, got '" + backends + "'");
-  const auto loaded = scenes::LoadScene(vm["scene"].as<std::string>());
+  const auto loaded = scenes::LoadSceneRef(vm["scene"].as<std::string>());
   const scenes::Scene& scene = *loaded;
   const auto& ha = scene.automaton;
   const auto a = sim::MakePlant(name_a, ha, scene.world);

@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/frames.h"
 #include "scenes/scene_loader.h"
+#include "scenes/scene_ref.h"
 
 namespace po = boost::program_options;
 
@@ -48,7 +49,7 @@ int RunRender(const std::vector<std::string>& args) {
       throw std::runtime_error((dir / "summary.json").string() + ": " + e.what());
     }
   }
-  const auto loaded = scenes::LoadScene(scene_path);
+  const auto loaded = scenes::LoadSceneRef(scene_path);
   const scenes::Scene& scene = *loaded;
   const auto trajectory = ReadTrajectory((dir / "trajectory.csv").string(), scene.automaton);
   WriteFrames(scene, trajectory, dir, ParseFrameOptions(vm));

@@ -190,9 +190,9 @@ TEST(Cli, BenchQuickIsASmokeTestWithTablesAndFiles) {
   const CommandRun run = Anticipate("bench --quick --scenes " + kScenes + "paper_arm2dof.yaml," + kScenes +
                                     "paper_arm1dof.yaml --out " + dir);
   ASSERT_EQ(run.code, 0) << run.output;
-  for (const char* row : {"paper_arm2dof  bullet   default value_iteration -                    2/2",
-                          "paper_arm2dof  analytic default value_iteration -                    2/2",
-                          "paper_arm1dof  bullet   default value_iteration -                    2/2"})
+  for (const char* row : {"paper_arm2dof           bullet   default value_iteration -                    2/2",
+                          "paper_arm2dof           analytic default value_iteration -                    2/2",
+                          "paper_arm1dof           bullet   default value_iteration -                    2/2"})
     EXPECT_NE(run.output.find(row), std::string::npos) << row << "\n" << run.output;
   EXPECT_NE(run.output.find(" dirl "), std::string::npos);
   EXPECT_NE(run.output.find(" random "), std::string::npos);

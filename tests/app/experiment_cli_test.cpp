@@ -1,0 +1,162 @@
+// Sweeps, settings and families from the command line, as a user runs them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CommandRun {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+CommandRun Anticipate(const std::string& args) {
+  const std::string command = std::string(ANTICIPATE_BINARY) + " " + args + " 2>&1";
+  CommandRun run{-1, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
+  const int status = pclose(pipe);
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+const std::string kScene = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml";
+
+TEST(SetOption, UnknownNameOrBadValueExitsTwoNamingIt) {
+  const CommandRun unknown = Anticipate("solve " + kScene + " --backend analytic --set warp_drive=1");
+  EXPECT_EQ(unknown.code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("warp_drive"), std::string::npos) << unknown.output;
+  const CommandRun range = Anticipate("solve " + kScene + " --backend analytic --set eta=50");
+  EXPECT_EQ(range.code, 2) << range.output;
+  EXPECT_NE(range.output.find("'eta' = 50"), std::string::npos) << range.output;
+  const CommandRun nan = Anticipate("solve " + kScene + " --backend analytic --set tau=nan");
+  EXPECT_EQ(nan.code, 2) << nan.output;
+  EXPECT_NE(nan.output.find("tau"), std::string::npos) << nan.output;
+  EXPECT_EQ(Anticipate("solve " + kScene + " --set eta").code, 2);
+  const CommandRun config = Anticipate("solve " + kScene + " --config fancy");
+  EXPECT_EQ(config.code, 2) << config.output;
+  EXPECT_NE(config.output.find("fancy"), std::string::npos) << config.output;
+  EXPECT_EQ(Anticipate("bench --quick --no-scaling --scenes " + kScene + " --set eta=-1").code, 2);
+  EXPECT_EQ(Anticipate("bench --quick --no-scaling --scenes " + kScene + " --grid eta=0.1,oops").code, 2);
+}
+
+TEST(SetOption, TheResolvedConfigurationIsRecordedAndChangesTheRun) {
+  const std::string dir = ::testing::TempDir() + "/anticipate_set";
+  const CommandRun run = Anticipate("solve " + kScene + " --backend analytic -q --set max_iterations=7 --set "
+                                    "early_stopping=false --out " + dir);
+  ASSERT_EQ(run.code, 0) << run.output;
+  const auto summary = nlohmann::json::parse(ReadFile(dir + "/summary.json"));
+  EXPECT_EQ(summary["settings"]["max_iterations"], 7);
+  EXPECT_EQ(summary["settings"]["early_stopping"], false);
+  EXPECT_EQ(summary["settings"]["planner"], "value_iteration");
+  const auto header = nlohmann::json::parse(Lines(ReadFile(dir + "/trace.jsonl")).at(0));
+  EXPECT_EQ(header["run"]["settings"]["max_iterations"], 7);
+  // Training was forced: the run took TD trials, unlike the default.
+  const auto first = nlohmann::json::parse(Lines(ReadFile(dir + "/trace.jsonl")).at(1));
+  EXPECT_GT(first["subtasks"][0]["trials"].get<int>(), 0);
+}
+
+TEST(Sweep, GridGroupsAndAggregateRecomputesTheTablesFromRecords) {
+  const std::string dir = ::testing::TempDir() + "/anticipate_grid";
+  const CommandRun bench = Anticipate("bench --scenes " + kScene + " --backends analytic --configs default "
+                                      "--planners value_iteration --seeds 3 --threads 2 --no-scaling "
+                                      "--grid rbf_centres=5,8 --out " + dir);
+  ASSERT_EQ(bench.code, 0) << bench.output;
+  EXPECT_NE(bench.output.find("rbf_centres=5"), std::string::npos) << bench.output;
+  EXPECT_NE(bench.output.find("rbf_centres=8"), std::string::npos) << bench.output;
+  const auto records = Lines(ReadFile(dir + "/runs.jsonl"));
+  // 2 grid values x 3 seeds, then the thread-scaling groups (1 and 2 threads, 4 seeds each).
+  ASSERT_EQ(records.size(), 14u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto r = nlohmann::json::parse(records[i]);
+    EXPECT_EQ(r["index"], static_cast<int>(i));
+    EXPECT_EQ(r["spec"]["seed"], static_cast<int>(i % 3) + 1);
+    EXPECT_EQ(r["config"]["rbf_centres"], i < 3 ? 5 : 8);
+    EXPECT_EQ(r["trace_hash"].get<std::string>().size(), 16u);
+  }
+  const CommandRun again = Anticipate("aggregate " + dir + "/runs.jsonl --out " + dir + "/again");
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(ReadFile(dir + "/bench.csv"), ReadFile(dir + "/again/bench.csv"));
+}
+
+TEST(Sweep, AFailedRunIsReportedByNameAndTheExitCodeSaysSo) {
+  // A records file whose second run threw: aggregation still reports the others.
+  const std::string dir = ::testing::TempDir() + "/anticipate_failed";
+  ASSERT_EQ(Anticipate("bench --scenes " + kScene + " --backends analytic --configs default --planners "
+                       "value_iteration --seeds 3 --no-scaling --out " + dir).code, 0);
+  auto lines = Lines(ReadFile(dir + "/runs.jsonl"));
+  auto second = nlohmann::json::parse(lines.at(1));
+  second["status"] = "error";
+  second["solved"] = false;
+  second["error"] = "plant exploded";
+  lines[1] = second.dump();
+  std::ofstream out(dir + "/broken.jsonl");
+  for (const auto& l : lines) out << l << "\n";
+  out.close();
+  const CommandRun run = Anticipate("aggregate " + dir + "/broken.jsonl");
+  EXPECT_EQ(run.code, 4) << run.output;
+  EXPECT_NE(run.output.find("2/3"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("run 1 (" + kScene + ", analytic, default, seed 2): plant exploded"), std::string::npos)
+      << run.output;
+}
+
+TEST(Family, ListShowGenerateAndSolveAnInstance) {
+  const CommandRun list = Anticipate("family list");
+  ASSERT_EQ(list.code, 0) << list.output;
+  for (const char* name : {"relocate2dof", "carriage1dof", "physics2dof", "chain"})
+    EXPECT_NE(list.output.find(name), std::string::npos) << list.output;
+  const CommandRun show = Anticipate("family show relocate2dof");
+  ASSERT_EQ(show.code, 0);
+  EXPECT_NE(show.output.find("rotate_grab_carry"), std::string::npos) << show.output;
+  EXPECT_NE(show.output.find("uniform in [0.6, 1.1] m"), std::string::npos) << show.output;
+  const std::string file = ::testing::TempDir() + "/anticipate_instance.yaml";
+  const CommandRun gen = Anticipate("family generate relocate2dof --instance 2 --split test --out " + file);
+  ASSERT_EQ(gen.code, 0) << gen.output;
+  EXPECT_NE(ReadFile(file).find("# feasible in the model"), std::string::npos);
+  // The file and the reference are the same task: same trace.
+  const CommandRun a = Anticipate("solve " + file + " --backend analytic -q");
+  const CommandRun b = Anticipate("solve relocate2dof:test:2 --backend analytic -q");
+  ASSERT_EQ(a.code, 0) << a.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  EXPECT_EQ(a.output.substr(a.output.find("trace ")), b.output.substr(b.output.find("trace ")));
+  EXPECT_EQ(Anticipate("check relocate2dof:test:2").code, 0);
+  EXPECT_EQ(Anticipate("family show nosuch").code, 2);
+  EXPECT_EQ(Anticipate("family generate relocate2dof --instance -1").code, 2);
+  EXPECT_EQ(Anticipate("solve relocate2dof:test:x --backend analytic").code, 1);
+}
+
+TEST(Family, BenchReportsPerSplitAndClass) {
+  const CommandRun run = Anticipate("bench --family relocate2dof --split test --instances 3 --seeds 1 --backends "
+                                    "analytic --configs default --planners value_iteration");
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("relocate2dof test, analytic, default, value_iteration: 3 of 3 instances feasible"),
+            std::string::npos)
+      << run.output;
+  for (const char* cls : {"grab_on_axis", "rotate_only", "rotate_grab_carry"})
+    EXPECT_NE(run.output.find(cls), std::string::npos) << run.output;
+}
+
+}  // namespace
