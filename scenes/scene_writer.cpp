@@ -181,7 +181,7 @@ class Writer {
          << "  gravity: " << Vec3(w.gravity) << "\n"
          << "  time_step: " << Num(w.time_step) << "\n"
          << "  table: {size: " << Vec3(w.table_size) << ", top: " << Num(w.table_top)
-         << ", colour: " << Vec3(w.table_colour) << "}\n"
+         << ", colour: " << Vec3(w.table_colour) << ", friction: " << Num(w.table_friction) << "}\n"
          << "  bodies:\n";
     for (const auto& b : w.bodies) {
       const char* shape = b.shape == sim::BodySpec::Shape::kBox ? "box" : b.shape == sim::BodySpec::Shape::kCylinder ? "cylinder" : "sphere";
@@ -189,7 +189,8 @@ class Writer {
       out_ << "    - {name: " << Quote(b.name) << ", shape: " << shape << ", size: [";
       for (int k = 0; k < sizes; ++k) out_ << (k ? ", " : "") << Num(b.size[k]);
       out_ << "], mass: " << Num(b.mass) << ", position: " << Vec3(b.position) << ", yaw: " << Num(b.yaw)
-           << ", colour: " << Vec3(b.colour) << "}\n";
+           << ", colour: " << Vec3(b.colour) << ", friction: " << Num(b.friction)
+           << ", restitution: " << Num(b.restitution) << "}\n";
     }
     if (!w.joints.empty()) {
       out_ << "  joints:\n";
@@ -206,6 +207,7 @@ class Writer {
         out_ << "      motor: {mode: " << (j.motor.mode == sim::MotorSpec::Mode::kVelocity ? "velocity" : "force")
              << ", input: " << Quote(ha_.inputs.at(j.motor.input).name) << ", max_force: " << Num(j.motor.max_force)
              << "}\n";
+        if (j.damping != 0.0) out_ << "      damping: " << Num(j.damping) << "\n";
       }
     }
     out_ << "  gripper: " << Quote(w.bodies.at(w.gripper).name) << "\n  observe:\n";

@@ -168,6 +168,8 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
     out.push_back({"world.table.size", "sizes must be > 0"});
   if (!std::isfinite(w.table_top)) out.push_back({"world.table.top", "must be a finite number"});
   CheckColour(w.table_colour, "world.table.colour", out);
+  if (!(std::isfinite(w.table_friction) && w.table_friction >= 0))
+    out.push_back({"world.table.friction", "must be >= 0, got " + Str(w.table_friction)});
   for (std::size_t i = 0; i < w.bodies.size(); ++i) {
     const sim::BodySpec& b = w.bodies[i];
     const std::string path = At("world.bodies", i);
@@ -179,6 +181,10 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
       out.push_back({path + ".mass", "mass must be >= 0 (0: static), got " + Str(b.mass)});
     if (!b.position.allFinite() || !std::isfinite(b.yaw)) out.push_back({path, "position and yaw must be finite numbers"});
     CheckColour(b.colour, path + ".colour", out);
+    if (!(std::isfinite(b.friction) && b.friction >= 0))
+      out.push_back({path + ".friction", "must be >= 0, got " + Str(b.friction)});
+    if (!(b.restitution >= 0 && b.restitution <= 1))
+      out.push_back({path + ".restitution", "must be in [0, 1], got " + Str(b.restitution)});
   }
   for (std::size_t i = 0; i < w.joints.size(); ++i) {
     const sim::JointSpec& j = w.joints[i];
@@ -203,6 +209,7 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
     if (!InRange(j.motor.input, ha.inputs.size()))
       out.push_back({path + ".motor.input", UnknownIndex("input", j.motor.input, ha.inputs.size())});
     if (!Positive(j.motor.max_force)) out.push_back({path + ".motor.max_force", "must be > 0, got " + Str(j.motor.max_force)});
+    if (!(j.damping >= 0 && j.damping < 1)) out.push_back({path + ".damping", "must be in [0, 1), got " + Str(j.damping)});
   }
   if (!InRange(w.gripper, w.bodies.size())) out.push_back({"world.gripper", UnknownIndex("body", w.gripper, w.bodies.size())});
   // Every variable is observed, exactly once.

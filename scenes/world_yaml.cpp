@@ -21,7 +21,7 @@ int BodyIndex(const Field& field, const sim::WorldSpec& w) {
 }
 
 sim::BodySpec ReadBody(const Field& b) {
-  b.Keys({"name", "shape", "size", "mass", "position", "yaw", "colour"});
+  b.Keys({"name", "shape", "size", "mass", "position", "yaw", "colour", "friction", "restitution"});
   sim::BodySpec body;
   body.name = b.Required("name").String();
   const std::string shape = b.Required("shape").String();
@@ -38,12 +38,14 @@ sim::BodySpec ReadBody(const Field& b) {
   if (b.Child("position").Present()) body.position = Read3(b.Child("position"));
   if (b.Child("yaw").Present()) body.yaw = b.Child("yaw").Number();
   if (b.Child("colour").Present()) body.colour = Read3(b.Child("colour"));
+  if (b.Child("friction").Present()) body.friction = b.Child("friction").Number();
+  if (b.Child("restitution").Present()) body.restitution = b.Child("restitution").Number();
   return body;
 }
 
 sim::JointSpec ReadJoint(const Field& j, const sim::WorldSpec& w) {
   const YamlContext& ctx = j.context();
-  j.Keys({"name", "type", "parent", "child", "anchor", "axis", "limits", "motor"});
+  j.Keys({"name", "type", "parent", "child", "anchor", "axis", "limits", "motor", "damping"});
   sim::JointSpec joint;
   joint.name = j.Required("name").String();
   const std::string type = j.Required("type").String();
@@ -72,6 +74,7 @@ sim::JointSpec ReadJoint(const Field& j, const sim::WorldSpec& w) {
   if (!ctx.inputs.count(input)) m.Child("input").Fail("unknown input '" + input + "'");
   joint.motor.input = ctx.inputs.at(input);
   if (m.Child("max_force").Present()) joint.motor.max_force = m.Child("max_force").Number();
+  if (j.Child("damping").Present()) joint.damping = j.Child("damping").Number();
   return joint;
 }
 
@@ -115,10 +118,11 @@ void ReadWorld(const Field& f, SceneSpec& scene) {
   if (f.Child("time_step").Present()) w.time_step = f.Child("time_step").Number();
   if (f.Child("table").Present()) {
     const Field t = f.Child("table");
-    t.Keys({"size", "top", "colour"});
+    t.Keys({"size", "top", "colour", "friction"});
     if (t.Child("size").Present()) w.table_size = Read3(t.Child("size"));
     if (t.Child("top").Present()) w.table_top = t.Child("top").Number();
     if (t.Child("colour").Present()) w.table_colour = Read3(t.Child("colour"));
+    if (t.Child("friction").Present()) w.table_friction = t.Child("friction").Number();
   }
   // Names resolve to bodies and joints, so what is wrong with those (a duplicated
   // name above all) is reported before anything that refers to them.
