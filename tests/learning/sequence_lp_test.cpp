@@ -1,0 +1,137 @@
+#include "learning/sequence_lp.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "learning/route_feasibility.h"
+#include "tests/paper_scenes.h"
+
+namespace anticipate::learning {
+namespace {
+
+int Transition(const sim::HybridAutomaton& ha, const std::string& from, const std::string& to) {
+  for (std::size_t t = 0; t < ha.transitions.size(); ++t)
+    if (ha.locations[ha.transitions[t].from].name == from && ha.locations[ha.transitions[t].to].name == to)
+      return static_cast<int>(t);
+  return -1;
+}
+
+std::vector<SequenceStep> Steps(const sim::HybridAutomaton& ha, const std::vector<std::string>& locations) {
+  std::vector<SequenceStep> steps;
+  for (std::size_t i = 0; i + 1 < locations.size(); ++i)
+    steps.push_back({ha.FindLocation(locations[i]), Transition(ha, locations[i], locations[i + 1])});
+  steps.push_back({ha.FindLocation(locations.back()), -1});
+  return steps;
+}
+
+TEST(SequenceLp, ThePapersRouteGivesThePapersSubgoalsCentred) {
+  const auto scene = testing::PaperArm2dof();
+  const auto& ha = scene.automaton;
+  const SequenceLpResult plan = PlanSequenceLp(ha, Steps(ha, {"z1", "z2", "z3", "z4"}), ha.task.initial_state, {});
+  ASSERT_TRUE(plan.feasible);
+  ASSERT_EQ(plan.subgoals.size(), 4u);
+  const double third = std::numbers::pi / 3;
+  EXPECT_NEAR((plan.subgoals[0] - (Vector(4) << 1.1, 0, 1.1, 0).finished()).norm(), 0, 1e-6);  // x_s12: at the ball
+  EXPECT_NEAR((plan.subgoals[1] - (Vector(4) << 0.8, 0, 0.8, 0).finished()).norm(), 0, 1e-6);  // x_s23
+  EXPECT_NEAR((plan.subgoals[2] - (Vector(4) << 0.8, third, 0.8, third).finished()).norm(), 0, 1e-6);  // x_s34
+  EXPECT_NEAR(plan.margin, 1.0, 1e-9);  // every guard and next invariant met in its middle
+}
+
+TEST(SequenceLp, CoordinatesALocationCannotChangeKeepWhatTheEntryGivesThem) {
+  // Ball off the start axis at radius 0.9, goal at radius 0.7: z1 must put the arm at
+  // the ball's *current* radius, since z4 (next) cannot move l before the grab.
+  auto scene = testing::PaperArm2dof();
+  auto& ha = scene.automaton;
+  ha.task.initial_state << 0.5, 0, 0.9, 1.0;
+  ha.task.final_set.lo << 0.69, -0.02, 0.69, -0.52;
+  ha.task.final_set.hi << 0.71, 0.02, 0.71, -0.48;
+  const auto steps = Steps(ha, {"z1", "z4", "z3", "z2", "z3", "z4"});
+  const SequenceLpResult plan = PlanSequenceLp(ha, steps, ha.task.initial_state, {});
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  EXPECT_NEAR(plan.subgoals[0][0], 0.9, 1e-6);   // l at the ball, not at the goal's 0.7
+  EXPECT_NEAR(plan.subgoals[0][1], 0.0, 1e-9);   // z1 does not rotate
+  EXPECT_NEAR(plan.subgoals[1][1], 1.0, 1e-6);   // z4 rotates to the ball
+  EXPECT_NEAR(plan.subgoals[2][1], 0.0, 1e-6);   // back to phi = 0 with it (guard 32)
+  EXPECT_NEAR(plan.subgoals[3][2], 0.7, 1e-6);   // carried in to the goal radius
+  EXPECT_NEAR(plan.subgoals[4][3], -0.5, 1e-6);  // rotated to the goal angle
+  // Fixing z1's end at the goal radius (what a backward pass over whole guards picks)
+  // leaves no plan for the rest.
+  Vector wrong = plan.subgoals[0];
+  wrong[0] = 0.7;
+  EXPECT_FALSE(PlanSequenceLp(ha, steps, ha.task.initial_state, {}, wrong).feasible);
+  EXPECT_TRUE(PlanSequenceLp(ha, steps, ha.task.initial_state, {}, plan.subgoals[0]).feasible);
+  // The five-subtask route cannot change the ball's radius: infeasible, and it says where.
+  const SequenceLpResult dead = PlanSequenceLp(ha, Steps(ha, {"z1", "z4", "z3", "z4"}), ha.task.initial_state, {});
+  EXPECT_FALSE(dead.feasible);
+  EXPECT_EQ(dead.blocking_step, 3);
+  EXPECT_NE(dead.reason.find("final set"), std::string::npos) << dead.reason;
+}
+
+// A double integrator x'' = u, |u| <= 1, on x in [0, 1], |v| <= 1, from rest at 0; the
+// guard into z2 asks x in [d - 0.01, d + 0.01] and v >= 0.9.
+sim::HybridAutomaton Sprint(double d) {
+  using sim::Matrix;
+  sim::HybridAutomaton ha;
+  ha.variables = {{"x", "m"}, {"v", "m/s"}};
+  ha.inputs = {{"u", "N", 1.0}};
+  const Matrix A = (Matrix(2, 2) << 0, 1, 0, 0).finished();
+  const Matrix B = (Matrix(2, 1) << 0, 1).finished();
+  const sim::Box box{(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()};
+  ha.locations.push_back({"z1", A, B, Vector::Zero(2), box, {}});
+  ha.locations.push_back({"z2", A, B, Vector::Zero(2), box, {}});
+  sim::Transition t;
+  t.from = 0;
+  t.to = 1;
+  t.guard_constraints = {{(Vector(2) << 1, 0).finished(), d - 0.01, d + 0.01}, {(Vector(2) << 0, 1).finished(), 0.9, 1.0}};
+  t.reset = {Matrix::Identity(2, 2), Vector::Zero(2), {}};
+  ha.transitions.push_back(t);
+  ha.task = {0, Vector::Zero(2), 1, {(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()}};
+  return ha;
+}
+
+TEST(SequenceLp, VelocitiesTheInputBoundCannotReachAreExcluded) {
+  // v^2 <= 2 a d: from rest, 0.9 m/s needs 0.405 m at 1 m/s^2.
+  const auto near = Sprint(0.1), far = Sprint(0.6);
+  const std::vector<SequenceStep> steps = {{0, 0}, {1, -1}};
+  EXPECT_FALSE(PlanSequenceLp(near, steps, Vector::Zero(2), {}).feasible);
+  const SequenceLpResult plan = PlanSequenceLp(far, steps, Vector::Zero(2), {});
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  EXPECT_GE(plan.subgoals[0][1], 0.9 - 1e-9);
+  EXPECT_LE(plan.subgoals[0][1], std::sqrt(2 * 0.61) + 1e-6);
+}
+
+TEST(SequenceLp, DoubleIntegratorsArriveNearRestWhereTheGuardAllows) {
+  // The paper's 1-DOF carriage: grab and release need no speed; the plan asks none.
+  const auto scene = *scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml"));
+  const auto& ha = scene.automaton;
+  const SequenceLpResult plan = PlanSequenceLp(ha, Steps(ha, {"z1", "z2", "z1"}), ha.task.initial_state, {});
+  ASSERT_TRUE(plan.feasible) << plan.reason;
+  EXPECT_NEAR(plan.subgoals[0][0], 0.3, 1e-6);  // at the ball
+  EXPECT_LT(std::abs(plan.subgoals[0][1]), 0.02);
+  EXPECT_NEAR(plan.subgoals[1][0], 0.8, 1e-6);  // released at p1
+  EXPECT_LT(std::abs(plan.subgoals[1][1]), 0.02);
+}
+
+TEST(SequenceLp, MalformedStepsAreRejected) {
+  const auto scene = testing::PaperArm2dof();
+  const auto& ha = scene.automaton;
+  EXPECT_THROW(PlanSequenceLp(ha, {{7, -1}}, ha.task.initial_state, {}), std::invalid_argument);
+  EXPECT_THROW(PlanSequenceLp(ha, {{1, Transition(ha, "z1", "z2")}}, ha.task.initial_state, {}), std::invalid_argument);
+  EXPECT_THROW(PlanSequenceLp(ha, {{0, -1}, {0, -1}}, ha.task.initial_state, {}), std::invalid_argument);
+  EXPECT_THROW(PlanSequenceLp(ha, {{0, -1}}, Vector::Zero(2), {}), std::invalid_argument);
+}
+
+TEST(RouteFeasibility, ThePaperTaskHasItsRoutesShortestFirst) {
+  const auto scene = testing::PaperArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  const FeasibilityReport report = CheckRoutes(scene.automaton, sga, {});
+  ASSERT_TRUE(report.feasible);
+  EXPECT_EQ(sga.SequenceNames(report.feasible_routes.front().sequence), "s0 s12 s23 s34 sF");
+  for (const auto& r : report.feasible_routes) EXPECT_NE(sga.SequenceNames(r.sequence), "s0 s14 sF");
+  EXPECT_GT(report.routes_checked, static_cast<int>(report.feasible_routes.size()));
+  EXPECT_FALSE(report.truncated);
+}
+
+}  // namespace
+}  // namespace anticipate::learning
