@@ -75,6 +75,7 @@ INSTANTIATE_TEST_SUITE_P(Registry, UpperLayerContract, ::testing::ValuesIn(Cases
 
 TEST(UpperLayer, RegistryNamesTheThreePlannersAndRejectsOthers) {
   EXPECT_EQ(UpperLayerNames(), (std::vector<std::string>{"value_iteration", "random", "dirl"}));
+  EXPECT_EQ(UpperLayerNames(), PlannerNames());  // what a config may name is what the registry makes
   EXPECT_THROW(MakeUpperLayer("astar"), std::invalid_argument);
 }
 
