@@ -128,18 +128,20 @@ sim::Polytope Shrunk(sim::Polytope set, double fraction) {
   return set;
 }
 
-class SequencePolicy : public Eq9Policy {
+// Where the LP has no plan for the sequence (a route the upper layer chose without
+// the model check, config.model_routes off), it falls back to the reachable policy.
+class SequencePolicy : public ReachablePolicy {
  public:
   SequencePolicy(const sim::HybridAutomaton& ha, const SubgoalAutomaton& sga, const LearnerConfig& config)
-      : Eq9Policy(ha, sga, config) {
+      : ReachablePolicy(ha, sga, config) {
     options_.horizon = config.trial_seconds;
   }
 
   // The whole sequence's plan from the task's entry: every target set ahead, so that
   // Eq. 9's V_next below already aims at this sequence.
-  void BeginSequence(const std::vector<int>& edges, const Vector& entry, ValueStore& values, sim::Rng&) override {
+  void BeginSequence(const std::vector<int>& edges, const Vector& entry, ValueStore& values, sim::Rng& rng) override {
     const SequenceLpResult plan = PlanSequenceLp(ha_, StepsFrom(edges, 0), entry, options_);
-    if (!plan.feasible) return;
+    if (!plan.feasible) return ReachablePolicy::BeginSequence(edges, entry, values, rng);
     for (std::size_t i = 0; i < edges.size(); ++i) values.ValueFor(edges[i]).SetTarget(plan.subgoals[i]);
   }
 
@@ -149,8 +151,11 @@ class SequencePolicy : public Eq9Policy {
     const std::vector<SequenceStep> steps = StepsFrom(edges, index);
     const SequenceLpResult plan = PlanSequenceLp(ha_, steps, entry, options_);  // from where we actually are
     if (!plan.feasible) {
-      d.no_plan = true;
-      return d;
+      if (config_.model_routes) {  // the route was feasible from the start: this entry lost it
+        d.no_plan = true;
+        return d;
+      }
+      return ReachablePolicy::Choose(edges, index, entry, values, rng);
     }
     const int edge = edges[index];
     const SgaEdge& e = sga_.edges[edge];
