@@ -18,7 +18,7 @@ done
 
 packages=(build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libboost-program-options-dev
-  libbullet-dev libosmesa6-dev libpng-dev
+  libbullet-dev libosmesa6-dev libpng-dev coinor-libclp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg gnuplot-nox)
 
