@@ -141,6 +141,7 @@ int RunBench(const std::vector<std::string>& args) {
       "set", po::value<std::vector<std::string>>()->composing(), "learner setting NAME=VALUE for every run (repeatable)")(
       "grid", po::value<std::vector<std::string>>()->composing(),
       "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable)")(
+      "variant", po::value<std::string>(), "a label for this sweep's groups in the tables (e.g. what --set changed)")(
       "seeds", po::value<int>()->default_value(20), "seeds 1..N per group")(
       "threads", po::value<int>()->default_value(1), "runs in parallel (one world each); > 1 also times 1 thread")(
       "rbf-centres", po::value<std::string>()->default_value("5,8,12"), "scaling: RBF centres per dimension")(
@@ -247,7 +248,8 @@ int RunBench(const std::vector<std::string>& args) {
             base.overrides.emplace_back("planner", planner);
             base.overrides.insert(base.overrides.end(), overrides.begin(), overrides.end());
             if (quick) base.overrides.emplace_back("max_iterations", "4");
-            base.variant = label.empty() ? "-" : label;
+            const std::string name = vm.count("variant") ? vm["variant"].as<std::string>() : "";
+            base.variant = name.empty() && label.empty() ? "-" : name + (name.empty() || label.empty() ? "" : ",") + label;
             bench.Group(Seeds(base, seeds), threads, scene.name + " " + backend + " " + config + " " + planner);
           }
     }
