@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "experiment/atomic_file.h"
 #include "learning/linear_model.h"
 #include "render/video.h"
 
@@ -44,7 +45,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     const sim::Location& z = ha.locations[e.location];
     const auto [dx, dy] = SliceDims(z, n);
     const std::string name = sga.states[e.from].name + "_" + sga.states[e.to].name;
-    std::ofstream grid(fs::path(plots_dir) / ("v_" + name + ".dat"));
+    std::ostringstream grid;
     grid << std::setprecision(8);
     constexpr int kCells = 60;
     for (int i = 0; i <= kCells; ++i) {
@@ -56,9 +57,11 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
       }
       grid << "\n";
     }
-    std::ofstream path(fs::path(plots_dir) / ("trajectory_" + name + ".dat"));
+    experiment::WriteFileAtomically(fs::path(plots_dir) / ("v_" + name + ".dat"), grid.str());
+    std::ostringstream path;
     for (const auto& p : result.trajectory)
       if (p.location == e.location && p.t >= 0) path << p.x[dx] << " " << p.x[dy] << "\n";
+    experiment::WriteFileAtomically(fs::path(plots_dir) / ("trajectory_" + name + ".dat"), path.str());
     const char letter = static_cast<char>('a' + panel++);
     script << "set output 'v_" << name << ".png'\n"
            << "set title 'Fig. 6(" << letter << "): V of subtask " << sga.states[e.from].name << " -> "
@@ -71,7 +74,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
            << "unset view\nunset pm3d\n";
   }
   // Fig. 6(f): the state over time, location switches as vertical lines.
-  std::ofstream states(fs::path(plots_dir) / "states.dat");
+  std::ostringstream states;
   states << std::setprecision(8);
   std::vector<double> switches;
   for (std::size_t k = 0; k < result.trajectory.size(); ++k) {
@@ -81,6 +84,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     for (int d = 0; d < n; ++d) states << " " << p.x[d];
     states << "\n";
   }
+  experiment::WriteFileAtomically(fs::path(plots_dir) / "states.dat", states.str());
   script << "reset\nset output 'states.png'\nset title 'Fig. 6(f): state over time (dashed: location switches)'\n"
          << "set xlabel 't [s]'\nset ylabel 'state'\nset key outside right\n";
   for (double t : switches) script << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
@@ -89,7 +93,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     script << (d ? ", " : "") << "'states.dat' using 1:" << d + 2 << " with lines lw 2 title '" << ha.variables[d].name
            << " [" << ha.variables[d].unit << "]'";
   script << "\n";
-  std::ofstream(fs::path(plots_dir) / "plots.gp") << script.str();
+  experiment::WriteFileAtomically(fs::path(plots_dir) / "plots.gp", script.str());
   if (!render::ProgramOnPath("gnuplot")) return "plots: data and plots.gp in " + plots_dir + "; gnuplot is not installed, so no PNGs";
   const std::string cmd = "cd '" + plots_dir + "' && gnuplot plots.gp 2> gnuplot.log";
   if (std::system(cmd.c_str()) != 0) return "plots: gnuplot failed, see " + plots_dir + "/gnuplot.log";
