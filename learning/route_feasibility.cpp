@@ -17,22 +17,25 @@ std::vector<SequenceStep> StepsOf(const SubgoalAutomaton& sga, const std::vector
 
 FeasibilityReport CheckRoutes(const sim::HybridAutomaton& ha, const SubgoalAutomaton& sga,
                               const SequenceLpOptions& options, int max_routes) {
-  // All simple paths, then shortest first (a stable sort keeps edge order within a length).
+  // Simple paths by length (iterative deepening, edge order within a length), so that
+  // when there are more than `max_routes` the shortest are the ones checked.
   std::vector<std::vector<int>> routes;
   std::vector<int> path = {sga.start()};
   std::vector<bool> on_path(sga.states.size(), false);
   on_path[sga.start()] = true;
   bool truncated = false;
   const std::size_t limit = static_cast<std::size_t>(std::max(1, max_routes));
+  std::size_t length = 0;  // states on the paths collected in this round
   std::function<void(int)> walk = [&](int s) {
     if (routes.size() >= limit) {
       truncated = true;
       return;
     }
     if (s == sga.final()) {
-      routes.push_back(path);
+      if (path.size() == length) routes.push_back(path);
       return;
     }
+    if (path.size() >= length) return;
     for (int e : sga.out_edges[s]) {
       const int next = sga.edges[e].to;
       if (on_path[next]) continue;
@@ -43,8 +46,7 @@ FeasibilityReport CheckRoutes(const sim::HybridAutomaton& ha, const SubgoalAutom
       on_path[next] = false;
     }
   };
-  walk(sga.start());
-  std::stable_sort(routes.begin(), routes.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  for (length = 1; length <= sga.states.size() && !truncated; ++length) walk(sga.start());
 
   FeasibilityReport report;
   report.truncated = truncated;

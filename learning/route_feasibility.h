@@ -27,8 +27,8 @@ struct FeasibilityReport {
   std::string blocked_by;              // infeasible: the reason of the route that got farthest
 };
 
-// Simple paths are enumerated depth-first in edge order, shortest kept first; at
-// most `max_routes` are checked.
+// Simple paths are enumerated shortest first (by length, then depth-first in edge
+// order); at most `max_routes` are checked, so a truncated check still has the shortest.
 FeasibilityReport CheckRoutes(const sim::HybridAutomaton& automaton, const SubgoalAutomaton& sga,
                               const SequenceLpOptions& options, int max_routes = 2000);
 

@@ -316,4 +316,20 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vecto
   return result;
 }
 
+std::optional<Vector> PointIn(const sim::Polytope& set) {
+  const int n = set.box.Dimension();
+  Lp lp;
+  for (int d = 0; d < n; ++d) lp.AddColumn(set.box.lo[d], set.box.hi[d], 0.0);
+  for (const auto& c : set.constraints) {
+    std::vector<std::pair<int, double>> terms;
+    for (int d = 0; d < n; ++d) terms.push_back({d, c.a[d]});
+    lp.AddRow(terms, c.lo, c.hi);
+  }
+  std::vector<double> x;
+  if (!lp.Solve(x)) return std::nullopt;
+  Vector point = Eigen::Map<const Vector>(x.data(), n);
+  if (!set.Contains(point, 1e-6)) return std::nullopt;  // within the solver's tolerances
+  return point;
+}
+
 }  // namespace anticipate::learning

@@ -58,4 +58,8 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& automaton, const std
                                 const Vector& entry, const SequenceLpOptions& options,
                                 const std::optional<Vector>& first_end = std::nullopt);
 
+// A point of `set`, or none when it is empty (an LP: exact where rejection sampling
+// misses thin slabs such as "the ball is in the gripper" in many dimensions).
+std::optional<Vector> PointIn(const sim::Polytope& set);
+
 }  // namespace anticipate::learning

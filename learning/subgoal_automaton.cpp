@@ -1,6 +1,7 @@
 #include "learning/subgoal_automaton.h"
 
 #include <algorithm>
+#include <map>
 
 namespace anticipate::learning {
 
@@ -25,9 +26,20 @@ std::string SubgoalAutomaton::SequenceNames(const std::vector<int>& sequence) co
 SubgoalAutomaton BuildSubgoalAutomaton(const sim::HybridAutomaton& ha) {
   SubgoalAutomaton sga;
   sga.states.push_back({SgaState::Kind::kStart, "s0", -1, ha.task.initial_location});
-  for (std::size_t t = 0; t < ha.transitions.size(); ++t)
-    sga.states.push_back({SgaState::Kind::kGuard, "s" + ha.TransitionLabel(static_cast<int>(t)),
-                          static_cast<int>(t), ha.transitions[t].to});
+  // Parallel transitions (the convex pieces of one guard) share a label; they are
+  // numbered in transition order ("s21_1", "s21_2") so every state has its own name.
+  std::map<std::string, int> count, seen;
+  for (std::size_t t = 0; t < ha.transitions.size(); ++t) ++count[ha.TransitionLabel(static_cast<int>(t))];
+  for (std::size_t t = 0; t < ha.transitions.size(); ++t) {
+    const std::string label = ha.TransitionLabel(static_cast<int>(t));
+    std::string name = "s";
+    name += label;
+    if (count[label] > 1) {
+      name.push_back('_');
+      name.append(std::to_string(++seen[label]));
+    }
+    sga.states.push_back({SgaState::Kind::kGuard, name, static_cast<int>(t), ha.transitions[t].to});
+  }
   sga.states.push_back({SgaState::Kind::kFinal, "sF", -1, ha.task.final_location});
   const int final_state = sga.final();
 

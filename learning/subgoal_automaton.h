@@ -40,7 +40,8 @@ struct SubgoalAutomaton {
 // Edges: s_ij -> s_jk for every transition (z_j, z_k); s_ij -> sF if z_j is the
 // final location; s0 -> s_{z0,k} for every transition out of the initial location;
 // s0 -> sF if the initial location is the final one. States are named s<i><j> for
-// locations named z<i>, z<j>; otherwise s<from>-<to>.
+// locations named z<i>, z<j>; otherwise s<from>-<to>; parallel transitions (one label)
+// get _1, _2, ... in transition order.
 SubgoalAutomaton BuildSubgoalAutomaton(const sim::HybridAutomaton& automaton);
 
 }  // namespace anticipate::learning

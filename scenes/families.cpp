@@ -23,6 +23,7 @@ const std::vector<std::unique_ptr<Family>>& Families() {
     f.push_back(MakeRelocate2dof());
     f.push_back(MakeCarriage1dof());
     f.push_back(MakePhysics2dof());
+    f.push_back(MakeTwoBalls2dof());
     f.push_back(MakeChainFamily());
     return f;
   }();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "learning/sequence_lp.h"
 #include "scenes/message_text.h"
 #include "sim/polytope.h"
 
@@ -25,6 +26,13 @@ std::string Str(const sim::Vector& v) {
 namespace {
 
 using Issues = std::vector<ValidationIssue>;
+
+bool SameGuard(const std::vector<sim::LinearConstraint>& a, const std::vector<sim::LinearConstraint>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].a != b[i].a || a[i].lo != b[i].lo || a[i].hi != b[i].hi) return false;
+  return true;
+}
 
 std::string At(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 bool Positive(double v) { return std::isfinite(v) && v > 0; }
@@ -106,8 +114,10 @@ void CheckTransitions(const sim::HybridAutomaton& ha, Issues& out) {
     if (!InRange(t.to, nz)) out.push_back({path + ".to", UnknownIndex("location", t.to, nz)});
     if (out.size() != before) continue;
     if (t.from == t.to) out.push_back({path, "a transition from '" + ha.locations[t.from].name + "' to itself"});
+    // Parallel transitions with other guards are the convex pieces of one guard.
     for (std::size_t j = 0; j < i; ++j)
-      if (ha.transitions[j].from == t.from && ha.transitions[j].to == t.to) {
+      if (ha.transitions[j].from == t.from && ha.transitions[j].to == t.to &&
+          SameGuard(ha.transitions[j].guard_constraints, t.guard_constraints)) {
         out.push_back({path, "duplicate transition"});
         break;
       }
@@ -119,8 +129,7 @@ void CheckTransitions(const sim::HybridAutomaton& ha, Issues& out) {
       out.push_back({path + ".reset", "reset has a coefficient that is not a finite number"});
     if (out.size() != before) continue;
     // The guard, within the source invariant, must not be empty.
-    sim::Rng rng(1);
-    if (sim::SampleUniform(ha.Guard(static_cast<int>(i)), 1, rng).empty())
+    if (!learning::PointIn(ha.Guard(static_cast<int>(i))))
       out.push_back({path, "the guard is empty within the invariant of '" + ha.locations[t.from].name + "'"});
   }
 }

@@ -126,7 +126,7 @@ TEST(Sweep, AFailedRunIsReportedByNameAndTheExitCodeSaysSo) {
 TEST(Family, ListShowGenerateAndSolveAnInstance) {
   const CommandRun list = Anticipate("family list");
   ASSERT_EQ(list.code, 0) << list.output;
-  for (const char* name : {"relocate2dof", "carriage1dof", "physics2dof", "chain"})
+  for (const char* name : {"relocate2dof", "carriage1dof", "physics2dof", "two_balls2dof", "chain"})
     EXPECT_NE(list.output.find(name), std::string::npos) << list.output;
   const CommandRun show = Anticipate("family show relocate2dof");
   ASSERT_EQ(show.code, 0);

@@ -143,7 +143,7 @@ TEST_P(WriteSceneYamlRoundTrip, WriteLoadWriteIsIdentical) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, WriteSceneYamlRoundTrip,
                          ::testing::Values("scenes/paper_arm2dof.yaml", "scenes/paper_arm1dof.yaml",
-                                           "tests/scenes/good_tiny.yaml"),
+                                           "scenes/two_balls2dof.yaml", "tests/scenes/good_tiny.yaml"),
                          [](const auto& info) {
                            std::string name = info.param;
                            name = name.substr(name.rfind('/') + 1);
