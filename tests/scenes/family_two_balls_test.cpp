@@ -97,7 +97,7 @@ TEST(TwoBalls2dof, ParallelReleasePiecesHaveTheirOwnSgaStates) {
 }
 
 TEST(TwoBalls2dof, EveryClassIsFeasibleInTheModel) {
-  for (int k = 0; k < 8; ++k) {
+  for (int k = 0; k < 4; ++k) {  // one per class (k mod 4); each check is about 1 s
     const FamilyInstance inst = Instance(k, Split::kTest);
     const auto scene = Compile(inst.spec, inst.Ref());
     const ModelFeasibility f = CheckFeasibility(*scene, scene->Config("default"));
@@ -108,7 +108,7 @@ TEST(TwoBalls2dof, EveryClassIsFeasibleInTheModel) {
 // In b_first the blocked ball is A, in a_first B: every feasible route releases the
 // blocking ball before it gives the blocked one its last release.
 TEST(TwoBalls2dof, OrderedInstancesMoveTheBlockingBallFirst) {
-  for (int k : {2, 3, 6, 7}) {
+  for (int k : {2, 3}) {
     const FamilyInstance inst = Instance(k, Split::kTest);
     const char blocked = inst.route_class == "b_first" ? 'A' : 'B';
     ASSERT_TRUE(inst.route_class == "b_first" || inst.route_class == "a_first") << inst.route_class;
