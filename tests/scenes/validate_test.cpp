@@ -150,5 +150,28 @@ TEST(Validate, FileMessagesKeepFileAndLine) {
   }
 }
 
+// A transition listed twice is a mistake; one with another guard between the same
+// locations is a convex piece of a non-convex guard, and allowed.
+TEST(Validate, ParallelTransitionsNeedOtherGuards) {
+  SceneSpec spec = Arm2dof();
+  auto& transitions = spec.automaton.transitions;
+  transitions.push_back(transitions[6]);  // z4 -> z1 at phi = 0, again
+  EXPECT_EQ(SpecError(spec), "transitions[8]: duplicate transition");
+  transitions.back().guard_constraints[0].hi = 0.005;
+  EXPECT_EQ(SpecError(spec), "(no error)");
+  EXPECT_EQ(Compile(spec, "<code>")->sga.FindState("s41_2"), 9);
+}
+
+// The guard emptiness check is exact: "release A" within the thin with-ball slabs of
+// six dimensions is not empty (rejection samples of the box found no point of such a
+// guard, so validation used to reject it).
+TEST(Validate, ThinGuardsAreNotEmpty) {
+  const std::string path = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/two_balls2dof.yaml";
+  EXPECT_TRUE(Validate(LoadSceneSpecFromString(Text(path), path)).empty());
+  SceneSpec spec = Arm2dof();
+  spec.automaton.transitions[2].guard_constraints.push_back({sim::Vector::Unit(4, 0), 1.3, 1.4});  // l beyond reach
+  EXPECT_EQ(SpecError(spec), "transitions[2]: the guard is empty within the invariant of 'z2'");
+}
+
 }  // namespace
 }  // namespace anticipate::scenes
