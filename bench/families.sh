@@ -12,7 +12,7 @@ instances=${INSTANCES:-50}
 seeds=${SEEDS:-2}
 ablation=${ABLATION_INSTANCES:-20}
 paper=${PAPER_INSTANCES:-10}
-bin=build/app/anticipate
+bin=${ANTICIPATE:-build/app/anticipate}
 out=bench/results/families
 mkdir -p "$out"
 families=("$@")
