@@ -1,11 +1,18 @@
 #include "sim/expression.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 namespace anticipate::sim {
 namespace {
+
+// Scene files are untrusted input: a bound on nesting keeps the recursive descent off
+// the end of the stack, a bound on length keeps a check cheap.
+constexpr int kMaxDepth = 100;
+constexpr std::size_t kMaxLength = 4096;
 
 class Parser {
  public:
@@ -56,14 +63,29 @@ class Parser {
       }
     }
   }
+  // Counts one level of nesting for the lifetime of a recursive call.
+  struct Nest {
+    explicit Nest(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxDepth) parser.Fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
+    ~Nest() { --parser.depth_; }
+    Parser& parser;
+  };
   double Unary() {
-    if (Accept('-')) return -Unary();
-    if (Accept('+')) return Unary();
+    if (Accept('-')) {
+      const Nest nest(*this);
+      return -Unary();
+    }
+    if (Accept('+')) {
+      const Nest nest(*this);
+      return Unary();
+    }
     return Primary();
   }
   double Primary() {
     SkipSpace();
     if (Accept('(')) {
+      const Nest nest(*this);
       const double value = Sum();
       if (!Accept(')')) Fail("missing ')'");
       return value;
@@ -71,14 +93,18 @@ class Parser {
     if (pos_ >= text_.size()) Fail("unexpected end");
     const char c = text_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
-      std::size_t used = 0;
+      // Decimal only (the schema's numbers; no hex), parsed in place.
       double value = 0;
-      try {
-        value = std::stod(text_.substr(pos_), &used);
-      } catch (const std::exception&) {
-        Fail("bad number");
+      const char* begin = text_.data() + pos_;
+      const auto [end, error] = std::from_chars(begin, text_.data() + text_.size(), value);
+      if (error == std::errc::invalid_argument) Fail("bad number");
+      if (error == std::errc::result_out_of_range) {
+        // Overflow is an error; underflow (a subnormal) reads as strtod's nearest double.
+        const std::string digits(begin, end);
+        value = std::strtod(digits.c_str(), nullptr);
+        if (!std::isfinite(value) || std::abs(value) >= 1.0) Fail("number out of range");
       }
-      pos_ += used;
+      pos_ += static_cast<std::size_t>(end - begin);
       return value;
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
@@ -98,11 +124,15 @@ class Parser {
   const std::string& text_;
   const std::map<std::string, double>& parameters_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace
 
 double EvaluateExpression(const std::string& text, const std::map<std::string, double>& parameters) {
+  if (text.size() > kMaxLength)
+    throw ExpressionError("an expression of " + std::to_string(text.size()) + " characters is longer than the " +
+                          std::to_string(kMaxLength) + " allowed");
   const double value = Parser(text, parameters).Parse();
   if (!std::isfinite(value)) throw ExpressionError("'" + text + "' is not a finite number");
   return value;

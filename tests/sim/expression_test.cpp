@@ -28,5 +28,31 @@ TEST(Expression, RejectsGarbageWithTheText) {
   }
 }
 
+TEST(Expression, BoundsNestingAndLengthInsteadOfRunningOutOfStack) {
+  EXPECT_DOUBLE_EQ(EvaluateExpression(std::string(50, '(') + "2" + std::string(50, ')')), 2.0);
+  const std::string deep = std::string(30000, '(') + "1" + std::string(30000, ')');
+  try {
+    EvaluateExpression(deep);
+    FAIL() << "30000 levels must be refused";
+  } catch (const ExpressionError& e) {
+    EXPECT_NE(std::string(e.what()).find("longer than the 4096 allowed"), std::string::npos) << e.what();
+  }
+  const std::string nested = std::string(1000, '(') + "1" + std::string(1000, ')');
+  try {
+    EvaluateExpression(nested);
+    FAIL() << "1000 levels must be refused";
+  } catch (const ExpressionError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 100 levels"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(EvaluateExpression(std::string(2000, '-') + "1"), ExpressionError);
+}
+
+TEST(Expression, NumbersAreDecimalSubnormalsReadAndOverflowIsAnError) {
+  EXPECT_NEAR(EvaluateExpression("1e-310") * 1e300, 1e-10, 1e-20);  // subnormal: fewer digits
+  EXPECT_DOUBLE_EQ(EvaluateExpression("2.5e3"), 2500.0);
+  EXPECT_THROW(EvaluateExpression("0x10"), ExpressionError);
+  EXPECT_THROW(EvaluateExpression("1e309"), ExpressionError);
+}
+
 }  // namespace
 }  // namespace anticipate::sim
