@@ -117,7 +117,7 @@ int RunSolve(const std::vector<std::string>& args) {
   const learning::SolveResult& result = output.result();
 
   std::cout << std::setprecision(4) << (result.solved ? "SOLVED" : "NOT SOLVED") << ": " << ToString(result.status)
-            << "; seed " << spec.seed << ", config " << output.config.name << ", backend " << spec.backend << ", "
+            << (result.infeasible_reason.empty() ? "" : " (" + result.infeasible_reason + ")") << "; seed " << spec.seed << ", config " << output.config.name << ", backend " << spec.backend << ", "
             << result.iterations << " iterations, sequence " << SequenceText(sga, result.sequence) << ", final state "
             << VectorText(result.final_state) << " (error " << result.final_error << "), " << result.sim_steps
             << " steps, " << result.sim_seconds << " s simulated, " << wall << " s wall, " << std::fixed

@@ -161,6 +161,7 @@ json SummaryJson(const RunOutput& o, double wall) {
   summary["scene_name"] = o.scene->name;
   summary["solved"] = r.solved;
   summary["status"] = learning::ToString(r.status);
+  if (!r.infeasible_reason.empty()) summary["infeasible_reason"] = r.infeasible_reason;
   summary["seed"] = o.record.spec.seed;
   summary["config"] = o.record.spec.config;
   summary["settings"] = SettingsJson(o.config);

@@ -123,6 +123,10 @@ const IterationRecord& Run::Iterate() {
   result_.sequence = record.sequence;
   if (record.sequence.empty()) {
     result_.status = SolveStatus::kNoSequence;
+    if (result_.final_state.size() == 0) {  // nothing ran: the task still stands where it starts
+      result_.final_state = automaton_->task.initial_state;
+      result_.final_location = automaton_->task.initial_location;
+    }
     done_ = true;
     result_.trace.push_back(std::move(record));
     UpdateTotals();
