@@ -24,6 +24,7 @@ const std::vector<std::unique_ptr<Family>>& Families() {
     f.push_back(MakeCarriage1dof());
     f.push_back(MakePhysics2dof());
     f.push_back(MakeChainFamily());
+    f.push_back(MakeArm3dof());
     return f;
   }();
   return families;

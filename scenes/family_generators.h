@@ -11,6 +11,7 @@ std::unique_ptr<Family> MakeRelocate2dof();
 std::unique_ptr<Family> MakeCarriage1dof();
 std::unique_ptr<Family> MakePhysics2dof();
 std::unique_ptr<Family> MakeChainFamily();
+std::unique_ptr<Family> MakeArm3dof();
 
 namespace family_detail {
 

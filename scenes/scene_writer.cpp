@@ -220,7 +220,8 @@ class Writer {
                              : o.kind == Kind::kBodyRadius   ? "radius"
                              : o.kind == Kind::kBodyAzimuth  ? "azimuth"
                              : o.kind == Kind::kBodyX        ? "x"
-                                                             : "y";
+                             : o.kind == Kind::kBodyY        ? "y"
+                                                             : "z";
       out_ << "    " << Quote(Var(static_cast<int>(d))) << ": {"
            << (joint ? std::string("joint: ") + Quote(w.joints.at(o.index).name) : std::string("body: ") + Quote(w.bodies.at(o.index).name))
            << ", quantity: " << quantity << "}\n";

@@ -96,7 +96,8 @@ sim::ObservableSpec ReadObservable(const Field& o, const sim::WorldSpec& w) {
     else if (q == "azimuth") spec.kind = sim::ObservableSpec::Kind::kBodyAzimuth;
     else if (q == "x") spec.kind = sim::ObservableSpec::Kind::kBodyX;
     else if (q == "y") spec.kind = sim::ObservableSpec::Kind::kBodyY;
-    else o.Child("quantity").Fail("unknown body quantity '" + q + "' (expected radius, azimuth, x or y)");
+    else if (q == "z") spec.kind = sim::ObservableSpec::Kind::kBodyZ;
+    else o.Child("quantity").Fail("unknown body quantity '" + q + "' (expected radius, azimuth, x, y or z)");
   }
   return spec;
 }

@@ -165,6 +165,12 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
     }
     // Bodies acted on by resets are "objects": they touch the table; arm bodies touch nothing.
     const bool object = w.tree.IsObject(static_cast<int>(i));
+    // Static bodies no joint connects are fixtures (a wall, a shelf): objects touch them
+    // as they touch the table, so a carried ball that is not lifted hits them.
+    bool jointed = false;
+    for (const JointSpec& js : spec.joints)
+      jointed = jointed || js.parent == static_cast<int>(i) || js.child == static_cast<int>(i);
+    const bool fixture = !object && b.mass == 0 && !jointed;
     btVector3 inertia(0, 0, 0);
     if (b.mass > 0) w.shapes.back()->calculateLocalInertia(b.mass, inertia);
     btRigidBody::btRigidBodyConstructionInfo ci(b.mass, nullptr, w.shapes.back().get(), inertia);
@@ -178,6 +184,7 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
     body->setWorldTransform(Bt(w.tree.ZeroPose(static_cast<int>(i))));
     body->setActivationState(DISABLE_DEACTIVATION);
     if (object) w.world->addRigidBody(body.get(), kObjectGroup, kTableGroup);
+    else if (fixture) w.world->addRigidBody(body.get(), kTableGroup, kObjectGroup);
     else w.world->addRigidBody(body.get(), kArmGroup, 0);
     w.bodies.push_back(std::move(body));
   }

@@ -10,7 +10,7 @@
 //      motion (rotation about, or translation along, its axis) times the child's pose
 //      relative to the parent at joint 0; a body that is no joint's child stays at its
 //      zero pose (BodySpec::position, yaw);
-//   3. bodies observed directly (radius, azimuth, x, y) moved to what x says;
+//   3. bodies observed directly (radius, azimuth, x, y, z) moved to what x says;
 //   4. bodies the location holds take the gripper's velocity (rigidly carried).
 #include <Eigen/Geometry>
 #include <vector>

@@ -40,6 +40,8 @@ constexpr ObservableKindInfo kKinds[] = {
      [](const WorldProbe& w, int b) { return w.BodyPosition(b).x(); }},
     {K::kBodyY, "y", false, nullptr, [](double v, Vector3& p) { p.y() = v; },
      [](const WorldProbe& w, int b) { return w.BodyPosition(b).y(); }},
+    {K::kBodyZ, "z", false, nullptr, [](double v, Vector3& p) { p.z() = v; },
+     [](const WorldProbe& w, int b) { return w.BodyPosition(b).z(); }},
 };
 
 }  // namespace

@@ -110,6 +110,21 @@ std::vector<Vector> SampleUniform(const Polytope& set, const Vector& origin, con
     Vector x = origin + basis * w;
     if (set.Contains(x)) samples.push_back(std::move(x));
   }
+  if (samples.empty() && origin.isZero() && basis.isIdentity()) {
+    // Several thin slabs over different coordinates (a grasp in three coordinates) are
+    // seldom all met by a uniform box point: draw one coordinate at a time instead,
+    // each within what the constraints allow given those drawn, to seed hit-and-run.
+    for (int attempt = 0; attempt < 16 && samples.empty(); ++attempt) {
+      Polytope fixed = set;
+      fixed.box = bounds;
+      for (int d = 0; d < k; ++d) {
+        fixed.box = Tighten(fixed);
+        if (fixed.box.lo[d] > fixed.box.hi[d]) break;
+        fixed.box.lo[d] = fixed.box.hi[d] = Uniform(rng, fixed.box.lo[d], fixed.box.hi[d]);
+      }
+      if (set.Contains(fixed.box.lo, 1e-12)) samples.push_back(fixed.box.lo);
+    }
+  }
   if (samples.empty() || static_cast<int>(samples.size()) == count) return samples;
 
   // Hit-and-run: a random direction in w, a uniform point on the chord through x.

@@ -54,7 +54,7 @@ struct JointSpec {
 
 // How one state variable is read off (and set in) the world.
 struct ObservableSpec {
-  enum class Kind { kJointPosition, kJointVelocity, kBodyRadius, kBodyAzimuth, kBodyX, kBodyY };
+  enum class Kind { kJointPosition, kJointVelocity, kBodyRadius, kBodyAzimuth, kBodyX, kBodyY, kBodyZ };
   Kind kind = Kind::kJointPosition;
   int index = -1;  // joint or body index
 };
