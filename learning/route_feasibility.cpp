@@ -17,25 +17,39 @@ std::vector<SequenceStep> StepsOf(const SubgoalAutomaton& sga, const std::vector
 
 FeasibilityReport CheckRoutes(const sim::HybridAutomaton& ha, const SubgoalAutomaton& sga,
                               const SequenceLpOptions& options, int max_routes) {
-  // All simple paths, then shortest first (a stable sort keeps edge order within a length).
+  // All simple paths, shortest first and in edge order within a length: by iterative
+  // deepening, so that a truncated enumeration keeps the shortest routes (a depth-first
+  // walk spends its budget on long detours first; arm3dof has thousands).
+  const int n = static_cast<int>(sga.states.size());
+  std::vector<int> to_final(n, n + 1);  // fewest edges from each state to sF
+  to_final[sga.final()] = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& e : sga.edges)
+      if (to_final[e.to] + 1 < to_final[e.from]) {
+        to_final[e.from] = to_final[e.to] + 1;
+        changed = true;
+      }
+  }
   std::vector<std::vector<int>> routes;
   std::vector<int> path = {sga.start()};
-  std::vector<bool> on_path(sga.states.size(), false);
+  std::vector<bool> on_path(n, false);
   on_path[sga.start()] = true;
   bool truncated = false;
   const std::size_t limit = static_cast<std::size_t>(std::max(1, max_routes));
+  int length = 0;  // edges of the routes collected in this round
   std::function<void(int)> walk = [&](int s) {
     if (routes.size() >= limit) {
       truncated = true;
       return;
     }
     if (s == sga.final()) {
-      routes.push_back(path);
+      if (static_cast<int>(path.size()) - 1 == length) routes.push_back(path);
       return;
     }
     for (int e : sga.out_edges[s]) {
       const int next = sga.edges[e].to;
-      if (on_path[next]) continue;
+      if (on_path[next] || static_cast<int>(path.size()) + to_final[next] > length) continue;
       on_path[next] = true;
       path.push_back(next);
       walk(next);
@@ -43,8 +57,7 @@ FeasibilityReport CheckRoutes(const sim::HybridAutomaton& ha, const SubgoalAutom
       on_path[next] = false;
     }
   };
-  walk(sga.start());
-  std::stable_sort(routes.begin(), routes.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  for (length = 1; length < n && !truncated; ++length) walk(sga.start());
 
   FeasibilityReport report;
   report.truncated = truncated;

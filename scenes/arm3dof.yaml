@@ -27,21 +27,23 @@ inputs:
   - {name: u2, unit: rad/s, max: 1}  # angular speed
   - {name: u3, unit: m/s, max: 0.5}  # lift speed
 
+# The with-ball locations' box; the free ones give their own (the ball on the table).
 invariant: {l: [0.5, 1.2], phi: [-pi, pi], h: [0, 0.25], l_B: [0.5, 1.2], phi_B: [-pi, pi], h_B: [0.025, 0.3]}
 
 locations:
   - name: free_lin
     description: linear motion without ball
     flow: {l: u1}
-    constraints: &free [{variable: h_B, hi: 0.05}]  # the free ball lies on the table
+    # The free ball lies on the table (its centre at 0.035 m, a release is at most 1 cm up).
+    invariant: &free {l: [0.5, 1.2], phi: [-pi, pi], h: [0, 0.25], l_B: [0.5, 1.2], phi_B: [-pi, pi], h_B: [0.03, 0.045]}
   - name: free_rot
     description: rotational motion without ball
     flow: {phi: u2}
-    constraints: *free
+    invariant: *free
   - name: free_lift
     description: lift motion without ball
     flow: {h: u3}
-    constraints: *free
+    invariant: *free
   - name: lin_in
     description: linear motion with ball, inside the wall
     flow: {l: u1, l_B: u1}
@@ -112,7 +114,7 @@ transitions:
   - {from: free_rot, to: rot_out, guard: *grasp_out, reset: *attach}
   - from: lin_in
     to: free_lin
-    guard: &down [{variable: h, hi: 0.01}, {variable: h_B, hi: 0.05}]
+    guard: &down [{variable: h, hi: 0.01}, {variable: h_B, hi: 0.045}]
     reset: &detach {actions: [{detach: ball}]}
   - {from: lin_out, to: free_lin, guard: *down, reset: *detach}
   - {from: rot_in, to: free_rot, guard: *down, reset: *detach}

@@ -1,5 +1,6 @@
 #include "sim/crosscheck.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace anticipate::sim {
@@ -21,6 +22,21 @@ std::vector<LocationDivergence> Crosscheck(const HybridAutomaton& ha, Plant& a, 
     const Vector centre = invariant.box.Center();
     inner.box.lo = centre + 0.6 * (invariant.box.lo - centre);
     inner.box.hi = centre + 0.6 * (invariant.box.hi - centre);
+    // And every invariant constraint to 60% of its slab over that box: a start at the
+    // face of a thin slab (the grasp tolerance) would leave it within a step.
+    for (auto& c : inner.constraints) {
+      double lo = 0, hi = 0;  // the range of a x over the inner box
+      for (int d = 0; d < c.a.size(); ++d) {
+        lo += std::min(c.a[d] * inner.box.lo[d], c.a[d] * inner.box.hi[d]);
+        hi += std::max(c.a[d] * inner.box.lo[d], c.a[d] * inner.box.hi[d]);
+      }
+      lo = std::max(lo, c.lo);
+      hi = std::min(hi, c.hi);
+      if (lo >= hi) continue;
+      const double mid = 0.5 * (lo + hi);
+      c.lo = mid + 0.6 * (lo - mid);
+      c.hi = mid + 0.6 * (hi - mid);
+    }
     const auto samples = SampleUniform(inner, 1, rng);
     if (samples.empty()) continue;
     const Vector x0 = samples[0];

@@ -26,7 +26,7 @@ struct LocationDivergence {
 };
 
 // Each location starts, on both plants, from a seeded uniform state of its invariant
-// set shrunk to 60% about its centre.
+// set shrunk to 60% about its centre (the box and each constraint's slab).
 std::vector<LocationDivergence> Crosscheck(const HybridAutomaton& automaton, Plant& a, Plant& b, std::uint64_t seed,
                                            const CrosscheckOptions& options = {});
 

@@ -46,6 +46,21 @@ KinematicTree::KinematicTree(const HybridAutomaton& automaton, const WorldSpec& 
       auto& held = holds_[Attaches(a) ? t.to : t.from];
       if (std::find(held.begin(), held.end(), b) == held.end()) held.push_back(b);
     }
+  // And in every location a transition that does not detach it leads to from one where
+  // it is held (arm3dof's lift and lin_high are entered only from other with-ball motions).
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& t : automaton.transitions)
+      for (int b : std::vector<int>(holds_[t.from])) {
+        const bool detaches = std::any_of(t.reset.actions.begin(), t.reset.actions.end(), [&](const auto& a) {
+          return !Attaches(a) && world.FindBody(a.object) == b;
+        });
+        auto& held = holds_[t.to];
+        if (detaches || std::find(held.begin(), held.end(), b) != held.end()) continue;
+        held.push_back(b);
+        grew = true;
+      }
+  }
   for (const BodySpec& b : world.bodies) {
     Isometry pose = Isometry::Identity();
     pose.translation() = b.position;

@@ -47,7 +47,8 @@ class KinematicTree {
   std::vector<BodyPose> Pose(int location, const Vector& x) const;
 
   // Bodies held by the gripper in `location`: those a transition into it attaches or
-  // a transition out of it detaches.
+  // a transition out of it detaches, and those held where a transition into it starts
+  // that does not detach them.
   const std::vector<int>& Held(int location) const { return holds_.at(location); }
   // Bodies some world action touches ("objects", as opposed to the arm's own bodies).
   bool IsObject(int body) const { return object_.at(body); }
