@@ -28,14 +28,16 @@ inputs:
   - {name: u3, unit: m/s, max: 0.5}  # lift speed
 
 # The with-ball locations' box; the free ones give their own (the ball on the table).
-invariant: {l: [0.5, 1.2], phi: [-pi, pi], h: [0, 0.25], l_B: [0.5, 1.2], phi_B: [-pi, pi], h_B: [0.025, 0.3]}
+# h reaches 2 cm below table height: gravity sags the physical lift a little under 0,
+# which must not count as leaving the invariant.
+invariant: {l: [0.5, 1.2], phi: [-pi, pi], h: [-0.02, 0.25], l_B: [0.5, 1.2], phi_B: [-pi, pi], h_B: [0.025, 0.3]}
 
 locations:
   - name: free_lin
     description: linear motion without ball
     flow: {l: u1}
     # The free ball lies on the table (its centre at 0.035 m, a release is at most 1 cm up).
-    invariant: &free {l: [0.5, 1.2], phi: [-pi, pi], h: [0, 0.25], l_B: [0.5, 1.2], phi_B: [-pi, pi], h_B: [0.03, 0.045]}
+    invariant: &free {l: [0.5, 1.2], phi: [-pi, pi], h: [-0.02, 0.25], l_B: [0.5, 1.2], phi_B: [-pi, pi], h_B: [0.03, 0.045]}
   - name: free_rot
     description: rotational motion without ball
     flow: {phi: u2}
@@ -114,7 +116,7 @@ transitions:
   - {from: free_rot, to: rot_out, guard: *grasp_out, reset: *attach}
   - from: lin_in
     to: free_lin
-    guard: &down [{variable: h, hi: 0.01}, {variable: h_B, hi: 0.045}]
+    guard: &down [{variable: h, hi: 0.01}, {variable: h_B, lo: 0.03, hi: 0.045}]
     reset: &detach {actions: [{detach: ball}]}
   - {from: lin_out, to: free_lin, guard: *down, reset: *detach}
   - {from: rot_in, to: free_rot, guard: *down, reset: *detach}
@@ -146,14 +148,17 @@ learning:
 # The arm in physics: the turntable (phi) carries a mast along its x axis (l), and
 # the mast the gripper up and down (h); all three velocity-controlled. The wall is a
 # fixture (static, no joint): the ball touches it unless lifted over it.
+# The turntable sits low and the mast is short: Bullet's chain of three joints then
+# keeps the held ball within millimetres of the model (a 0.4 m mast let it lag 1 cm);
+# lifted, the gripper rises past the turntable (arm bodies touch nothing).
 world:
   gravity: [0, 0, -9.81]
   time_step: 1/240
   table: {size: [3, 3, 0.05], top: 0, colour: [0.55, 0.45, 0.35]}
   bodies:
-    - {name: base, shape: cylinder, size: [0.08, 0.44], mass: 0, position: [0, 0, 0.22], colour: [0.3, 0.3, 0.35]}
-    - {name: turntable, shape: box, size: [1.3, 0.06, 0.04], mass: 1, position: [0.6, 0, 0.46], colour: [0.2, 0.4, 0.8]}
-    - {name: mast, shape: box, size: [0.03, 0.03, 0.32], mass: 0.2, position: [0, 0, 0.28], colour: [0.6, 0.6, 0.65]}
+    - {name: base, shape: cylinder, size: [0.08, 0.14], mass: 0, position: [0, 0, 0.07], colour: [0.3, 0.3, 0.35]}
+    - {name: turntable, shape: box, size: [1.3, 0.06, 0.04], mass: 1, position: [0.6, 0, 0.16], colour: [0.2, 0.4, 0.8]}
+    - {name: mast, shape: box, size: [0.03, 0.03, 0.1], mass: 0.2, position: [0, 0, 0.13], colour: [0.6, 0.6, 0.65]}
     - {name: gripper, shape: box, size: [0.05, 0.07, 0.1], mass: 0.3, position: [0, 0, 0.07], colour: [0.95, 0.8, 0.1]}
     - {name: ball, shape: sphere, size: [0.035], mass: 0.1, position: [0.3512, 0.5469, 0.035], colour: [0.85, 0.1, 0.1]}
     - {name: wall, shape: box, size: [0.04, 0.2, 0.12], mass: 0, position: [0.85, 0, 0.06], colour: [0.45, 0.3, 0.2]}
@@ -178,7 +183,7 @@ world:
       parent: mast
       child: gripper
       axis: [0, 0, 1]
-      limits: [0, 0.25]
+      limits: [-0.02, 0.25]
       motor: {mode: velocity, input: u3, max_force: 500}
   gripper: gripper
   observe:
