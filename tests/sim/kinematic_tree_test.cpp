@@ -143,7 +143,7 @@ TEST(KinematicTree, LocationOutOfRangeThrows) {
 
 TEST(ObservableKinds, OneRowPerKindInEnumOrder) {
   const auto kinds = ObservableKinds();
-  ASSERT_EQ(kinds.size(), 6u);
+  ASSERT_EQ(kinds.size(), 7u);
   for (std::size_t i = 0; i < kinds.size(); ++i) {
     EXPECT_EQ(static_cast<std::size_t>(kinds[i].kind), i);
     EXPECT_EQ(&KindInfo(kinds[i].kind), &kinds[i]);
@@ -164,9 +164,17 @@ TEST(ObservableKinds, BodyKindsWriteWhatTheyRead) {
   for (const auto& kind : ObservableKinds()) {
     if (kind.of_joint) continue;
     const double value = kind.kind == ObservableSpec::Kind::kBodyAzimuth ? 2.9 : 0.7;
+    const Vector3 before = probe.p;
     kind.write_body(value, probe.p);
     EXPECT_NEAR(kind.read(probe, 0), value, 1e-15) << kind.quantity;
-    EXPECT_EQ(probe.p.z(), 0.1) << kind.quantity;
+    // The planar kinds keep the height; z (a lifted ball) keeps x and y.
+    if (kind.kind == ObservableSpec::Kind::kBodyZ) {
+      EXPECT_EQ(probe.p.x(), before.x());
+      EXPECT_EQ(probe.p.y(), before.y());
+      probe.p.z() = 0.1;
+    } else {
+      EXPECT_EQ(probe.p.z(), 0.1) << kind.quantity;
+    }
   }
 }
 
