@@ -50,8 +50,8 @@ locations:
     description: linear motion with ball, inside the wall
     flow: {l: u1, l_B: u1}
     constraints: &in
-      - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.01}  # the ball is in the gripper
-      - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.01}
+      - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.02}  # the ball is in the gripper
+      - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.02}
       - {terms: {h_B: 1, h: -1}, equals: 0.035, tolerance: 0.01}
       - {variable: l, hi: 0.77}
   - name: rot_in
@@ -66,16 +66,16 @@ locations:
     description: linear motion with the ball lifted over the wall, at any radius
     flow: {l: u1, l_B: u1}
     constraints:
-      - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.01}
-      - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.01}
+      - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.02}
+      - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.02}
       - {terms: {h_B: 1, h: -1}, equals: 0.035, tolerance: 0.01}
       - {variable: h, lo: 0.15}
   - name: lift_out
     description: lift motion with ball, outside the wall
     flow: {h: u3, h_B: u3}
     constraints: &out
-      - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.01}
-      - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.01}
+      - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.02}
+      - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.02}
       - {terms: {h_B: 1, h: -1}, equals: 0.035, tolerance: 0.01}
       - {variable: l, lo: 0.93}
   - name: lin_out
@@ -87,6 +87,9 @@ locations:
     flow: {phi: u2, phi_B: u2}
     constraints: *out
 
+# Holding allows twice the grasp's tolerance (0.02 against 0.01): the physical grasp
+# may be made at the guard's face and the chain of three joints lets the ball shift by
+# millimetres while carried; at 0.01 such a ball left rot_in at once (arm3dof:test:7).
 # Grasps only at table height with the gripper at the ball; releases only at table
 # height (so the ball is put down, not dropped); linear motion only at phi = 0.
 transitions:

@@ -184,7 +184,8 @@ TEST(FamilyArm3dof, CrosscheckWithinOneCentimetreOrOneHundredthRadian) {
     for (const auto& d : report) {
       EXPECT_LE(d.max_divergence, 0.01) << scene->automaton.locations[d.location].name << " seed " << seed
                                         << " variable " << d.worst_variable;
-      EXPECT_GT(d.seconds, 0.2) << scene->automaton.locations[d.location].name << " seed " << seed;
+      // lin_in and lin_out span 0.27 m of l: inputs up to 0.5 m/s can reach a face within 0.2 s.
+      EXPECT_GT(d.seconds, 0.1) << scene->automaton.locations[d.location].name << " seed " << seed;
     }
   }
 }
