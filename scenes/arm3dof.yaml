@@ -4,10 +4,10 @@
 # the ball's centre (h_B its height). One motion at a time, as in the paper.
 #
 # The wall is modelled convexly: the carried ball may be inside the wall's radius band
-# [0.77, 0.93] m only lifted (h >= 0.15, the ball's bottom above the wall's top at
-# 0.12 m). So every with-ball motion comes in an "in" (l <= 0.77) and an "out"
-# (l >= 0.93) version, and one location, lin_high, carries the lifted ball at any
-# radius. The free arm passes through the wall (arm bodies touch nothing).
+# [0.77, 0.93] m only lifted (entered at h >= 0.15, kept at h >= 0.14: the ball's
+# bottom above the wall's top at 0.12 m). So every with-ball motion comes in an "in"
+# (l <= 0.77) and an "out" (l >= 0.93) version, and one location, lin_high, carries
+# the lifted ball at any radius. The free arm passes through the wall (arm bodies touch nothing).
 name: arm3dof
 description: >
   Move the ball from (l_B, phi_B) = (0.65, 1) inside the wall to (1.05, -1) outside
@@ -69,7 +69,7 @@ locations:
       - {terms: {l: 1, l_B: -1}, equals: 0, tolerance: 0.02}
       - {terms: {phi: 1, phi_B: -1}, equals: 0, tolerance: 0.02}
       - {terms: {h_B: 1, h: -1}, equals: 0.035, tolerance: 0.01}
-      - {variable: h, lo: 0.15}
+      - {variable: h, lo: 0.14}  # the ball's bottom >= 0.13 m, over the wall's top at 0.12 m
   - name: lift_out
     description: lift motion with ball, outside the wall
     flow: {h: u3, h_B: u3}
@@ -132,10 +132,12 @@ transitions:
   - {from: lift_in, to: lin_in}
   - {from: lin_out, to: lift_out}
   - {from: lift_out, to: lin_out}
-  - {from: lift_in, to: lin_high, guard: &over [{variable: h, lo: 0.15}]}
-  - {from: lin_high, to: lift_in, guard: [{variable: l, hi: 0.77}]}
+  # Two-sided guards, 1 cm inside the next invariant: the sequence LP then puts its
+  # subgoals inside, not at a face the physics sags across (gravity on the lift).
+  - {from: lift_in, to: lin_high, guard: &over [{variable: h, lo: 0.15, hi: 0.25}]}
+  - {from: lin_high, to: lift_in, guard: [{variable: l, lo: 0.5, hi: 0.76}]}
   - {from: lift_out, to: lin_high, guard: *over}
-  - {from: lin_high, to: lift_out, guard: [{variable: l, lo: 0.93}]}
+  - {from: lin_high, to: lift_out, guard: [{variable: l, lo: 0.94, hi: 1.2}]}
 
 task:
   initial: {location: free_lin, state: {l: 0.5, phi: 0, h: 0, l_B: 0.65, phi_B: 1, h_B: 0.035}}

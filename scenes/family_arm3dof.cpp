@@ -48,7 +48,7 @@ class Arm3dof final : public Family {
   std::string description() const override {
     return "The 2-DOF arm with a vertical lift (scenes/arm3dof.yaml: x = (l, phi, h, l_B, phi_B, h_B), ten "
            "locations, 24 transitions) and a wall across the arm's axis phi = 0 at 0.83-0.87 m, 0.12 m high. The "
-           "carried ball may be in the wall's band only lifted over it (h >= 0.15, location lin_high); every "
+           "carried ball may be in the wall's band only lifted over it (location lin_high, entered at h >= 0.15); every "
            "other with-ball motion is inside (l <= 0.77) or outside (l >= 0.93). The ball moves from a random "
            "start to a random goal, each inside or outside the wall, and the arm returns to angle 0. Classes are "
            "stratified by instance index (k mod 4), so every class occurs in both splits. Every instance is "
