@@ -12,6 +12,7 @@ std::unique_ptr<Family> MakeCarriage1dof();
 std::unique_ptr<Family> MakePhysics2dof();
 std::unique_ptr<Family> MakeTwoBalls2dof();
 std::unique_ptr<Family> MakeChainFamily();
+std::unique_ptr<Family> MakeArm3dof();
 
 namespace family_detail {
 

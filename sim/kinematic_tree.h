@@ -10,7 +10,7 @@
 //      motion (rotation about, or translation along, its axis) times the child's pose
 //      relative to the parent at joint 0; a body that is no joint's child stays at its
 //      zero pose (BodySpec::position, yaw);
-//   3. bodies observed directly (radius, azimuth, x, y) moved to what x says;
+//   3. bodies observed directly (radius, azimuth, x, y, z) moved to what x says;
 //   4. bodies the location holds take the gripper's velocity (rigidly carried).
 #include <Eigen/Geometry>
 #include <vector>
@@ -47,7 +47,8 @@ class KinematicTree {
   std::vector<BodyPose> Pose(int location, const Vector& x) const;
 
   // Bodies held by the gripper in `location`: those a transition into it attaches or
-  // a transition out of it detaches.
+  // a transition out of it detaches, and those held where a transition into it starts
+  // that does not detach them.
   const std::vector<int>& Held(int location) const { return holds_.at(location); }
   // Bodies some world action touches ("objects", as opposed to the arm's own bodies).
   bool IsObject(int body) const { return object_.at(body); }
