@@ -105,7 +105,9 @@ class Bench {
  private:
   experiment::RunRecord RunOne(const experiment::RunSpec& spec) {
     const experiment::SceneEntry& entry = scenes_.Get(spec.scene);
-    experiment::RunOutput out = experiment::Execute(entry.scene, spec);
+    experiment::ExecuteOptions options;
+    options.routes = entry.routes;  // one route check per scene, not per run
+    experiment::RunOutput out = experiment::Execute(entry.scene, spec, options);
     experiment::Tag(out.record, entry);
     return out.record;
   }

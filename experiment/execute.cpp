@@ -116,7 +116,8 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   const std::shared_ptr<const sim::HybridAutomaton> automaton(scene, &scene->automaton);
   const std::shared_ptr<const learning::SubgoalAutomaton> sga(scene, &scene->sga);
   out.run = std::make_unique<learning::Run>(automaton, sga, out.config, spec.seed,
-                                            sim::MakePlant(spec.backend, scene->automaton, scene->world));
+                                            sim::MakePlant(spec.backend, scene->automaton, scene->world),
+                                            options.routes);
   if (options.on_trial) out.run->SetTrialCallback(options.on_trial);
   const auto start = std::chrono::steady_clock::now();
   const learning::SolveResult& result = out.run->Solve(options.on_iteration);
@@ -208,8 +209,10 @@ SceneEntry LoadEntry(const std::string& ref) {
     const scenes::ModelFeasibility check = scenes::CheckFeasibility(*entry.scene, entry.scene->Config("default"));
     entry.feasible = check.feasible;
     entry.feasibility = check.summary;
+    entry.routes = check.report;
   } else {
     entry.scene = scenes::LoadSceneRef(ref);
+    entry.routes = scenes::CheckFeasibility(*entry.scene, entry.scene->Config("default")).report;
   }
   return entry;
 }

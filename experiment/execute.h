@@ -26,6 +26,8 @@ nlohmann::json SettingsJson(const learning::LearnerConfig& config);
 struct ExecuteOptions {
   std::function<void(const learning::IterationRecord&)> on_iteration;
   learning::Run::TrialCallback on_trial;
+  // The scene's route check, when the sweep has it (SceneEntry::routes): runs share it.
+  std::shared_ptr<const learning::FeasibilityReport> routes;
 };
 
 struct RunOutput {
@@ -56,6 +58,7 @@ struct SceneEntry {
   int instance = -1;
   bool feasible = true;
   std::string feasibility;
+  std::shared_ptr<const learning::FeasibilityReport> routes;  // checked once, for the default's trial_seconds
 };
 
 // Loads a scene file or generates a family instance (then also checks its

@@ -60,6 +60,7 @@ FeasibilityReport CheckRoutes(const sim::HybridAutomaton& ha, const SubgoalAutom
   for (length = 1; length < n && !truncated; ++length) walk(sga.start());
 
   FeasibilityReport report;
+  report.horizon = options.horizon;
   report.truncated = truncated;
   int farthest = -1;
   for (const auto& route : routes) {

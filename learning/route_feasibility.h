@@ -20,6 +20,7 @@ struct RouteCheck {
 };
 
 struct FeasibilityReport {
+  double horizon = 0;                  // the options' horizon it was checked with, s
   bool feasible = false;
   int routes_checked = 0;
   bool truncated = false;              // more simple paths exist than were checked

@@ -41,7 +41,8 @@ std::shared_ptr<const T> Required(std::shared_ptr<const T> p, const char* what) 
 }  // namespace
 
 Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<const SubgoalAutomaton> sga,
-         LearnerConfig config, std::uint64_t seed, std::unique_ptr<sim::Plant> plant)
+         LearnerConfig config, std::uint64_t seed, std::unique_ptr<sim::Plant> plant,
+         std::shared_ptr<const FeasibilityReport> routes)
     : automaton_(Required(std::move(automaton), "automaton")),
       sga_(Required(std::move(sga), "subgoal automaton")),
       config_(std::move(config)),
@@ -64,9 +65,12 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
   if (config_.model_routes) {
     // Which routes the model can realise at all, before any trial: a task none of
     // whose routes it can ends here, honestly, instead of spending its budget.
-    SequenceLpOptions options;
-    options.horizon = config_.trial_seconds;
-    const FeasibilityReport report = CheckRoutes(*automaton_, *sga_, options);
+    if (!routes || routes->horizon != config_.trial_seconds) {
+      SequenceLpOptions options;
+      options.horizon = config_.trial_seconds;
+      routes = std::make_shared<const FeasibilityReport>(CheckRoutes(*automaton_, *sga_, options));
+    }
+    const FeasibilityReport& report = *routes;
     for (const auto& r : report.feasible_routes) routes_.push_back(r.sequence);
     route_failures_.assign(routes_.size(), 0);
     failed_under_.assign(routes_.size(), {});

@@ -16,6 +16,7 @@
 
 #include "learning/learner_config.h"
 #include "learning/outcomes.h"
+#include "learning/route_feasibility.h"
 #include "learning/subgoal_automaton.h"
 #include "learning/subgoal_policy.h"
 #include "learning/td_learner.h"
@@ -77,9 +78,12 @@ class Run {
   // aliasing pointers into an object owning both. The run owns `plant`, which must
   // simulate `automaton`. The planner is made by name (config.planner) from the
   // upper-layer registry, the subgoal policy from config (SubgoalPolicyName).
-  // Throws std::invalid_argument on an invalid config.
+  // Throws std::invalid_argument on an invalid config. With config.model_routes the
+  // routes are checked here, unless `routes` (the same automaton's report for a
+  // horizon of config.trial_seconds, shared by the runs of a sweep) is given.
   Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<const SubgoalAutomaton> sga,
-      LearnerConfig config, std::uint64_t seed, std::unique_ptr<sim::Plant> plant);
+      LearnerConfig config, std::uint64_t seed, std::unique_ptr<sim::Plant> plant,
+      std::shared_ptr<const FeasibilityReport> routes = nullptr);
 
   // One higher-layer iteration: plan, then choose, learn and execute each subtask of
   // the sequence until one fails or sF is reached. Must not be called once Done().

@@ -9,8 +9,11 @@ namespace anticipate::scenes {
 ModelFeasibility CheckFeasibility(const Scene& scene, const learning::LearnerConfig& config) {
   learning::SequenceLpOptions options;
   options.horizon = config.trial_seconds;
-  const learning::FeasibilityReport report = learning::CheckRoutes(scene.automaton, scene.sga, options);
+  auto shared = std::make_shared<const learning::FeasibilityReport>(
+      learning::CheckRoutes(scene.automaton, scene.sga, options));
+  const learning::FeasibilityReport& report = *shared;
   ModelFeasibility out;
+  out.report = shared;
   out.feasible = report.feasible;
   out.routes_checked = report.routes_checked;
   for (const auto& r : report.feasible_routes) out.routes.push_back(scene.sga.SequenceNames(r.sequence));
