@@ -1,6 +1,8 @@
 // The command-line program as a user runs it.
 #include <gtest/gtest.h>
 
+#include "tests/app/command_line.h"
+
 #include <array>
 #include <cstdio>
 #include <string>
@@ -8,22 +10,9 @@
 
 namespace {
 
-struct CommandRun {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-CommandRun Anticipate(const std::string& args) {
-  const std::string command = std::string(ANTICIPATE_BINARY) + " " + args + " 2>&1";
-  CommandRun run{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using anticipate::testing::Anticipate;
+using anticipate::testing::CommandRun;
+using anticipate::testing::ReadFile;
 
 const std::string kScenes = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/";
 
@@ -71,16 +60,6 @@ TEST(Cli, EveryCommandHasHelp) {
 
 namespace {
 
-std::string ReadFile(const std::string& path) {
-  std::string text;
-  if (FILE* f = fopen(path.c_str(), "rb")) {
-    std::array<char, 4096> buffer{};
-    std::size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0) text.append(buffer.data(), n);
-    fclose(f);
-  }
-  return text;
-}
 
 TEST(Cli, SolveWritesIdenticalFilesForTheSameSeed) {
   const std::string dir = ::testing::TempDir() + "/anticipate_solve_";

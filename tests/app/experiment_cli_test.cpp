@@ -10,31 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/app/command_line.h"
+
 namespace {
 
-struct CommandRun {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-CommandRun Anticipate(const std::string& args) {
-  const std::string command = std::string(ANTICIPATE_BINARY) + " " + args + " 2>&1";
-  CommandRun run{-1, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using anticipate::testing::Anticipate;
+using anticipate::testing::CommandRun;
+using anticipate::testing::ReadFile;
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> out;

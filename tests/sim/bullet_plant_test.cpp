@@ -14,21 +14,10 @@
 namespace anticipate::sim {
 namespace {
 
-const scenes::Scene& Arm2dof() {
-  static const scenes::Scene scene = testing::PaperArm2dof();
-  return scene;
-}
-const scenes::Scene& Arm1dof() {
-  static const scenes::Scene scene = *scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml"));
-  return scene;
-}
+const scenes::Scene& Arm2dof() { return testing::CachedArm2dof(); }
+const scenes::Scene& Arm1dof() { return testing::CachedArm1dof(); }
 
-Vector V(std::initializer_list<double> values) {
-  Vector v(values.size());
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
+using testing::V;
 
 void Drive(Plant& plant, const Vector& u, double seconds, double dt = 1.0 / 120) {
   for (int k = 0; k < std::lround(seconds / dt); ++k) plant.Step(u, dt);

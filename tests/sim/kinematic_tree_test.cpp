@@ -13,21 +13,10 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-const scenes::Scene& Arm2dof() {
-  static const scenes::Scene scene = testing::PaperArm2dof();
-  return scene;
-}
-const scenes::Scene& Arm1dof() {
-  static const scenes::Scene scene = *scenes::LoadScene(testing::ScenePath("paper_arm1dof.yaml"));
-  return scene;
-}
+const scenes::Scene& Arm2dof() { return testing::CachedArm2dof(); }
+const scenes::Scene& Arm1dof() { return testing::CachedArm1dof(); }
 
-Vector V(std::initializer_list<double> values) {
-  Vector v(values.size());
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
+using testing::V;
 
 // Body and joint indices of paper_arm2dof.yaml and paper_arm1dof.yaml.
 constexpr int kBase = 0, kTurntable = 1, kGripper = 2, kBall = 3;
