@@ -87,13 +87,8 @@ class Relocate2dof final : public Family {
     FamilyInstance out;
     out.spec = BaseSpec("paper_arm2dof");
     Place(out.spec, p);
-    out.family = name();
-    out.split = split;
-    out.index = index;
-    out.route_class = route_classes()[cls].name;
+    family_detail::Identify(out, name(), split, index, route_classes()[cls].name, name());
     out.drawn = {{"l0", p.l0}, {"r0", p.r0}, {"a0", p.a0}, {"r1", p.r1}, {"a1", p.a1}};
-    out.spec.name = name() + "_" + ToString(split) + "_" + std::to_string(index);
-    out.spec.automaton.name = out.spec.name;
     std::ostringstream d;
     d << "relocate2dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): ball from ("
       << p.r0 << " m, " << p.a0 << " rad) to (" << p.r1 << " m, " << p.a1 << " rad), arm from " << p.l0 << " m";
@@ -140,14 +135,9 @@ class Physics2dof final : public Family {
       j.motor.max_force = force;
       j.damping = damping;
     }
-    out.family = name();
-    out.split = split;
-    out.index = index;
-    out.route_class = "paper";
+    family_detail::Identify(out, name(), split, index, "paper", name());
     out.drawn = {{"ball_mass", mass}, {"max_force", force}, {"joint_damping", damping}, {"friction", friction},
                  {"restitution", restitution}};
-    out.spec.name = name() + "_" + ToString(split) + "_" + std::to_string(index);
-    out.spec.automaton.name = out.spec.name;
     std::ostringstream d;
     d << "physics2dof " << ToString(split) << " instance " << index << ": ball " << mass << " kg, motors " << force
       << ", joint damping " << damping << ", friction " << friction << ", restitution " << restitution;

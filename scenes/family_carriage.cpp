@@ -90,13 +90,8 @@ class Carriage1dof final : public Family {
       ball.mass = m_b;
       ball.position.x() = p0;
     }
-    out.family = name();
-    out.split = split;
-    out.index = index;
-    out.route_class = forward ? "forward" : "backward";
+    family_detail::Identify(out, name(), split, index, forward ? "forward" : "backward", name());
     out.drawn = {{"m_a", m_a}, {"m_b", m_b}, {"p0", p0}, {"p1", p1}};
-    s.name = name() + "_" + ToString(split) + "_" + std::to_string(index);
-    ha.name = s.name;
     std::ostringstream d;
     d << "carriage1dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): m_a " << m_a
       << " kg, m_b " << m_b << " kg, ball from " << p0 << " m to " << p1 << " m";
@@ -144,13 +139,8 @@ class ChainFamily final : public Family {
     const double goal = n - 0.5 + draw.Uniform(-0.2, 0.2);
     Vector centre = Vector::Constant(1, goal), tol = Vector::Constant(1, 0.01);
     family_detail::SetFinal(out.spec, centre, tol);
-    out.family = name();
-    out.split = split;
-    out.index = index;
-    out.route_class = "chain";
+    family_detail::Identify(out, name(), split, index, "chain", name() + std::to_string(n));
     out.drawn = {{"size", size}, {"goal", goal}};
-    out.spec.name = name() + std::to_string(n) + "_" + ToString(split) + "_" + std::to_string(index);
-    ha.name = out.spec.name;
     out.spec.description = "chain family, " + std::to_string(n) + " locations, " + ToString(split) + " instance " +
                            std::to_string(index);
     return out;
@@ -187,6 +177,16 @@ int LocationIndex(const SceneSpec& s, const std::string& name) { return IndexByN
 void SetFinal(SceneSpec& spec, const Vector& centre, const Vector& tolerance) {
   spec.automaton.task.final_set.lo = centre - tolerance;
   spec.automaton.task.final_set.hi = centre + tolerance;
+}
+
+void Identify(FamilyInstance& out, const std::string& family, Split split, int index, const std::string& route_class,
+              const std::string& stem) {
+  out.family = family;
+  out.split = split;
+  out.index = index;
+  out.route_class = route_class;
+  out.spec.name = stem + "_" + ToString(split) + "_" + std::to_string(index);
+  out.spec.automaton.name = out.spec.name;
 }
 
 void CheckIndex(int index, const std::string& family) {

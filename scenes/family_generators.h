@@ -38,6 +38,10 @@ int LocationIndex(const SceneSpec& spec, const std::string& name);
 // The final set as centre +- tolerance.
 void SetFinal(SceneSpec& spec, const sim::Vector& centre, const sim::Vector& tolerance);
 void CheckIndex(int index, const std::string& family);
+// Fills an instance's identity: family, split, index, route class, and the spec's
+// (and automaton's) name "<stem>_<split>_<index>".
+void Identify(FamilyInstance& out, const std::string& family, Split split, int index, const std::string& route_class,
+              const std::string& stem);
 
 }  // namespace family_detail
 }  // namespace anticipate::scenes

@@ -126,14 +126,9 @@ class TwoBalls2dof final : public Family {
     FamilyInstance out;
     out.spec = BaseSpec("two_balls2dof");
     Place(out.spec, p);
-    out.family = name();
-    out.split = split;
-    out.index = index;
-    out.route_class = route_classes()[cls].name;
+    family_detail::Identify(out, name(), split, index, route_classes()[cls].name, name());
     out.drawn = {{"l0", p.l0},     {"rA0", p.a0.r}, {"aA0", p.a0.a}, {"rA1", p.a1.r}, {"aA1", p.a1.a},
                  {"rB0", p.b0.r}, {"aB0", p.b0.a}, {"rB1", p.b1.r}, {"aB1", p.b1.a}};
-    out.spec.name = name() + "_" + ToString(split) + "_" + std::to_string(index);
-    out.spec.automaton.name = out.spec.name;
     std::ostringstream d;
     d << "two_balls2dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): ball A from ("
       << p.a0.r << " m, " << p.a0.a << " rad) to (" << p.a1.r << " m, " << p.a1.a << " rad), ball B from (" << p.b0.r
