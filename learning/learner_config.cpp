@@ -173,6 +173,8 @@ LearnerConfig DefaultConfig() {
   c.model_routes = true;
   c.sequence_subgoals = true;
   c.repeated_failures = true;
+  c.moving_targets = true;
+  c.measured_margins = true;
   c.skip_unreachable = true;
   c.reach_tolerance = 0.002;
   return c;

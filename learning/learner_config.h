@@ -53,6 +53,8 @@ struct LearnerConfig {
   bool sequence_subgoals = false;  // all subgoals of a sequence at once by the sequence LP, from the entry
   int subgoal_candidates = 16;     // Eq. 9 candidates the sequence policy ranks by V_next
   bool repeated_failures = false;  // failure penalties grow with repeated failures, per edge and per route
+  bool moving_targets = false;     // V_model and Eq. 7 track a target the model cannot hold at rest
+  bool measured_margins = false;   // next-invariant margins at least twice the plant's measured deviation
 
   // Every setting, named once with its doc text (and unit): the YAML reader, Settings(),
   // SetSetting() and the README table all walk this list. `a.Visit(name, field, doc)`
@@ -100,6 +102,8 @@ struct LearnerConfig {
     a.Visit("sequence_subgoals", c.sequence_subgoals, "the subgoals of the rest of the sequence at once, from the actual entry, by the sequence LP (centred in guards); Eq. 9's V_next ranks candidates it allows");
     a.Visit("subgoal_candidates", c.subgoal_candidates, "with sequence_subgoals: Eq. 9 candidates ranked by V_next, each checked by the LP");
     a.Visit("repeated_failures", c.repeated_failures, "the Eq. 8 failure penalty grows with an edge's consecutive failures, and a route's with its failures");
+    a.Visit("moving_targets", c.moving_targets, "with model_prior: a subgoal the model cannot hold at rest (one with a velocity) is tracked along its own trajectory, and Eq. 7 adds the input that best holds it");
+    a.Visit("measured_margins", c.measured_margins, "with sequence_subgoals: where a subtask is entered, each invariant slab's margin is at least twice how far the plant was measured to move what the model holds constant there (a carried object's lag)");
     a.Visit("planner", c.planner, "upper layer: value_iteration (Alg. 1), random (a random simple SGA path) or dirl (shortest path, cost -log p)");
   }
 };

@@ -1,5 +1,6 @@
 #include "learning/linear_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace anticipate::learning {
@@ -31,6 +32,14 @@ std::vector<int> MovableCoordinates(const sim::Location& z) {
   for (int d = 0; d < basis.rows(); ++d)
     if (basis.cols() > 0 && basis.row(d).norm() > 1e-9) dims.push_back(d);
   return dims;
+}
+
+Vector HoldingInput(const sim::Location& z, const Vector& x, const Vector& limits) {
+  const int m = static_cast<int>(z.B.cols());
+  if (m == 0) return Vector::Zero(0);
+  Vector u = z.B.completeOrthogonalDecomposition().solve(-(z.A * x + z.c));
+  for (int i = 0; i < m; ++i) u[i] = std::clamp(u[i], -0.99 * limits[i], 0.99 * limits[i]);
+  return u;
 }
 
 namespace {

@@ -18,6 +18,11 @@ Matrix ReachableBasis(const sim::Location& location);
 // Coordinates d with a non-zero row in that span (they can change in the location).
 std::vector<int> MovableCoordinates(const sim::Location& location);
 
+// u_ff: the input that best cancels the drift A x + c at x (least squares), kept
+// strictly inside 0.99 of each bound in `limits` (input units). A x + B u_ff + c is
+// then the motion of x the inputs cannot stop: zero for a state the location can hold.
+Vector HoldingInput(const sim::Location& location, const Vector& x, const Vector& limits);
+
 // P of the discounted LQR: maximise -int e^{-t/tau} (x'Qx + u'Ru) dt subject to
 // xdot = A x + B u, so V(x) = -x'Px. Solved by integrating the Riccati equation of
 // (A - I/(2 tau), B) to its steady state; uncontrollable modes get their discounted

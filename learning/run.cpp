@@ -189,6 +189,8 @@ const IterationRecord& Run::Iterate() {
     execute.time_offset = t;
     execute.record = &trajectory;
     const TrialResult run = RunTrial(plant, value, decision.goal, entry, config_, execute);
+    subgoals_->Observe(e.location, training.rollout.constant_drift);
+    subgoals_->Observe(e.location, run.constant_drift);
     seconds_left_ -= run.seconds;
     t += run.seconds;
     sub.trials = training.trials;

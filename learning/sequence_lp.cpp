@@ -101,7 +101,9 @@ struct MarginSpec {
 // a . expr in [lo, hi]; with margin.on shrunk by s * half-width, s a new column of
 // its own (each slab keeps its own margin: one tight slab does not loosen the others).
 // Returns s's column, or -1.
-int AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi, const MarginSpec& margin) {
+// `keep_out` (a.x's units): the margin is at least this much where the slab allows.
+int AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi, const MarginSpec& margin,
+            double keep_out = 0.0) {
   std::vector<std::pair<int, double>> terms;
   double constant = 0;
   for (int d = 0; d < a.size(); ++d) {
@@ -115,7 +117,8 @@ int AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi,
     lp.AddRow(terms, std::isfinite(lo) ? lo - constant : -kInf, std::isfinite(hi) ? hi - constant : kInf);
     return -1;
   }
-  const int s = lp.AddColumn(margin.lo, margin.hi, -margin.weight);
+  const double least = std::max(margin.lo, std::min(margin.hi, keep_out / half));
+  const int s = lp.AddColumn(least, margin.hi, -margin.weight);
   auto lower = terms, upper = terms;
   lower.emplace_back(s, -half);  // a.x - s h >= lo
   upper.emplace_back(s, half);   // a.x + s h <= hi
@@ -251,7 +254,13 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
     const AffineState next = ResetOf(t.reset, y);
     const sim::Location& to = ha.locations[t.to];
     for (int d = 0; d < n; ++d) AddSlab(lp, Vector::Unit(n, d), next, to.invariant.lo[d], to.invariant.hi[d], none);
-    for (const auto& c : to.invariant_constraints) keep(AddSlab(lp, c.a, next, c.lo, c.hi, m));
+    for (std::size_t k = 0; k < to.invariant_constraints.size(); ++k) {
+      const auto& c = to.invariant_constraints[k];
+      double keep_out = 0;
+      if (static_cast<std::size_t>(t.to) < o.invariant_deviation.size() && k < o.invariant_deviation[t.to].size())
+        keep_out = o.deviation_factor * o.invariant_deviation[t.to][k];
+      keep(AddSlab(lp, c.a, next, c.lo, c.hi, m, keep_out));
+    }
     e = next;
   }
   return b;

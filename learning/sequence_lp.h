@@ -41,6 +41,12 @@ struct SequenceLpOptions {
   double margin_weight = 1e3; // objective weight of the margin against the motion
   double min_margin = 0.0;    // a plan with a smaller margin counts as infeasible
   double drift_weight = 100;  // objective weight of |A y + c| at ends of flows with A != 0 (state units / s)
+  // Measured deviation of the plant from the model, per location and invariant
+  // constraint (in a.x's units; index [location][constraint], missing = none): where a
+  // next invariant's slab is entered, its margin is at least `deviation_factor` times
+  // this (up to margin_cap), before margins are maximised as usual.
+  std::vector<std::vector<double>> invariant_deviation;
+  double deviation_factor = 2.0;
 };
 
 struct SequenceLpResult {

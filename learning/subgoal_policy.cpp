@@ -18,6 +18,13 @@ SubtaskGoal GoalOf(const sim::HybridAutomaton& ha, const SgaEdge& e, const Vecto
   goal.tolerance = Vector::Constant(target.size(), config.reach_tolerance);
   for (int d = 0; d < goal.tolerance.size(); ++d)
     if (ha.variables[d].reach_tolerance > 0) goal.tolerance[d] = ha.variables[d].reach_tolerance;
+  if (config.model_prior && config.moving_targets) {
+    // A moving target passes through its tolerance window: at least one control step
+    // of its motion wide, so a sampled trajectory cannot step over it.
+    const sim::Location& z = ha.locations[e.location];
+    const Vector motion = z.A * target + z.B * HoldingInput(z, target, ha.InputLimits()) + z.c;
+    goal.tolerance = goal.tolerance.cwiseMax(0.55 * config.time_step * motion.cwiseAbs());
+  }
   if (e.transition >= 0) {
     goal.set = ha.Guard(e.transition);
   } else {  // into sF: in the final set, and as close as a subgoal in what the location moves
@@ -140,7 +147,7 @@ class SequencePolicy : public ReachablePolicy {
   // The whole sequence's plan from the task's entry: every target set ahead, so that
   // Eq. 9's V_next below already aims at this sequence.
   void BeginSequence(const std::vector<int>& edges, const Vector& entry, ValueStore& values, sim::Rng& rng) override {
-    const SequenceLpResult plan = PlanSequenceLp(ha_, StepsFrom(edges, 0), entry, options_);
+    const SequenceLpResult plan = Plan(StepsFrom(edges, 0), entry);
     if (!plan.feasible) return ReachablePolicy::BeginSequence(edges, entry, values, rng);
     for (std::size_t i = 0; i < edges.size(); ++i) values.ValueFor(edges[i]).SetTarget(plan.subgoals[i]);
   }
@@ -149,7 +156,7 @@ class SequencePolicy : public ReachablePolicy {
                          sim::Rng& rng) override {
     SubgoalDecision d;
     const std::vector<SequenceStep> steps = StepsFrom(edges, index);
-    const SequenceLpResult plan = PlanSequenceLp(ha_, steps, entry, options_);  // from where we actually are
+    const SequenceLpResult plan = Plan(steps, entry);  // from where we actually are
     if (!plan.feasible) {
       if (config_.model_routes) {  // the route was feasible from the start: this entry lost it
         d.no_plan = true;
@@ -183,7 +190,7 @@ class SequencePolicy : public ReachablePolicy {
       for (const auto& [value, c] : ranked) {
         if (value <= at_plan) break;
         if (drift(candidates[c]) > plan_drift + 1e-3) continue;
-        if (PlanSequenceLp(ha_, steps, entry, options_, candidates[c]).feasible) {
+        if (Plan(steps, entry, candidates[c]).feasible) {
           best = candidates[c];
           break;
         }
@@ -202,7 +209,27 @@ class SequencePolicy : public ReachablePolicy {
     return d;
   }
 
+  void Observe(int location, const std::vector<double>& constant_drift) override {
+    if (!config_.measured_margins) return;
+    auto& measured = options_.invariant_deviation;
+    if (measured.size() < ha_.locations.size()) measured.resize(ha_.locations.size());
+    auto& here = measured[location];
+    if (here.size() < constant_drift.size()) here.resize(constant_drift.size(), 0.0);
+    for (std::size_t k = 0; k < constant_drift.size(); ++k) here[k] = std::max(here[k], constant_drift[k]);
+  }
+
  private:
+  // The LP with the measured margins; where they leave no plan, without them (a margin
+  // the guard cannot give is a preference, not a reason to give up the route).
+  SequenceLpResult Plan(const std::vector<SequenceStep>& steps, const Vector& entry,
+                        const std::optional<Vector>& first_end = std::nullopt) const {
+    SequenceLpResult plan = PlanSequenceLp(ha_, steps, entry, options_, first_end);
+    if (plan.feasible || options_.invariant_deviation.empty()) return plan;
+    SequenceLpOptions plain = options_;
+    plain.invariant_deviation.clear();
+    return PlanSequenceLp(ha_, steps, entry, plain, first_end);
+  }
+
   std::vector<SequenceStep> StepsFrom(const std::vector<int>& edges, int first) const {
     std::vector<SequenceStep> steps;
     for (std::size_t i = first; i < edges.size(); ++i)

@@ -48,6 +48,9 @@ class SubgoalPolicy {
   // the target in `values` (the run does, also for a vetoed one).
   virtual SubgoalDecision Choose(const std::vector<int>& edges, int index, const Vector& entry, ValueStore& values,
                                  sim::Rng& rng) = 0;
+  // What a subtask in `location` measured (TrialResult::constant_drift: how far the
+  // plant moved what the model holds constant). A policy may size margins by it.
+  virtual void Observe(int /*location*/, const std::vector<double>& /*constant_drift*/) {}
 };
 
 // Makes the policy `name` for `automaton` and `sga` (kept by reference; both must

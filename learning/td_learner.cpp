@@ -1,5 +1,6 @@
 #include "learning/td_learner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -58,9 +59,23 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   double td_sum = 0;
   double v_prev = 0;  // the learned part of V at the state before the step
   Vector gradient;
+  // Constraints the model holds constant here (a orthogonal to what the location can
+  // move): how far the plant moves them is the model's error, measured per step.
+  const auto& constraints = value.automaton().locations[z].invariant_constraints;
+  const Matrix basis = ReachableBasis(value.automaton().locations[z]);
+  std::vector<int> constant;
+  std::vector<double> start(constraints.size(), 0.0), drift(constraints.size(), 0.0);
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    const Vector& a = constraints[k].a;
+    if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) {
+      constant.push_back(static_cast<int>(k));
+      start[k] = a.dot(x0);
+    }
+  }
 
   // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
   const auto control = [&](const Vector& x) {
+    for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(x) - start[k]));
     value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
     return value.ControlFromGradient(gradient);  // Eq. 7
   };
@@ -95,6 +110,8 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   result.steps = run.steps;
   result.state = run.state;
   result.mean_abs_td = result.steps ? td_sum / result.steps : 0.0;
+  for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(run.state) - start[k]));
+  result.constant_drift = std::move(drift);
   return result;
 }
 

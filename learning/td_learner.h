@@ -30,6 +30,10 @@ struct TrialResult {
   long steps = 0;
   Vector state;        // last state (before any reset)
   double mean_abs_td = 0;  // mean |delta| over the trial
+  // Per invariant constraint a.x in [lo, hi] of the location (in its order): the
+  // largest |a.x(t) - a.x(0)| over the trial where the linear model says a.x stays
+  // constant (a carried object's lag, in a.x's units); 0 for the others.
+  std::vector<double> constant_drift;
 };
 
 struct TrialOptions {

@@ -1,5 +1,6 @@
 #include "learning/value_function.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -55,6 +56,59 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
 void ValueFunction::SetTarget(const Vector& target) {
   target_ = target;
   has_target_ = true;
+  const int m = static_cast<int>(limits_.size());
+  feedforward_ = Vector::Zero(m);
+  drive_offset_ = Vector::Zero(m);
+  orbit_.clear();
+  if (!config_.model_prior || !config_.moving_targets) return;
+  const sim::Location& z = automaton_.locations[location_];
+  feedforward_ = HoldingInput(z, target, limits_);
+  for (int i = 0; i < m; ++i) drive_offset_[i] = std::tan(0.5 * std::numbers::pi * feedforward_[i] / limits_[i]);
+  const auto flow = [&](const Vector& y) { return Vector(z.A * y + z.B * feedforward_ + z.c); };
+  const double scale = 1.0 + target.lpNorm<Eigen::Infinity>();
+  if (flow(target).lpNorm<Eigen::Infinity>() <= 1e-12 * scale) return;  // held at rest: no motion to track
+  // The trajectory that arrives at x_s, integrated backwards (RK4) while it stays in
+  // the invariant: arriving from outside the location is no way to reach x_s.
+  const sim::Polytope invariant = z.InvariantSet();
+  const int points = 200;
+  const double h = std::max(config_.time_step, config_.trial_seconds / points);
+  Vector y = target;
+  orbit_.push_back(y);
+  for (int k = 0; k < points; ++k) {
+    const Vector k1 = -flow(y);
+    const Vector k2 = -flow(y + 0.5 * h * k1);
+    const Vector k3 = -flow(y + 0.5 * h * k2);
+    const Vector k4 = -flow(y + h * k3);
+    y += (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4);
+    if (!y.allFinite() || !invariant.Contains(y)) break;
+    orbit_.push_back(y);
+  }
+  if (orbit_.size() < 2) orbit_.clear();  // x_s at the invariant's upstream face: aim at it as a point
+}
+
+Vector ValueFunction::AimPoint(const Vector& x) const {
+  if (orbit_.empty()) return target_;
+  const Matrix P = prior_ + prior_stuck_;
+  const auto cost = [&](const Vector& y) { const Vector e = x - y; return e.dot(P * e); };
+  std::size_t best = 0;
+  double best_cost = cost(orbit_[0]);
+  for (std::size_t k = 1; k < orbit_.size(); ++k) {
+    const double c = cost(orbit_[k]);
+    if (c < best_cost) best = k, best_cost = c;
+  }
+  // Refine on the two segments beside the nearest knot (projection in P's metric).
+  Vector aim = orbit_[best];
+  for (const std::size_t other : {best == 0 ? best : best - 1, std::min(best + 1, orbit_.size() - 1)}) {
+    if (other == best) continue;
+    const Vector d = orbit_[other] - orbit_[best];
+    const double dd = d.dot(P * d);
+    if (dd <= 0) continue;
+    const double lambda = std::clamp(d.dot(P * (x - orbit_[best])) / dd, 0.0, 1.0);
+    const Vector candidate = orbit_[best] + lambda * d;
+    const double c = cost(candidate);
+    if (c < best_cost) best_cost = c, aim = candidate;
+  }
+  return aim;
 }
 
 double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* features, double* learned) const {
@@ -62,7 +116,9 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
   double value = rbf;
   if (learned) *learned = rbf;
   if (config_.model_prior && has_target_) {
-    const Vector e = x - target_;
+    // The gradient below is exact for a moving target too: the aim point minimises
+    // the cost over the trajectory (envelope theorem).
+    const Vector e = x - AimPoint(x);
     const Vector removable = prior_ * e;
     const Vector pe = removable + prior_stuck_ * e;
     value -= e.dot(pe);
@@ -75,7 +131,7 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
 double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const {
   double value = network_.Evaluate(weights_, x, nullptr, features);
   if (config_.model_prior && has_target_) {
-    const Vector e = x - target_;
+    const Vector e = x - AimPoint(x);
     value -= e.dot(prior_ * e);
   }
   return value;
@@ -95,7 +151,10 @@ Vector ValueFunction::Control(const Vector& x) const {
 Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {
   const Vector drive = automaton_.locations[location_].B.transpose() * gradient;
   Vector u(drive.size());
-  for (int i = 0; i < u.size(); ++i) u[i] = (2.0 / std::numbers::pi) * limits_[i] * std::atan(drive[i] / config_.nu);
+  for (int i = 0; i < u.size(); ++i) {
+    const double offset = drive_offset_.size() ? drive_offset_[i] : 0.0;  // u = u_ff where dV/dx = 0
+    u[i] = (2.0 / std::numbers::pi) * limits_[i] * std::atan(drive[i] / config_.nu + offset);
+  }
   return u;
 }
 

@@ -8,6 +8,14 @@
 // error the location cannot remove scaled by config.unremovable_weight; the RBF is
 // then laid over the movable coordinates only (the others are constant in a trial).
 // Without the prior, V is the RBF over all coordinates, as in the paper.
+//
+// With config.moving_targets, a target the model cannot hold at rest (its drift
+// A x_s + B u + c stays non-zero for every admissible u, as for a subgoal with a
+// velocity) is a moving target: V_model measures the error to the nearest point of
+// the target's own upstream trajectory (the model's motion under the input u_ff that
+// best holds it, up to trial_seconds back, inside the invariant), and Eq. 7 adds u_ff,
+// so the closed loop runs onto that trajectory and is carried through x_s instead of
+// settling short of it. A target the model can hold gets u_ff only.
 #include "learning/learner_config.h"
 #include "learning/rbf.h"
 #include "sim/hybrid_automaton.h"
@@ -37,6 +45,11 @@ class ValueFunction {
   // r(x, u) without the error the location cannot remove: the reward LearnedValue integrates.
   double LearnedReward(const Vector& x, const Vector& u) const;
   Vector Control(const Vector& x) const;                 // Eq. 7, within the input limits
+  // The point V_model aims at from x: x_s, or for a moving target the nearest point
+  // of its upstream trajectory (in V_model's metric).
+  Vector AimPoint(const Vector& x) const;
+  bool MovingTarget() const { return !orbit_.empty(); }
+  const Vector& feedforward() const { return feedforward_; }  // u_ff, input units
   Vector ControlFromGradient(const Vector& gradient) const;  // Eq. 7 given dV/dx
   double Reward(const Vector& x, const Vector& u) const;  // r(x, u) (needs a target)
 
@@ -55,6 +68,9 @@ class ValueFunction {
   Vector limits_;
   Vector target_;
   bool has_target_ = false;
+  Vector feedforward_;          // u_ff: zero unless config.moving_targets
+  Vector drive_offset_;         // tan(pi u_ff / (2 umax)): u_ff inside Eq. 7's saturation
+  std::vector<Vector> orbit_;   // moving target: x_s and the states upstream of it, in order
 };
 
 }  // namespace anticipate::learning

@@ -113,6 +113,49 @@ TEST(SequenceLp, DoubleIntegratorsArriveNearRestWhereTheGuardAllows) {
   EXPECT_LT(std::abs(plan.subgoals[1][1]), 0.02);
 }
 
+// z1 moves x (x' = u) and enters z2 at x in [0.4, 0.6]; z2 moves only y, and holds
+// x in [0.45, 1] (in the model x stays put there; a plant may let it slip).
+sim::HybridAutomaton Handover() {
+  using sim::Matrix;
+  sim::HybridAutomaton ha;
+  ha.variables = {{"x", "m"}, {"y", "m"}};
+  ha.inputs = {{"u", "m/s", 1.0}, {"w", "m/s", 1.0}};
+  const sim::Box box{Vector::Zero(2), Vector::Ones(2)};
+  const Matrix moves_x = (Matrix(2, 2) << 1, 0, 0, 0).finished();
+  const Matrix moves_y = (Matrix(2, 2) << 0, 0, 0, 1).finished();
+  ha.locations.push_back({"z1", Matrix::Zero(2, 2), moves_x, Vector::Zero(2), box, {}});
+  ha.locations.push_back({"z2", Matrix::Zero(2, 2), moves_y, Vector::Zero(2), box,
+                          {{(Vector(2) << 1, 0).finished(), 0.45, 1.0}}});
+  sim::Transition t;
+  t.from = 0;
+  t.to = 1;
+  t.guard_constraints = {{(Vector(2) << 1, 0).finished(), 0.4, 0.6}};
+  t.reset = {Matrix::Identity(2, 2), Vector::Zero(2), {}};
+  ha.transitions.push_back(t);
+  ha.task = {0, Vector::Zero(2), 1, {Vector::Zero(2), Vector::Ones(2)}};
+  return ha;
+}
+
+TEST(SequenceLp, MarginsKeepTwiceTheMeasuredDeviationInsideTheNextInvariant) {
+  const auto ha = Handover();
+  const std::vector<SequenceStep> steps = {{0, 0}, {1, -1}};
+  // Unmeasured: the guard's middle (its margin weighs per unit of x more than the
+  // invariant's wider slab).
+  SequenceLpOptions options;
+  const SequenceLpResult plain = PlanSequenceLp(ha, steps, Vector::Zero(2), options);
+  ASSERT_TRUE(plain.feasible) << plain.reason;
+  EXPECT_NEAR(plain.subgoals[0][0], 0.5, 1e-6);
+  // x measured to slip 0.04 in z2: the subgoal keeps 0.08 inside x >= 0.45.
+  options.invariant_deviation = {{}, {0.04}};
+  const SequenceLpResult kept = PlanSequenceLp(ha, steps, Vector::Zero(2), options);
+  ASSERT_TRUE(kept.feasible) << kept.reason;
+  EXPECT_NEAR(kept.subgoals[0][0], 0.53, 1e-6);
+  // A deviation the guard cannot absorb leaves the LP no plan (the sequence policy
+  // then plans without the measured margins: a preference, not a reason to give up).
+  options.invariant_deviation = {{}, {5.0}};
+  EXPECT_FALSE(PlanSequenceLp(ha, steps, Vector::Zero(2), options).feasible);
+}
+
 TEST(SequenceLp, MalformedStepsAreRejected) {
   const auto scene = testing::PaperArm2dof();
   const auto& ha = scene.automaton;

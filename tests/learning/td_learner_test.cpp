@@ -103,5 +103,111 @@ TEST_P(SingleLocation, ReachingTaskIsLearned) {
 INSTANTIATE_TEST_SUITE_P(PaperAndDefault, SingleLocation, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "default" : "paper"; });
 
+
+// A double integrator x'' = u, |u| <= 1, on x in [0, 1], |v| <= 1: a target with a
+// velocity is a point the state can only pass through.
+sim::HybridAutomaton Sprinter() {
+  sim::HybridAutomaton ha;
+  ha.name = "sprinter";
+  ha.variables = {{"x", "m"}, {"v", "m/s"}};
+  ha.inputs = {{"u", "N", 1.0}};
+  const Matrix A = (Matrix(2, 2) << 0, 1, 0, 0).finished();
+  const Matrix B = (Matrix(2, 1) << 0, 1).finished();
+  ha.locations = {{"a", A, B, Vector::Zero(2), {(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()}, {}}};
+  ha.task = {0, Vector::Zero(2), 0, {(Vector(2) << 0.59, 0.49).finished(), (Vector(2) << 0.61, 0.51).finished()}};
+  sim::Validate(ha);
+  return ha;
+}
+
+TEST(TrialResult, MeasuresHowFarThePlantMovesWhatTheModelHoldsConstant) {
+  // The model: x' = u, y constant, with y in [0, 1] as an invariant constraint. The
+  // plant: y drifts at 0.05 m/s (a carried object slipping).
+  sim::HybridAutomaton model;
+  model.name = "slip";
+  model.variables = {{"x", "m"}, {"y", "m"}};
+  model.inputs = {{"u", "m/s", 0.5}};
+  const Matrix B = (Matrix(2, 1) << 1, 0).finished();
+  const sim::Box box{Vector::Zero(2), Vector::Ones(2)};
+  model.locations = {{"a", Matrix::Zero(2, 2), B, Vector::Zero(2), box,
+                      {{(Vector(2) << 0, 1).finished(), 0.0, 1.0}, {(Vector(2) << 1, 0).finished(), 0.0, 1.0}}}};
+  model.task = {0, (Vector(2) << 0.1, 0.5).finished(), 0, {(Vector(2) << 0.79, 0).finished(), (Vector(2) << 0.81, 1).finished()}};
+  sim::Validate(model);
+  auto truth = model;
+  truth.locations[0].c = (Vector(2) << 0, 0.05).finished();
+  sim::AnalyticPlant plant(truth);
+  const LearnerConfig config = DefaultConfig();
+  ValueFunction v(model, 0, config);
+  v.SetTarget((Vector(2) << 0.8, 0.5).finished());
+  const SubtaskGoal goal{(Vector(2) << 0.8, 0.5).finished(), model.locations[0].InvariantSet(),
+                         (Vector(2) << 0.01, 1.0).finished()};
+  TrialOptions greedy;
+  greedy.learn = false;
+  const TrialResult r = RunTrial(plant, v, goal, model.task.initial_state, config, greedy);
+  ASSERT_EQ(r.end, sim::RolloutEnd::kReached) << ToString(r.end);
+  ASSERT_EQ(r.constant_drift.size(), 2u);
+  EXPECT_NEAR(r.constant_drift[0], 0.05 * r.seconds, 1e-6);  // y: the model holds it, the plant does not
+  EXPECT_EQ(r.constant_drift[1], 0.0);                        // x: the input moves it, not a model error
+}
+
+TEST(MovingTarget, IsReachedAtSpeedWhereARestingPointLawStopsShort) {
+  const auto ha = Sprinter();
+  const Vector target = (Vector(2) << 0.6, 0.5).finished();
+  const SubtaskGoal goal{target, ha.locations[0].InvariantSet(), Vector::Constant(2, 0.01)};
+  sim::AnalyticPlant plant(ha);
+  TrialOptions greedy;
+  greedy.learn = false;
+  greedy.max_seconds = 10.0;
+  for (bool moving : {true, false}) {
+    LearnerConfig config = DefaultConfig();
+    config.moving_targets = moving;
+    ValueFunction v(ha, 0, config);
+    v.SetTarget(target);
+    EXPECT_EQ(v.MovingTarget(), moving);
+    const TrialResult r = RunTrial(plant, v, goal, (Vector(2) << 0.1, 0.0).finished(), config, greedy);
+    if (moving) {
+      EXPECT_EQ(r.end, sim::RolloutEnd::kReached) << ToString(r.end) << " at " << r.state.transpose();
+      EXPECT_NEAR(r.state[1], 0.5, 0.01);
+    } else {
+      // -e'Pe treats (0.6, 0.5) as a resting point: the loop's equilibrium is at rest
+      // past it (x_s + K_v v_s / K_p, here beyond the invariant), and it sweeps
+      // through x = 0.6 at the wrong speed.
+      EXPECT_NE(r.end, sim::RolloutEnd::kReached);
+      EXPECT_GT(r.state[0], 0.6);
+      EXPECT_GT(std::abs(r.state[1] - 0.5), 0.01);
+    }
+  }
+}
+
+TEST(MovingTarget, AimsAtTheNearestUpstreamPointAndHoldsWhatCanBeHeld) {
+  const auto ha = Sprinter();
+  ValueFunction v(ha, 0, DefaultConfig());
+  v.SetTarget((Vector(2) << 0.6, 0.5).finished());
+  // On the target's own trajectory upstream (x < 0.6 at v = 0.5) the aim is the state itself.
+  const Vector on = (Vector(2) << 0.3, 0.5).finished();
+  EXPECT_LT((v.AimPoint(on) - on).norm(), 1e-6);
+  double gradient_norm = 0;
+  {
+    Vector g;
+    v.Value(on, &g);
+    gradient_norm = g.norm();
+  }
+  EXPECT_LT(gradient_norm, 1e-6);
+  // Downstream of it the aim is x_s itself: that point has been passed.
+  const Vector past = (Vector(2) << 0.9, 0.5).finished();
+  EXPECT_LT((v.AimPoint(past) - (Vector(2) << 0.6, 0.5).finished()).norm(), 1e-9);
+  // A target at rest is aimed at as a point, with no feedforward.
+  v.SetTarget((Vector(2) << 0.6, 0.0).finished());
+  EXPECT_FALSE(v.MovingTarget());
+  EXPECT_EQ(v.feedforward().norm(), 0.0);
+  // A drift the input can cancel (x'' = u - 0.5) is held: u_ff = 0.5 and no motion.
+  auto pushed = ha;
+  pushed.locations[0].c = (Vector(2) << 0, -0.5).finished();
+  ValueFunction w(pushed, 0, DefaultConfig());
+  w.SetTarget((Vector(2) << 0.6, 0.0).finished());
+  EXPECT_FALSE(w.MovingTarget());
+  EXPECT_NEAR(w.feedforward()[0], 0.5, 1e-12);
+  EXPECT_NEAR(w.ControlFromGradient(Vector::Zero(2))[0], 0.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace anticipate::learning
