@@ -64,6 +64,45 @@ TEST_P(Arm2dof, WithoutAnticipationTheFirstPlanIsTable1s) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
 
+// A double integrator x'' = u, |u| <= 1, on x in [0, 1], |v| <= 1, from rest at 0.1:
+// z1 -> z2 asks x in [0.59, 0.61] and v in [0.6, 0.7] (a hand-over at speed); in z2
+// anything goes. The only subgoal is a moving target.
+sim::HybridAutomaton HandoverAtSpeed() {
+  sim::HybridAutomaton ha;
+  ha.name = "handover_at_speed";
+  ha.variables = {{"x", "m"}, {"v", "m/s"}};
+  ha.inputs = {{"u", "N", 1.0}};
+  const Matrix A = (Matrix(2, 2) << 0, 1, 0, 0).finished();
+  const Matrix B = (Matrix(2, 1) << 0, 1).finished();
+  const sim::Box box{(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()};
+  ha.locations.push_back({"z1", A, B, Vector::Zero(2), box, {}});
+  ha.locations.push_back({"z2", Matrix::Zero(2, 2), Matrix::Zero(2, 1), Vector::Zero(2), box, {}});
+  sim::Transition t;
+  t.from = 0;
+  t.to = 1;
+  t.guard_constraints = {{(Vector(2) << 1, 0).finished(), 0.59, 0.61}, {(Vector(2) << 0, 1).finished(), 0.6, 0.7}};
+  t.reset = {Matrix::Identity(2, 2), Vector::Zero(2), {}};
+  ha.transitions.push_back(t);
+  ha.task = {0, (Vector(2) << 0.1, 0).finished(), 1, box};
+  sim::Validate(ha);
+  return ha;
+}
+
+TEST(Run, AGuardThatDemandsASpeedIsMetByTrackingTheMovingTarget) {
+  const auto ha = HandoverAtSpeed();
+  LearnerConfig config = DefaultConfig();
+  config.max_iterations = 2;
+  config.max_trials = 20;
+  const SolveResult tracked = MakeRun(ha, config, 1).Solve();
+  EXPECT_TRUE(tracked.solved) << ToString(tracked.status);
+  EXPECT_EQ(tracked.iterations, 1);
+  // As a resting point the same subgoal is swept through at the wrong speed, and the
+  // little training allowed does not make up for it.
+  config.moving_targets = false;
+  const SolveResult resting = MakeRun(ha, config, 1).Solve();
+  EXPECT_FALSE(resting.solved);
+}
+
 TEST(Run, PaperConfigurationEndsWithAnHonestStatusWithinBudget) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
