@@ -12,6 +12,32 @@ option(ANTICIPATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(ANTICIPATE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANTICIPATE_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 
+# The Python module (python/, README "Python"): on where pybind11 and Debian's
+# interpreter are found. Not in the sanitizer build: an extension loaded into an
+# uninstrumented interpreter would need the ASan runtime preloaded.
+if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)  # the python3 on PATH may be a pyenv shim without numpy
+endif()
+set(ANTICIPATE_PYTHON_DEFAULT OFF)
+if(NOT ANTICIPATE_SANITIZE)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.10 CONFIG QUIET)
+    if(pybind11_FOUND)
+      set(ANTICIPATE_PYTHON_DEFAULT ON)
+    endif()
+  endif()
+endif()
+option(ANTICIPATE_PYTHON "Build the Python module anticipate (pybind11)" ${ANTICIPATE_PYTHON_DEFAULT})
+if(ANTICIPATE_PYTHON)
+  if(ANTICIPATE_SANITIZE)
+    message(FATAL_ERROR "ANTICIPATE_PYTHON needs a build without ANTICIPATE_SANITIZE")
+  endif()
+  # The libraries are linked into a shared extension module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ANTICIPATE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -38,4 +64,9 @@ endif()
 if(ANTICIPATE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After enable_testing(): python/ adds the pytest suite to ctest.
+if(ANTICIPATE_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -99,15 +99,19 @@ Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {
   return u;
 }
 
-double ValueFunction::Reward(const Vector& x, const Vector& u) const {
+double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& limits, double nu) {
   double control_cost = 0;
   for (int i = 0; i < u.size(); ++i) {
     // int_0^u nu tan(a v) dv = -nu ln(cos(a u)) / a, a = pi / (2 umax).
-    const double a = std::numbers::pi / (2.0 * limits_[i]);
+    const double a = std::numbers::pi / (2.0 * limits[i]);
     const double c = std::cos(std::min(std::abs(u[i]) * a, 0.5 * std::numbers::pi - 1e-9));
-    control_cost += -config_.nu * std::log(c) / a;
+    control_cost += -nu * std::log(c) / a;
   }
-  return -(x - target_).squaredNorm() - control_cost;
+  return -(x - target).squaredNorm() - control_cost;
+}
+
+double ValueFunction::Reward(const Vector& x, const Vector& u) const {
+  return learning::Reward(x, u, target_, limits_, config_.nu);
 }
 
 }  // namespace anticipate::learning

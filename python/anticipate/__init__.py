@@ -1,0 +1,57 @@
+"""Anticipate from Python: scenes, Gymnasium-shaped environments and the solver.
+
+    import anticipate
+    scene = anticipate.load_scene("paper_arm2dof")        # or a file, or "relocate2dof:test:3"
+    env = anticipate.Env(scene, backend="bullet")
+    obs, info = env.reset(seed=1)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+    summary, trajectory = anticipate.solve(scene, seed=1)
+
+See README.md, section "Python".
+"""
+import json as _json
+
+from . import _anticipate
+from ._anticipate import Scene, backends, family_names, load_scene, load_scene_text, write_png
+from ._anticipate import _plant_step_rate  # noqa: F401  (bench/python_throughput.py)
+from .checker import check_env
+from .env import Env, SubtaskEnv
+from . import spaces
+
+__all__ = ["Scene", "Env", "SubtaskEnv", "load_scene", "load_scene_text", "family", "family_names", "solve", "backends", "check_env", "spaces",
+           "write_png"]
+
+
+def family(name, instance, split="train"):
+    """Instance `instance` (>= 0) of task family `name` in split "train" or "test"
+    (the scene NAME:SPLIT:K); family_names() lists the families."""
+    if isinstance(instance, bool) or int(instance) != instance or instance < 0:
+        raise ValueError(f"family: instance must be an integer >= 0, got {instance!r}")
+    if split not in ("train", "test"):
+        raise ValueError(f"family: split must be 'train' or 'test', got {split!r}")
+    return _anticipate.family(name, int(instance), split)
+
+
+def _setting_text(name, value):
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float, str)):
+        return repr(value) if isinstance(value, float) else str(value)
+    raise ValueError(f"solve: setting {name!r} must be a bool, number or string, got {type(value).__name__}")
+
+
+def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=False):
+    """Runs the hierarchical learner (as `anticipate solve`) and returns (summary,
+    trajectory): summary.json as a dict, and the final execution as numpy arrays
+    {"t": (N,), "location": (N,), "x": (N, n), "u": (N, m)}. With trace=True a third
+    item, trace.jsonl's text. Releases the GIL while it runs. `set`: learner settings
+    over the configuration ({"trials": 20, "model_prior": False}); bad names or values
+    raise ValueError."""
+    if isinstance(scene, str):
+        scene = load_scene(scene)
+    if int(seed) != seed or seed < 0:
+        raise ValueError(f"solve: seed must be an integer >= 0, got {seed!r}")
+    overrides = [(str(k), _setting_text(k, v)) for k, v in (set or {}).items()]
+    summary, trajectory, trace_text = _anticipate._solve(scene, int(seed), backend, config, overrides)
+    summary = _json.loads(summary)
+    return (summary, trajectory, trace_text) if trace else (summary, trajectory)
