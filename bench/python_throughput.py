@@ -9,6 +9,7 @@ the reward, the end checks and the observation dict; episodes that end are reset
 (a reset builds a fresh plant; its cost is counted separately). Median of --repeats.
 """
 import argparse
+import os
 import platform
 import statistics
 import time
@@ -50,7 +51,8 @@ def main():
     args = parser.parse_args()
     scene = anticipate.load_scene(args.scene)
     print(f"# {platform.node()} {platform.processor() or platform.machine()}, Python {platform.python_version()}, "
-          f"numpy {np.__version__}; scene {args.scene}, {args.steps} steps, median of {args.repeats}")
+          f"numpy {np.__version__}; scene {args.scene}, {args.steps} steps, median of {args.repeats}; "
+          f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     print("backend   | Env.step from Python | C++ Plant::Step | ratio (C++ / Python) | Env.reset | resets in run")
     for backend in anticipate.backends():
         py, cc, resets = [], [], 0

@@ -28,3 +28,13 @@ if(ANTICIPATE_BUILD_TESTS)
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};ANTICIPATE_BINARY=$<TARGET_FILE:anticipate>;ANTICIPATE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     TIMEOUT 600)
 endif()
+
+if(ANTICIPATE_BUILD_TESTS)
+  # `cmake --install --component python` into a scratch prefix; the package imports
+  # from there alone (another folder, no build tree on PYTHONPATH).
+  set(_prefix ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+  add_test(NAME python_install
+           COMMAND sh -c "rm -rf \"$1\" && \"$2\" --install \"$3\" --component python --prefix \"$1\" > /dev/null && cd / && PYTHONPATH=\"$1/$4\" \"$5\" -c 'import sys, anticipate; assert anticipate.__file__.startswith(sys.argv[1]), anticipate.__file__; env = anticipate.Env(\"paper_arm2dof\"); env.reset(seed=1); env.step([0, 0, 0]); print(anticipate.__file__)' \"$1\""
+                   sh ${_prefix} ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${ANTICIPATE_PYTHON_INSTALL_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(python_install PROPERTIES TIMEOUT 120)
+endif()
