@@ -20,6 +20,11 @@ import numpy as np
 from . import _anticipate
 from .spaces import make_box, make_dict, make_discrete
 
+try:  # isinstance(env, gymnasium.Env) where Gymnasium is installed
+    from gymnasium import Env as _Base
+except ImportError:  # pragma: no cover - depends on the machine
+    _Base = object
+
 
 def _scene_of(scene):
     if isinstance(scene, _anticipate.Scene):
@@ -29,7 +34,7 @@ def _scene_of(scene):
     raise TypeError(f"scene must be an anticipate.Scene or a scene reference string, got {type(scene).__name__}")
 
 
-class Env:
+class Env(_Base):
     """The whole task of a scene as an environment (see the module docstring)."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
@@ -92,6 +97,10 @@ class Env:
     @property
     def plant_steps(self):
         return self._core.plant_steps
+
+    @property
+    def unwrapped(self):
+        return self
 
     def close(self):
         self._core = None
