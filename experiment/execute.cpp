@@ -33,7 +33,9 @@ std::vector<std::string> Names(const learning::SubgoalAutomaton& sga, const std:
   return out;
 }
 
-std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning::SolveResult& r) {
+// With `curves`, each subtask also carries its learning curve (the written trace);
+// the trace hash is taken without them, over what the run decided and did.
+std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning::SolveResult& r, bool curves) {
   std::string text;
   for (const auto& it : r.trace) {
     json line;
@@ -48,7 +50,7 @@ std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning
     line["sequence"] = Names(sga, it.sequence);
     line["subgoals"] = subgoals;
     json subtasks = json::array();
-    for (const auto& sub : it.subtasks)
+    for (const auto& sub : it.subtasks) {
       subtasks.push_back({{"edge", EdgeName(sga, sub.edge)},
                           {"outcome", learning::ToString(sub.outcome)},
                           {"trials", sub.trials},
@@ -57,6 +59,18 @@ std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning
                           {"entry", ToJson(sub.entry)},
                           {"target", sub.target.size() ? ToJson(sub.target) : json(nullptr)},
                           {"end", ToJson(sub.end)}});
+      if (!curves) continue;
+      json curve = json::array();
+      for (const auto& p : sub.curve)
+        curve.push_back({{"trials", p.trials},
+                         {"samples", p.samples},
+                         {"reached", p.reached},
+                         {"distance", std::isfinite(p.distance) ? json(p.distance) : json(nullptr)},
+                         {"mean_abs_td", p.mean_abs_td}});
+      subtasks.back()["samples"] = sub.samples;
+      subtasks.back()["restored"] = sub.restored;
+      subtasks.back()["curve"] = curve;
+    }
     line["subtasks"] = subtasks;
     text += line.dump() + "\n";
   }
@@ -123,9 +137,9 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   const learning::SolveResult& result = out.run->Solve(options.on_iteration);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const std::string lines = IterationLines(scene->sga, result);
+  const std::string lines = IterationLines(scene->sga, result, true);
   out.trajectory_text = TrajectoryText(scene->automaton, result);
-  out.trace_hash = Hash(lines + out.trajectory_text);
+  out.trace_hash = Hash(IterationLines(scene->sga, result, false) + out.trajectory_text);
   const json header = {{"run", {{"scene", spec.scene},
                                 {"scene_name", scene->name},
                                 {"backend", spec.backend},

@@ -175,6 +175,7 @@ LearnerConfig DefaultConfig() {
   c.repeated_failures = true;
   c.moving_targets = true;
   c.measured_margins = true;
+  c.keep_best = true;
   c.skip_unreachable = true;
   c.reach_tolerance = 0.002;
   return c;

@@ -194,6 +194,9 @@ const IterationRecord& Run::Iterate() {
     seconds_left_ -= run.seconds;
     t += run.seconds;
     sub.trials = training.trials;
+    sub.curve = training.curve;
+    sub.samples = training.samples;
+    sub.restored = training.restored;
     sub.steps = training.steps + run.steps;
     sub.seconds = training.seconds + run.seconds;
     sub.end = run.state;

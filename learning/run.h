@@ -18,8 +18,8 @@
 #include "learning/outcomes.h"
 #include "learning/route_feasibility.h"
 #include "learning/subgoal_automaton.h"
-#include "learning/subgoal_policy.h"
 #include "learning/td_learner.h"
+#include "learning/subgoal_policy.h"
 #include "learning/upper_layer.h"
 #include "learning/value_store.h"
 #include "sim/plant.h"
@@ -39,6 +39,9 @@ struct SubtaskRecord {
   Vector entry;
   Vector target;       // empty where no subgoal was found
   Vector end;
+  std::vector<LearningPoint> curve;  // greedy rollouts of training (TrainingResult::curve)
+  long samples = 0;                  // TD samples of training
+  bool restored = false;             // keep_best put back earlier weights
 };
 
 struct IterationRecord {

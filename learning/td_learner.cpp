@@ -115,6 +115,21 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   return result;
 }
 
+namespace {
+
+double DistanceInTolerances(const SubtaskGoal& goal, const Vector& x) {
+  if (x.size() != goal.target.size()) return INFINITY;
+  return ((x - goal.target).cwiseAbs().array() / goal.tolerance.array().max(1e-300)).maxCoeff();
+}
+
+// a is better than b: reaching beats missing, then the smaller distance.
+bool Better(const LearningPoint& a, const LearningPoint& b) {
+  if (a.reached != b.reached) return a.reached;
+  return a.distance < b.distance;
+}
+
+}  // namespace
+
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
                             const LearnerConfig& config, sim::Rng& rng, double& seconds_left,
                             const TrialObserver& on_trial) {
@@ -138,27 +153,63 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
   if (on_trial) learn.record = &recorded;
   TrialOptions greedy = learn;
   greedy.learn = false;
-  if (config.early_stopping) {
-    // Early stopping: where the value function already reaches (its model part, or
-    // what an earlier iteration learned), training could only make it worse.
+  double batch_td = 0;  // sum of |delta| over the batch's steps
+  long batch_steps = 0;
+  LearningPoint best;
+  Vector best_weights;
+  TrialResult best_rollout;
+  bool have_best = false;
+  // A greedy rollout from the entry: a point of the curve, and (keep_best) a candidate.
+  const auto validate = [&]() {
     out.rollout = RunTrial(plant, value, goal, entry, config, greedy);
     account(out.rollout);
     out.reached = out.rollout.end == sim::RolloutEnd::kReached;
-    if (out.reached) return out;
+    LearningPoint p;
+    p.trials = out.trials;
+    p.samples = out.samples;
+    p.reached = out.reached;
+    p.distance = DistanceInTolerances(goal, out.rollout.state);
+    p.mean_abs_td = batch_steps ? batch_td / batch_steps : 0.0;
+    batch_td = 0;
+    batch_steps = 0;
+    out.curve.push_back(p);
+    if (config.keep_best && (!have_best || Better(p, best))) {
+      best = p;
+      best_weights = value.weights();
+      best_rollout = out.rollout;
+      have_best = true;
+    }
+  };
+  const auto finish = [&]() {
+    if (config.keep_best && have_best && Better(best, out.curve.back())) {
+      value.weights() = best_weights;
+      out.rollout = best_rollout;
+      out.reached = best.reached;
+      out.restored = true;
+    }
+    return out;
+  };
+  if (config.early_stopping || config.keep_best) {
+    // Early stopping: where the value function already reaches (its model part, or
+    // what an earlier iteration learned), training could only make it worse.
+    validate();
+    if (out.reached && config.early_stopping) return out;
   }
   for (;;) {
     for (int j = 0; j < config.trials && seconds_left > 0; ++j, ++out.trials) {
       // The first trial of each batch, and every other one, from the entry itself.
       const bool from_entry = starts.empty() || out.trials % 2 == 0;
       const Vector& x0 = from_entry ? entry : starts[out.trials % starts.size()];
-      account(RunTrial(plant, value, goal, x0, config, learn));
+      const TrialResult r = RunTrial(plant, value, goal, x0, config, learn);
+      batch_td += r.mean_abs_td * r.steps;
+      batch_steps += r.steps;
+      out.samples += r.steps;
+      account(r);
     }
-    out.rollout = RunTrial(plant, value, goal, entry, config, greedy);
-    account(out.rollout);
-    out.reached = out.rollout.end == sim::RolloutEnd::kReached;
+    validate();
     if (out.reached || !config.train_until_reached || out.trials + config.trials > config.max_trials ||
         seconds_left <= 0)
-      return out;
+      return finish();
   }
 }
 

@@ -49,12 +49,25 @@ struct TrialOptions {
 TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
                      const LearnerConfig& config, const TrialOptions& options);
 
+// One point of a subtask's learning curve: a greedy rollout from the entry after
+// `trials` learning trials.
+struct LearningPoint {
+  int trials = 0;           // learning trials before this rollout
+  long samples = 0;         // TD samples (control steps of those trials)
+  bool reached = false;     // the rollout reached the subgoal
+  double distance = 0;      // its end's distance to x_s: max over coordinates of |x - x_s| / tolerance
+  double mean_abs_td = 0;   // mean |delta| per step over the batch of trials before it (0: none)
+};
+
 struct TrainingResult {
-  bool reached = false;   // by the final greedy rollout from the entry
+  bool reached = false;   // by the final greedy rollout from the entry (or the kept one)
   int trials = 0;         // learning trials run
   long steps = 0;         // plant steps, learning and rollouts
+  long samples = 0;       // TD samples: control steps of learning trials
   double seconds = 0;     // simulated seconds, learning and rollouts
-  TrialResult rollout;    // the final greedy rollout (no learning) from the entry
+  TrialResult rollout;    // the final greedy rollout (no learning) from the entry (or the kept one)
+  std::vector<LearningPoint> curve;  // one point per greedy rollout, in order
+  bool restored = false;  // config.keep_best put back weights of an earlier, better rollout
 };
 
 // Alg. 2: config.trials trials of config.trial_seconds from `entry` (and, with
@@ -63,6 +76,10 @@ struct TrainingResult {
 // rollout reaches or config.max_trials is spent. `rng` draws the random starts (the
 // run's trial-start stream). Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
+// With config.keep_best every greedy rollout (one before training too) validates the
+// weights it ran with, and training ends with the best of them: reaching beats
+// missing, then the smaller distance; so training never turns a V that reaches into
+// one that misses.
 // `on_trial`, where set, receives the trajectory of every trial and rollout.
 using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,

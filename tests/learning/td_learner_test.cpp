@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <numbers>
 
 #include "learning/value_function.h"
@@ -147,6 +148,55 @@ TEST(TrialResult, MeasuresHowFarThePlantMovesWhatTheModelHoldsConstant) {
   ASSERT_EQ(r.constant_drift.size(), 2u);
   EXPECT_NEAR(r.constant_drift[0], 0.05 * r.seconds, 1e-6);  // y: the model holds it, the plant does not
   EXPECT_EQ(r.constant_drift[1], 0.0);                        // x: the input moves it, not a model error
+}
+
+TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
+  // The model says x' = u; the plant pushes back (x' = u - 0.2 x): V_model's law
+  // reaches from the entry, and TD on the plant's trials moves V around. Over seeds
+  // and learning rates, with training forced (no early stopping): whatever the
+  // batches do, training ends with the best rollout's weights.
+  const auto model = Line();
+  auto truth = model;
+  truth.locations[0].A = Matrix::Constant(1, 1, -0.2);
+  const SubtaskGoal goal = GoalAt(0.8, 0.01);
+  int restored = 0, runs = 0;
+  for (double eta : {0.02, 0.3, 1.0}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      LearnerConfig config = DefaultConfig();
+      config.early_stopping = false;
+      config.eta = eta;
+      config.trials = 4;
+      config.max_trials = 24;
+      config.trial_seconds = 3.0;
+      ValueFunction v(model, 0, config);
+      v.SetTarget(Vector::Constant(1, 0.8));
+      sim::AnalyticPlant plant(truth);
+      sim::Rng rng(seed);
+      double budget = 1e6;
+      const TrainingResult r = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
+      ++runs;
+      ASSERT_GE(r.curve.size(), 2u);
+      EXPECT_EQ(r.curve.front().trials, 0);  // the rollout before any training is a candidate too
+      const bool reached_before = r.curve.front().reached;
+      if (reached_before) EXPECT_TRUE(r.reached) << "eta " << eta << " seed " << seed;
+      // The kept weights are the best rollout's: rerunning it gives the same end.
+      const LearningPoint* best = &r.curve.front();
+      for (const auto& p : r.curve)
+        if (p.reached != best->reached ? p.reached : p.distance < best->distance) best = &p;
+      TrialOptions greedy;
+      greedy.learn = false;
+      greedy.max_seconds = config.trial_seconds;
+      sim::AnalyticPlant fresh(truth);
+      const TrialResult again = RunTrial(fresh, v, goal, Vector::Constant(1, 0.1), config, greedy);
+      EXPECT_EQ(again.end == sim::RolloutEnd::kReached, best->reached);
+      restored += r.restored;
+      for (std::size_t k = 1; k < r.curve.size(); ++k) {
+        EXPECT_GE(r.curve[k].trials, r.curve[k - 1].trials);
+        EXPECT_GE(r.curve[k].samples, r.curve[k - 1].samples);
+      }
+    }
+  }
+  std::printf("keep_best restored earlier weights in %d of %d trainings\n", restored, runs);
 }
 
 TEST(MovingTarget, IsReachedAtSpeedWhereARestingPointLawStopsShort) {
