@@ -151,52 +151,60 @@ TEST(TrialResult, MeasuresHowFarThePlantMovesWhatTheModelHoldsConstant) {
 }
 
 TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
-  // The model says x' = u; the plant pushes back (x' = u - 0.2 x): V_model's law
-  // reaches from the entry, and TD on the plant's trials moves V around. Over seeds
-  // and learning rates, with training forced (no early stopping): whatever the
-  // batches do, training ends with the best rollout's weights.
+  // The model says x' = u; the plant pushes back (x' = u - k x). With k = 0.2 V_model's
+  // law settles short of x_s and TD on the plant's trials closes the gap; with
+  // k = 0.05 it reaches before any training. Over learning rates and seeds, one
+  // forced batch (no early stopping): whatever it does, training ends with the best
+  // rollout's weights, and a V that reached still reaches.
   const auto model = Line();
-  auto truth = model;
-  truth.locations[0].A = Matrix::Constant(1, 1, -0.2);
   const SubtaskGoal goal = GoalAt(0.8, 0.01);
-  int restored = 0, runs = 0;
-  for (double eta : {0.02, 0.3, 1.0}) {
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      LearnerConfig config = DefaultConfig();
-      config.early_stopping = false;
-      config.eta = eta;
-      config.trials = 4;
-      config.max_trials = 24;
-      config.trial_seconds = 3.0;
-      ValueFunction v(model, 0, config);
-      v.SetTarget(Vector::Constant(1, 0.8));
-      sim::AnalyticPlant plant(truth);
-      sim::Rng rng(seed);
-      double budget = 1e6;
-      const TrainingResult r = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
-      ++runs;
-      ASSERT_GE(r.curve.size(), 2u);
-      EXPECT_EQ(r.curve.front().trials, 0);  // the rollout before any training is a candidate too
-      const bool reached_before = r.curve.front().reached;
-      if (reached_before) EXPECT_TRUE(r.reached) << "eta " << eta << " seed " << seed;
-      // The kept weights are the best rollout's: rerunning it gives the same end.
-      const LearningPoint* best = &r.curve.front();
-      for (const auto& p : r.curve)
-        if (p.reached != best->reached ? p.reached : p.distance < best->distance) best = &p;
-      TrialOptions greedy;
-      greedy.learn = false;
-      greedy.max_seconds = config.trial_seconds;
-      sim::AnalyticPlant fresh(truth);
-      const TrialResult again = RunTrial(fresh, v, goal, Vector::Constant(1, 0.1), config, greedy);
-      EXPECT_EQ(again.end == sim::RolloutEnd::kReached, best->reached);
-      restored += r.restored;
-      for (std::size_t k = 1; k < r.curve.size(); ++k) {
-        EXPECT_GE(r.curve[k].trials, r.curve[k - 1].trials);
-        EXPECT_GE(r.curve[k].samples, r.curve[k - 1].samples);
+  int restored = 0, runs = 0, reached_before = 0, learned = 0, rescued = 0;
+  for (double pushback : {0.05, 0.2}) {
+    auto truth = model;
+    truth.locations[0].A = Matrix::Constant(1, 1, -pushback);
+    for (double eta : {0.02, 1.0}) {
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        LearnerConfig config = DefaultConfig();
+        config.early_stopping = false;
+        config.train_until_reached = false;
+        config.eta = eta;
+        config.trials = 8;
+        config.trial_seconds = 3.0;
+        ValueFunction v(model, 0, config);
+        v.SetTarget(Vector::Constant(1, 0.8));
+        sim::AnalyticPlant plant(truth);
+        sim::Rng rng(seed);
+        double budget = 1e6;
+        const TrainingResult r = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
+        ++runs;
+        ASSERT_EQ(r.curve.size(), 2u);  // before training and after the batch
+        EXPECT_EQ(r.curve.front().trials, 0);
+        EXPECT_EQ(r.curve.back().trials, 8);
+        EXPECT_GT(r.curve.back().samples, 0);
+        if (r.curve.front().reached) {
+          ++reached_before;
+          rescued += !r.curve.back().reached;  // the batch broke it; the kept weights did not
+          EXPECT_TRUE(r.reached) << "k " << pushback << " eta " << eta << " seed " << seed;
+        }
+        learned += !r.curve.front().reached && r.reached;
+        // The kept weights are the best rollout's: rerunning it ends the same way.
+        const LearningPoint& best = r.restored ? r.curve.front() : r.curve.back();
+        TrialOptions greedy;
+        greedy.learn = false;
+        greedy.max_seconds = config.trial_seconds;
+        sim::AnalyticPlant fresh(truth);
+        const TrialResult again = RunTrial(fresh, v, goal, Vector::Constant(1, 0.1), config, greedy);
+        EXPECT_EQ(again.end == sim::RolloutEnd::kReached, best.reached);
+        EXPECT_EQ(r.reached, best.reached);
+        restored += r.restored;
       }
     }
   }
-  std::printf("keep_best restored earlier weights in %d of %d trainings\n", restored, runs);
+  EXPECT_GT(reached_before, 0);  // the guarantee was exercised ...
+  EXPECT_GT(rescued, 0);         // ... where a batch did break a reaching V
+  EXPECT_GT(learned, 0);         // and TD closed the model's gap somewhere
+  std::printf("keep_best: %d of %d trainings restored earlier weights; %d reached before training, "
+              "%d of them broken by the batch; %d reached only after it\n", restored, runs, reached_before, rescued, learned);
 }
 
 TEST(MovingTarget, IsReachedAtSpeedWhereARestingPointLawStopsShort) {
