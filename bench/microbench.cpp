@@ -2,6 +2,8 @@
 //   build/bench/anticipate_microbench [--benchmark_filter=Render]
 #include <benchmark/benchmark.h>
 
+#include <sstream>
+
 #include <cstdlib>
 
 #include "learning/rbf.h"
@@ -55,6 +57,51 @@ void RunLearnerSteps(benchmark::State& state, const learning::LearnerConfig& con
   for (auto _ : state) steps += learning::RunTrial(plant, v, goal, entry, config, options).steps;
   state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
+
+// Learning on Bullet: TD trials of 0.5 s in z1 (the arm's linear motion, no grasp)
+// towards a target never reached, default configuration; each TD step is one control
+// step (config.time_step of simulated time, several fixed physics steps).
+void BM_LearnerStepBullet(benchmark::State& state) {
+  const auto& scene = Arm2dof();
+  const learning::LearnerConfig config = scene.Config("default");
+  sim::BulletPlant plant(scene.automaton, scene.world);
+  learning::ValueFunction v(scene.automaton, 0, config);
+  const sim::Vector target = (sim::Vector(4) << 1.0, 0, 1.1, 0).finished();
+  v.SetTarget(target);
+  const learning::SubtaskGoal goal{target, scene.automaton.locations[0].InvariantSet(), sim::Vector::Constant(4, 1e-9)};
+  learning::TrialOptions options;
+  options.max_seconds = 0.5;
+  const sim::Vector entry = (sim::Vector(4) << 0.8, 0, 1.1, 0).finished();
+  long steps = 0;
+  for (auto _ : state) steps += learning::RunTrial(plant, v, goal, entry, config, options).steps;
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LearnerStepBullet)->Unit(benchmark::kMillisecond);
+
+// The same world stepped by bare stepSimulation calls, as many fixed steps per
+// iteration as one control step of the learner takes: BM_LearnerStepBullet's steps/s
+// over this one's steps/s is the learner's share of a learning step.
+void BM_RawBulletControlStep(benchmark::State& state) {
+  const auto& scene = Arm2dof();
+  const double dt = scene.Config("default").time_step;
+  sim::BulletPlant plant(scene.automaton, scene.world);
+  plant.SetState(0, (sim::Vector(4) << 0.8, 0, 1.1, 0).finished());
+  // Fixed steps per control step, on average (1/240 s steps into 0.01 s: 2.4).
+  const long before = plant.PhysicsSteps();
+  const int probe = 100;
+  for (int k = 0; k < probe; ++k) plant.Step((sim::Vector(2) << 0.001, 0).finished(), dt);
+  const double per_control_step = static_cast<double>(plant.PhysicsSteps() - before) / probe;
+  long fixed = 0;
+  for (auto _ : state) {
+    plant.StepRaw(1);
+    ++fixed;
+  }
+  state.counters["steps/s"] = benchmark::Counter(fixed / per_control_step, benchmark::Counter::kIsRate);
+  std::ostringstream label;
+  label << per_control_step << " fixed steps per control step";
+  state.SetLabel(label.str());
+}
+BENCHMARK(BM_RawBulletControlStep);
 
 // The default configuration: V_model plus a 2-D RBF over (phi, phi_B).
 void BM_LearnerStepAnalytic(benchmark::State& state) { RunLearnerSteps(state, Arm2dof().Config("default")); }
