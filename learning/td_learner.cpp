@@ -189,6 +189,10 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     }
     return out;
   };
+  if (!config.td_learning) {  // the ablation: no learning, V as it stands
+    validate();
+    return out;
+  }
   if (config.early_stopping || config.keep_best) {
     // Early stopping: where the value function already reaches (its model part, or
     // what an earlier iteration learned), training could only make it worse.

@@ -76,6 +76,7 @@ struct TrainingResult {
 // rollout reaches or config.max_trials is spent. `rng` draws the random starts (the
 // run's trial-start stream). Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
+// Without config.td_learning only the greedy rollout runs.
 // With config.keep_best every greedy rollout (one before training too) validates the
 // weights it ran with, and training ends with the best of them: reaching beats
 // missing, then the smaller distance; so training never turns a V that reaches into

@@ -207,6 +207,35 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
               "%d of them broken by the batch; %d reached only after it\n", restored, runs, reached_before, rescued, learned);
 }
 
+TEST(TdLearning, OffRunsTheGreedyLawAloneAndOnClosesTheModelsGap) {
+  // As above: the plant pushes back (x' = u - 0.2 x), so V_model alone settles short.
+  const auto model = Line();
+  auto truth = model;
+  truth.locations[0].A = Matrix::Constant(1, 1, -0.2);
+  const SubtaskGoal goal = GoalAt(0.8, 0.01);
+  for (bool learning : {false, true}) {
+    LearnerConfig config = DefaultConfig();
+    config.td_learning = learning;
+    config.trial_seconds = 3.0;
+    ValueFunction v(model, 0, config);
+    v.SetTarget(Vector::Constant(1, 0.8));
+    sim::AnalyticPlant plant(truth);
+    sim::Rng rng(1);
+    double budget = 1e6;
+    const TrainingResult r = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
+    if (!learning) {
+      EXPECT_EQ(r.trials, 0);
+      EXPECT_EQ(r.samples, 0);
+      EXPECT_EQ(r.curve.size(), 1u);
+      EXPECT_FALSE(r.reached);
+      EXPECT_EQ(v.weights().norm(), 0.0);
+    } else {
+      EXPECT_GT(r.trials, 0);
+      EXPECT_TRUE(r.reached);
+    }
+  }
+}
+
 TEST(MovingTarget, IsReachedAtSpeedWhereARestingPointLawStopsShort) {
   const auto ha = Sprinter();
   const Vector target = (Vector(2) << 0.6, 0.5).finished();
