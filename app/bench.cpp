@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <memory>
 #include <sstream>
 #include <thread>
 
 #include "app/commands.h"
+#include "app/run_folder.h"
 #include "experiment/aggregate.h"
 #include "experiment/atomic_file.h"
 #include "experiment/execute.h"
@@ -212,6 +214,8 @@ int RunBench(const std::vector<std::string>& args) {
       throw po::error("--out '" + out_dir.string() + "' exists and is not a folder");
     std::filesystem::create_directories(out_dir);
   }
+  std::optional<OutputLock> lock;  // one sweep at a time into a folder: exit 5 for a second
+  if (!out_dir.empty()) lock.emplace(out_dir);
 
   Bench bench(threads, out_dir);
   // Load (and check) every scene first: a bad file or setting fails before any run.

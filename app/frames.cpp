@@ -3,12 +3,15 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "app/run_files.h"
+#include "app/stop.h"
 #include "render/png.h"
 #include "render/renderer.h"
 #include "render/video.h"
@@ -58,9 +61,18 @@ int RenderTrajectory(const scenes::Scene& scene, const std::vector<sim::Trajecto
   render::PngWriterThread writer;
   const bool tty = isatty(STDERR_FILENO);
   const double end = trajectory.back().t;
-  const int frames = static_cast<int>(std::floor(end * options.fps + 1e-9)) + 1;
+  // In double first: a huge time or rate must not overflow the int.
+  const double count = std::floor(end * options.fps + 1e-9) + 1;
+  if (!(end >= 0 && count <= kMaxFrames)) {
+    std::ostringstream message;
+    message << "the trajectory ends at t = " << end << " s: at " << options.fps << " fps that is " << count
+            << " frames, more than the limit of " << kMaxFrames << " (lower --fps)";
+    throw std::runtime_error(message.str());
+  }
+  const int frames = static_cast<int>(count);
   std::size_t i = 0;
   for (int k = 0; k < frames; ++k) {
+    ThrowIfStopped();
     const double t = k / options.fps;
     while (i + 1 < trajectory.size() && trajectory[i + 1].t <= t + 1e-9) ++i;
     std::ostringstream name;
@@ -73,63 +85,59 @@ int RenderTrajectory(const scenes::Scene& scene, const std::vector<sim::Trajecto
   return frames;
 }
 
+namespace {
+
+// A pixel count: decimal digits only (no sign, no spaces), no wrap-around.
+bool ReadPixels(std::string_view text, int& out) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string_view::npos) return false;
+  unsigned long long v = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error != std::errc() || end != text.data() + text.size() || v < 16 || v > 8192) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+}  // namespace
+
 FrameOptions ParseFrameOptions(const boost::program_options::variables_map& vm) {
   FrameOptions o;
   o.fps = vm["fps"].as<double>();
-  if (!(o.fps > 0 && o.fps <= 1000)) throw boost::program_options::error("--fps must be in (0, 1000], got " + std::to_string(o.fps));
+  if (!(o.fps >= 0.1 && o.fps <= 1000)) {
+    std::ostringstream message;
+    message << "--fps must be in [0.1, 1000] frames per second of simulated time, got " << o.fps;
+    throw boost::program_options::error(message.str());
+  }
   const std::string size = vm["size"].as<std::string>();
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
-      h > 8192)
-    throw boost::program_options::error("--size must be WIDTHxHEIGHT with 16..8192 pixels each way, got '" + size + "'");
-  o.width = w;
-  o.height = h;
+  const std::size_t x = size.find('x');
+  if (x == std::string::npos || !ReadPixels(std::string_view(size).substr(0, x), o.width) ||
+      !ReadPixels(std::string_view(size).substr(x + 1), o.height))
+    throw boost::program_options::error("--size must be WIDTHxHEIGHT with 16..8192 pixels each way (digits only), got '" +
+                                        size + "'");
   o.video = vm.count("video") > 0;
   return o;
 }
 
 void WriteFrames(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,
-                 const std::filesystem::path& out_dir, const FrameOptions& options) {
-  const std::filesystem::path frames = out_dir / "frames";
-  std::filesystem::remove_all(frames);  // no stale frames of an earlier, longer run
-  const int count = RenderTrajectory(scene, trajectory, frames.string(), options);
-  std::cout << "frames: " << count << " in " << frames.string() << " (" << options.width << "x" << options.height
-            << " at " << options.fps << " fps)\n";
+                 const std::filesystem::path& stage_dir, const std::filesystem::path& shown_dir,
+                 const FrameOptions& options) {
+  // The stage is fresh: no frames of an earlier, longer run to remove.
+  const int count = RenderTrajectory(scene, trajectory, (stage_dir / "frames").string(), options);
+  std::cout << "frames: " << count << " in " << (shown_dir / "frames").string() << " (" << options.width << "x"
+            << options.height << " at " << options.fps << " fps)\n";
   if (options.video) {
     std::string message;
-    render::EncodeVideo(frames.string(), options.fps, (out_dir / "video.mp4").string(), message);
-    std::cout << "video: " << message << "\n";
+    const render::VideoResult video = render::EncodeVideo((stage_dir / "frames").string(), options.fps,
+                                                          (stage_dir / "video.mp4").string(), message,
+                                                          [] { return StopSignal() != 0; });
+    if (video == render::VideoResult::kStopped) ThrowIfStopped();
+    std::cout << "video: " << (video == render::VideoResult::kWritten ? "wrote " + (shown_dir / "video.mp4").string() : message)
+              << "\n";
   }
 }
 
 std::vector<sim::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& ha) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::string line;
-  std::getline(in, line);
-  const int n = ha.StateDimension(), m = ha.InputDimension();
-  std::vector<sim::TrajectoryPoint> points;
-  for (int number = 2; std::getline(in, line); ++number) {
-    std::stringstream cells(line);
-    std::string cell;
-    std::vector<std::string> fields;
-    while (std::getline(cells, cell, ',')) fields.push_back(cell);
-    if (static_cast<int>(fields.size()) != 2 + n + m)
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected " + std::to_string(2 + n + m) +
-                               " fields, got " + std::to_string(fields.size()));
-    sim::TrajectoryPoint p{0, ha.FindLocation(fields[1]), sim::Vector(n), sim::Vector(m)};
-    if (p.location < 0) throw std::runtime_error(path + ":" + std::to_string(number) + ": unknown location '" + fields[1] + "'");
-    try {
-      p.t = std::stod(fields[0]);
-      for (int d = 0; d < n; ++d) p.x[d] = std::stod(fields[2 + d]);
-      for (int d = 0; d < m; ++d) p.u[d] = std::stod(fields[2 + n + d]);
-    } catch (const std::exception&) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number in '" + line + "'");
-    }
-    points.push_back(std::move(p));
-  }
-  return points;
+  // 1 GB: far above any run's (about 100 bytes a row), far below what would exhaust memory.
+  return ParseTrajectory(ReadRunFile(path, std::size_t{1} << 30), path, ha);
 }
 
 }  // namespace anticipate::app

@@ -19,20 +19,30 @@ struct FrameOptions {
   bool video = false;     // also DIR/video.mp4 where ffmpeg is installed
 };
 
+// At most this many frames a run (a bad time or --fps must not fill the disk).
+inline constexpr int kMaxFrames = 100000;
+
 // Renders `trajectory` into frames_dir/000000.png ...; returns the number of frames.
-// Prints progress to stderr on a terminal. Throws on a scene without a world.
+// Prints progress to stderr on a terminal. Throws on a scene without a world or
+// more than kMaxFrames frames; throws Interrupted (app/stop.h) between frames on a
+// stop signal.
 int RenderTrajectory(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,
                      const std::string& frames_dir, const FrameOptions& options);
 
-// --fps, --size and --video as `solve` and `render` take them; throws
-// boost::program_options::error on a bad value.
+// --fps (0.1..1000), --size (WIDTHxHEIGHT, 16..8192 each, digits only) and --video
+// as `solve` and `render` take them; throws boost::program_options::error naming the
+// value and the range.
 FrameOptions ParseFrameOptions(const boost::program_options::variables_map& vm);
 
-// Renders DIR/frames/ afresh (and DIR/video.mp4 with options.video) and reports it.
+// Renders stage_dir/frames/ (and stage_dir/video.mp4 with options.video) and reports
+// them under the names they get in `shown_dir` once the run is in place. A failed
+// video throws std::runtime_error; a stop signal throws Interrupted.
 void WriteFrames(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,
-                 const std::filesystem::path& out_dir, const FrameOptions& options);
+                 const std::filesystem::path& stage_dir, const std::filesystem::path& shown_dir,
+                 const FrameOptions& options);
 
-// Reads a trajectory.csv written by `solve`. Throws std::runtime_error naming the line.
+// Reads a trajectory.csv written by `solve` (app/run_files.h ParseTrajectory: every
+// number checked; errors name file, line and column).
 std::vector<sim::TrajectoryPoint> ReadTrajectory(const std::string& path, const sim::HybridAutomaton& automaton);
 
 }  // namespace anticipate::app

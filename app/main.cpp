@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/run_folder.h"
+#include "app/stop.h"
 
 namespace po = boost::program_options;
 
@@ -58,10 +60,22 @@ int main(int argc, char** argv) {
     std::cerr << "anticipate: unknown command '" << command << "'\n";
     PrintUsage();
     return 2;
+  } catch (const anticipate::app::Interrupted& e) {
+    std::cerr << "anticipate " << command << ": " << e.what() << "; outputs are left as they were\n";
+    return 128 + e.signal();
+  } catch (const anticipate::app::FolderBusy& e) {
+    std::cerr << "anticipate " << command << ": " << e.what() << "\n";
+    return 5;
   } catch (const po::error& e) {
     std::cerr << "anticipate " << command << ": " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
+    // A failure after a stop request (a write cut short, a killed child) is the stop.
+    if (const int signal = anticipate::app::StopSignal()) {
+      std::cerr << "anticipate " << command << ": stopped by signal " << signal << " (" << e.what()
+                << "); outputs are left as they were\n";
+      return 128 + signal;
+    }
     std::cerr << "anticipate " << command << ": error: " << e.what() << "\n";
     return 1;
   }

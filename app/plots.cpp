@@ -1,11 +1,11 @@
 #include "app/plots.h"
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "app/stop.h"
 #include "experiment/atomic_file.h"
 #include "learning/linear_model.h"
 #include "render/video.h"
@@ -25,7 +25,7 @@ std::pair<int, int> SliceDims(const sim::Location& z, int n) {
 
 std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
                        const learning::Run& learner, const learning::SolveResult& result,
-                       const std::string& plots_dir) {
+                       const std::string& plots_dir, const std::string& shown_dir) {
   namespace fs = std::filesystem;
   const auto& ha = scene.automaton;
   const int n = ha.StateDimension();
@@ -94,10 +94,14 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
            << " [" << ha.variables[d].unit << "]'";
   script << "\n";
   experiment::WriteFileAtomically(fs::path(plots_dir) / "plots.gp", script.str());
-  if (!render::ProgramOnPath("gnuplot")) return "plots: data and plots.gp in " + plots_dir + "; gnuplot is not installed, so no PNGs";
-  const std::string cmd = "cd '" + plots_dir + "' && gnuplot plots.gp 2> gnuplot.log";
-  if (std::system(cmd.c_str()) != 0) return "plots: gnuplot failed, see " + plots_dir + "/gnuplot.log";
-  return "plots: " + std::to_string(panel) + " value-function slices and states.png in " + plots_dir;
+  if (!render::ProgramOnPath("gnuplot"))
+    return "plots: data and plots.gp in " + shown_dir + "; gnuplot is not installed, so no PNGs";
+  const render::ProgramRun gnuplot = render::RunProgram({"gnuplot", "plots.gp"}, plots_dir,
+                                                        (fs::path(plots_dir) / "gnuplot.log").string(),
+                                                        [] { return StopSignal() != 0; });
+  if (gnuplot.stopped) ThrowIfStopped();
+  if (!gnuplot.Succeeded()) return "plots: gnuplot failed, see " + shown_dir + "/gnuplot.log";
+  return "plots: " + std::to_string(panel) + " value-function slices and states.png in " + shown_dir;
 }
 
 }  // namespace anticipate::app

@@ -10,9 +10,12 @@
 
 namespace anticipate::app {
 
-// Returns a one-line report (what was written, or why the PNGs were not drawn).
+// Writes into `plots_dir`; returns a one-line report naming `shown_dir` (where the
+// folder will be once the run is in place): what was written, or why the PNGs were
+// not drawn. gnuplot runs through render::RunProgram; a stop signal ends it and
+// throws Interrupted (app/stop.h).
 std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
                        const learning::Run& learner, const learning::SolveResult& result,
-                       const std::string& plots_dir);
+                       const std::string& plots_dir, const std::string& shown_dir);
 
 }  // namespace anticipate::app

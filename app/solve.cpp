@@ -10,12 +10,16 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "app/commands.h"
 #include "app/frames.h"
 #include "app/plots.h"
 #include "app/report.h"
+#include "app/run_folder.h"
+#include "app/stop.h"
 #include "experiment/atomic_file.h"
 #include "experiment/execute.h"
 #include "scenes/scene_ref.h"
@@ -27,6 +31,7 @@ using nlohmann::json;
 namespace anticipate::app {
 
 int RunSolve(const std::vector<std::string>& args) {
+  InstallStopHandlers();
   po::options_description options("options");
   options.add_options()("backend", po::value<std::string>()->default_value("bullet"),
                         ("plant: " + sim::PlantNameList()).c_str())(
@@ -62,12 +67,10 @@ int RunSolve(const std::vector<std::string>& args) {
   const FrameOptions frame_options = ParseFrameOptions(vm);
   if ((vm.count("frames") || vm.count("frames-all") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
     throw po::error("--frames, --frames-all, --video and --plots need --out DIR");
-  std::filesystem::path out_dir;
+  std::filesystem::path out_dir, shown_dir;  // absolute; as given, for messages
   if (vm.count("out")) {
-    out_dir = vm["out"].as<std::string>();
-    if (out_dir.empty()) throw po::error("--out must name a folder");
-    if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
-      throw po::error("--out '" + out_dir.string() + "' exists and is not a folder");
+    out_dir = CheckOutFolder(vm["out"].as<std::string>(), /*replaces_run=*/true);
+    shown_dir = vm["out"].as<std::string>();
   }
 
   const auto scene = scenes::LoadSceneRef(spec.scene);
@@ -78,25 +81,36 @@ int RunSolve(const std::vector<std::string>& args) {
   }
   if ((vm.count("frames") || vm.count("frames-all")) && !scene->world.present)
     throw po::error("--frames and --frames-all need a scene with a world: section");
-  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+  // The outputs as a set: locked, written into a staging folder beside --out, swapped
+  // into place at the end (app/run_folder.h). Everything of an earlier run is replaced.
+  std::optional<OutputLock> lock;
+  std::optional<StagedRun> staged;
+  std::filesystem::path stage;
+  if (!out_dir.empty()) {
+    lock.emplace(out_dir);
+    staged.emplace(*lock, std::set<std::string>{"summary.json", "trace.jsonl", "trajectory.csv", "frames", "frames_all",
+                                                "video.mp4", "plots"});
+    stage = staged->path();
+  }
 
   const auto& sga = scene->sga;
   experiment::ExecuteOptions run_options;
   int trials_rendered = 0;
   if (vm.count("frames-all")) {
-    std::filesystem::remove_all(out_dir / "frames_all");
     run_options.on_trial = [&](int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>& points) {
+      ThrowIfStopped();
       if (points.empty()) return;
       std::ostringstream name;
       name << std::setfill('0') << std::setw(3) << iteration << "_" << sga.states[sga.edges[edge].from].name << "-"
            << sga.states[sga.edges[edge].to].name << "_" << std::setw(4) << trial;
-      RenderTrajectory(*scene, points, (out_dir / "frames_all" / name.str()).string(), frame_options);
+      RenderTrajectory(*scene, points, (stage / "frames_all" / name.str()).string(), frame_options);
       ++trials_rendered;
     };
   }
   const bool tty = isatty(STDERR_FILENO);
   int max_iterations = 0;
   run_options.on_iteration = [&](const learning::IterationRecord& it) {
+    ThrowIfStopped();  // between iterations: a stop signal ends the run here
     if (!quiet) {
       std::cout << "iteration " << it.iteration << ": sequence " << SequenceText(sga, it.sequence) << "\n";
       PrintValueTable(std::cout, sga, {it.values}, {it.sequence}, {"W^" + std::to_string(it.iteration - 1)});
@@ -125,14 +139,18 @@ int RunSolve(const std::vector<std::string>& args) {
             << output.trace_hash << "\n";
 
   if (!out_dir.empty()) {
-    experiment::WriteFileAtomically(out_dir / "trace.jsonl", output.trace_text);
-    experiment::WriteFileAtomically(out_dir / "trajectory.csv", output.trajectory_text);
-    experiment::WriteFileAtomically(out_dir / "summary.json", experiment::SummaryJson(output, wall).dump(2) + "\n");
+    experiment::WriteFileAtomically(stage / "trace.jsonl", output.trace_text);
+    experiment::WriteFileAtomically(stage / "trajectory.csv", output.trajectory_text);
+    experiment::WriteFileAtomically(stage / "summary.json", experiment::SummaryJson(output, wall).dump(2) + "\n");
     if (vm.count("frames") || vm.count("frames-all") || vm.count("video"))
-      WriteFrames(*scene, result.trajectory, out_dir, frame_options);
+      WriteFrames(*scene, result.trajectory, stage, shown_dir, frame_options);
     if (vm.count("frames-all"))
-      std::cout << "frames-all: " << trials_rendered << " trials in " << (out_dir / "frames_all").string() << "\n";
-    if (vm.count("plots")) std::cout << WritePlots(*scene, sga, *output.run, result, (out_dir / "plots").string()) << "\n";
+      std::cout << "frames-all: " << trials_rendered << " trials in " << (shown_dir / "frames_all").string() << "\n";
+    if (vm.count("plots"))
+      std::cout << WritePlots(*scene, sga, *output.run, result, (stage / "plots").string(), (shown_dir / "plots").string())
+                << "\n";
+    ThrowIfStopped();  // the last moment a stop signal keeps the old run
+    staged->Commit();
   }
   return result.solved ? 0 : 3;
 }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -159,6 +160,12 @@ json SummaryJson(const RunOutput& o, double wall) {
   const auto& ha = o.scene->automaton;
   json summary;
   summary["scene"] = o.record.spec.scene;
+  // A scene file also by its absolute path, so that `render DIR` finds it from any
+  // folder (the reference as given may be relative). Family instances and chainN
+  // are no files.
+  std::error_code error;
+  if (!scenes::IsFamilyRef(o.record.spec.scene) && std::filesystem::is_regular_file(o.record.spec.scene, error))
+    summary["scene_file"] = std::filesystem::absolute(o.record.spec.scene, error).lexically_normal().string();
   summary["scene_name"] = o.scene->name;
   summary["solved"] = r.solved;
   summary["status"] = learning::ToString(r.status);

@@ -31,8 +31,15 @@ void WritePng(const std::string& path, const Image& image) {
     png_write_row(png, const_cast<png_bytep>(&image.rgb[static_cast<std::size_t>(y) * image.width * 3]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(file) != 0) throw std::runtime_error("cannot write " + tmp);
-  std::filesystem::rename(tmp, path);
+  // A full disk may show only here (buffered writes); no temporary survives a failure.
+  if (std::fclose(file) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  }
 }
 
 Image ReadPng(const std::string& path) {

@@ -1,10 +1,15 @@
 #pragma once
 // Running the `anticipate` program from a test, as a user would.
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace anticipate::testing {
 
@@ -13,8 +18,9 @@ struct CommandRun {
   std::string output;  // stdout and stderr
 };
 
-inline CommandRun Anticipate(const std::string& args) {
-  const std::string command = std::string(ANTICIPATE_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line (sh -c), stdout and stderr captured.
+inline CommandRun Shell(const std::string& line) {
+  const std::string command = "( " + line + " ) 2>&1";
   CommandRun run{-1, ""};
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
@@ -23,6 +29,44 @@ inline CommandRun Anticipate(const std::string& args) {
   const int status = pclose(pipe);
   run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
+}
+
+inline CommandRun Anticipate(const std::string& args) { return Shell(std::string(ANTICIPATE_BINARY) + " " + args); }
+
+// Starts `anticipate args...` without waiting (no shell: the pid is the program's),
+// stdout and stderr to `log`, with `path_prefix:` before PATH if given. Returns the
+// pid, or -1.
+inline pid_t StartAnticipate(const std::vector<std::string>& args, const std::string& log,
+                             const std::string& path_prefix = "") {
+  std::vector<std::string> argv = {ANTICIPATE_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> raw;
+  for (auto& a : argv) raw.push_back(a.data());
+  raw.push_back(nullptr);
+  const char* old_path = std::getenv("PATH");
+  const std::string path = path_prefix.empty() ? std::string(old_path ? old_path : "")
+                                               : path_prefix + ":" + (old_path ? old_path : "");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+    }
+    setenv("PATH", path.c_str(), 1);
+    execv(raw[0], raw.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits for a process started by StartAnticipate: its exit code, or 128 + the
+// signal that ended it (as a shell reports it).
+inline int WaitExit(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
 }
 
 // The whole file, or "" when it cannot be read.
