@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -35,14 +36,10 @@ namespace {
 std::vector<int> SplitInts(const std::string& option, const std::string& list, int lo, int hi) {
   std::vector<int> out;
   for (const auto& item : SplitList(list)) {
-    std::size_t used = 0;
+    // The whole item, decimal digits (no spaces, no wrap-around): from_chars.
     int v = 0;
-    try {
-      v = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || v < lo || v > hi)
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (error != std::errc() || end != item.data() + item.size() || v < lo || v > hi)
       throw po::error(option + ": '" + item + "' is not an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
     out.push_back(v);
   }

@@ -1,5 +1,6 @@
 #include "app/plots.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -20,6 +21,30 @@ std::pair<int, int> SliceDims(const sim::Location& z, int n) {
     if (std::find(order.begin(), order.end(), d) == order.end()) order.push_back(d);
   return {order[0], order.size() > 1 ? order[1] : order[0]};
 }
+
+// Scene names are free text: in a file name only [A-Za-z0-9._+-] is kept (no '/',
+// so nothing is written outside the folder) ...
+std::string FileStem(const std::string& name) {
+  std::string out;
+  for (char c : name)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' || c == '.' ? c : '_';
+  return out;
+}
+
+// ... and in the gnuplot script text goes in single quotes, where gnuplot performs no
+// substitution (backquotes would run a command); a quote is doubled, and control
+// characters (a newline would end the command), '`' and '@' are replaced.
+std::string Quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'') out += "''";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '`' || c == '@') out += '?';
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string AxisLabel(const sim::StateVariable& v) { return Quoted(v.name + " [" + v.unit + "]"); }
 
 }  // namespace
 
@@ -44,7 +69,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     if (!v || !v->HasTarget()) continue;
     const sim::Location& z = ha.locations[e.location];
     const auto [dx, dy] = SliceDims(z, n);
-    const std::string name = sga.states[e.from].name + "_" + sga.states[e.to].name;
+    const std::string name = FileStem(sga.states[e.from].name + "_" + sga.states[e.to].name);
     std::ostringstream grid;
     grid << std::setprecision(8);
     constexpr int kCells = 60;
@@ -64,10 +89,10 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     experiment::WriteFileAtomically(fs::path(plots_dir) / ("trajectory_" + name + ".dat"), path.str());
     const char letter = static_cast<char>('a' + panel++);
     script << "set output 'v_" << name << ".png'\n"
-           << "set title 'Fig. 6(" << letter << "): V of subtask " << sga.states[e.from].name << " -> "
-           << sga.states[e.to].name << " in " << z.name << " (others at the entry state)'\n"
-           << "set xlabel '" << ha.variables[dx].name << " [" << ha.variables[dx].unit << "]'\n"
-           << "set ylabel '" << ha.variables[dy].name << " [" << ha.variables[dy].unit << "]'\n"
+           << "set title "
+           << Quoted(std::string("Fig. 6(") + letter + "): V of subtask " + sga.states[e.from].name + " -> " +
+                     sga.states[e.to].name + " in " + z.name + " (others at the entry state)")
+           << "\nset xlabel " << AxisLabel(ha.variables[dx]) << "\nset ylabel " << AxisLabel(ha.variables[dy]) << "\n"
            << "set cblabel 'V'\nset view map\nset pm3d map\nset palette rgb 33,13,10\nunset key\n"
            << "splot 'v_" << name << ".dat' using 1:2:3 with pm3d, 'trajectory_" << name
            << ".dat' using 1:2:(0) with lines lw 3 lc rgb 'black'\n"
@@ -90,8 +115,8 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
   for (double t : switches) script << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
   script << "plot ";
   for (int d = 0; d < n; ++d)
-    script << (d ? ", " : "") << "'states.dat' using 1:" << d + 2 << " with lines lw 2 title '" << ha.variables[d].name
-           << " [" << ha.variables[d].unit << "]'";
+    script << (d ? ", " : "") << "'states.dat' using 1:" << d + 2 << " with lines lw 2 title "
+           << AxisLabel(ha.variables[d]);
   script << "\n";
   experiment::WriteFileAtomically(fs::path(plots_dir) / "plots.gp", script.str());
   if (!render::ProgramOnPath("gnuplot"))

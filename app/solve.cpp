@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -103,7 +104,11 @@ int RunSolve(const std::vector<std::string>& args) {
       std::ostringstream name;
       name << std::setfill('0') << std::setw(3) << iteration << "_" << sga.states[sga.edges[edge].from].name << "-"
            << sga.states[sga.edges[edge].to].name << "_" << std::setw(4) << trial;
-      RenderTrajectory(*scene, points, (stage / "frames_all" / name.str()).string(), frame_options);
+      // Names come from the scene: no '/' or '..' may take a folder outside frames_all.
+      std::string folder = name.str();
+      for (char& c : folder)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '+') c = '_';
+      RenderTrajectory(*scene, points, (stage / "frames_all" / folder).string(), frame_options);
       ++trials_rendered;
     };
   }

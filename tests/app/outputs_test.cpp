@@ -46,12 +46,15 @@ std::string Fresh(const std::string& name) {
   return dir;
 }
 
-// The learning takes a while (no early stopping) and the frames are small: a run is
-// about a second, with time in every phase (learning, frames, video).
-std::vector<std::string> RunArgs(const std::string& dir, int seed) {
-  return {"solve", kScene, "--backend", "analytic", "-q", "--set", "early_stopping=false", "--seed",
-          std::to_string(seed), "--frames", "--video", "--fps", seed == 1 ? "20" : "30", "--size",
-          seed == 1 ? "48x36" : "64x48", "--out", dir};
+// A short run with small frames and a video (0.4 s here, 1.4 s in the sanitizer
+// build); `slow`: without early stopping the learning takes most of a second (6 s
+// in the sanitizer build), so that a signal can also land there.
+std::vector<std::string> RunArgs(const std::string& dir, int seed, bool slow = false) {
+  std::vector<std::string> args = {"solve", kScene, "--backend", "analytic", "-q", "--seed", std::to_string(seed),
+                                   "--frames", "--video", "--fps", seed == 1 ? "20" : "30", "--size",
+                                   seed == 1 ? "48x36" : "64x48", "--out", dir};
+  if (slow) args.insert(args.end(), {"--set", "early_stopping=false"});
+  return args;
 }
 std::string Joined(const std::vector<std::string>& args) {
   std::string out;
@@ -165,15 +168,15 @@ std::string FakeFfmpeg(const std::string& name, const std::string& body) {
 TEST(Outputs, KilledAtAnyMomentTheFolderHoldsOneCompleteRunAndNoChild) {
   const std::string dir = Fresh("killed");
   const auto start = std::chrono::steady_clock::now();
-  ASSERT_EQ(WaitExit(StartAnticipate(RunArgs(dir, 1), dir + "-log")), 0) << ReadFile(dir + "-log");
+  ASSERT_EQ(WaitExit(StartAnticipate(RunArgs(dir, 1, true), dir + "-log")), 0) << ReadFile(dir + "-log");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(CompleteRunSeed(dir), 1);
   // Reruns (seed 2) stopped at moments across learning, frames and the video, as a
   // share of the first run's wall time; one by Ctrl-C (SIGINT), the others SIGTERM.
   int held = 1;
-  for (const double share : {0.05, 0.3, 0.6, 0.85, 1.0}) {
-    const int signal = share == 0.3 ? SIGINT : SIGTERM;
-    const pid_t pid = StartAnticipate(RunArgs(dir, 2), dir + "-log");
+  for (const double share : {0.1, 0.4, 0.75, 0.9, 1.0}) {
+    const int signal = share == 0.4 ? SIGINT : SIGTERM;
+    const pid_t pid = StartAnticipate(RunArgs(dir, 2, true), dir + "-log");
     std::this_thread::sleep_for(std::chrono::duration<double>(share * seconds));
     kill(pid, signal);
     const int code = WaitExit(pid);
@@ -193,7 +196,7 @@ TEST(Outputs, KilledAtAnyMomentTheFolderHoldsOneCompleteRunAndNoChild) {
 TEST(Outputs, ASecondRunIntoTheSameFolderIsRefused) {
   const std::string dir = Fresh("two");
   ASSERT_EQ(WaitExit(StartAnticipate(RunArgs(dir, 1), dir + "-log")), 0) << ReadFile(dir + "-log");
-  const pid_t first = StartAnticipate(RunArgs(dir, 2), dir + "-log");
+  const pid_t first = StartAnticipate(RunArgs(dir, 2, true), dir + "-log");
   // Held still once it holds the lock, so that the second run surely overlaps it.
   if (!WaitUntil([&] { return ReadFile(dir + ".lock") == std::to_string(first) + "\n"; }, 30)) {
     kill(first, SIGKILL);
