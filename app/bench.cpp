@@ -8,14 +8,17 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <memory>
 #include <sstream>
 #include <thread>
 
 #include "app/commands.h"
+#include "app/run_folder.h"
 #include "experiment/aggregate.h"
 #include "experiment/atomic_file.h"
 #include "experiment/execute.h"
@@ -33,14 +36,10 @@ namespace {
 std::vector<int> SplitInts(const std::string& option, const std::string& list, int lo, int hi) {
   std::vector<int> out;
   for (const auto& item : SplitList(list)) {
-    std::size_t used = 0;
+    // The whole item, decimal digits (no spaces, no wrap-around): from_chars.
     int v = 0;
-    try {
-      v = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || v < lo || v > hi)
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (error != std::errc() || end != item.data() + item.size() || v < lo || v > hi)
       throw po::error(option + ": '" + item + "' is not an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
     out.push_back(v);
   }
@@ -212,6 +211,8 @@ int RunBench(const std::vector<std::string>& args) {
       throw po::error("--out '" + out_dir.string() + "' exists and is not a folder");
     std::filesystem::create_directories(out_dir);
   }
+  std::optional<OutputLock> lock;  // one sweep at a time into a folder: exit 5 for a second
+  if (!out_dir.empty()) lock.emplace(out_dir);
 
   Bench bench(threads, out_dir);
   // Load (and check) every scene first: a bad file or setting fails before any run.

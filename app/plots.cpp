@@ -1,11 +1,12 @@
 #include "app/plots.h"
 
-#include <cstdlib>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "app/stop.h"
 #include "experiment/atomic_file.h"
 #include "learning/linear_model.h"
 #include "render/video.h"
@@ -21,11 +22,35 @@ std::pair<int, int> SliceDims(const sim::Location& z, int n) {
   return {order[0], order.size() > 1 ? order[1] : order[0]};
 }
 
+// Scene names are free text: in a file name only [A-Za-z0-9._+-] is kept (no '/',
+// so nothing is written outside the folder) ...
+std::string FileStem(const std::string& name) {
+  std::string out;
+  for (char c : name)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '+' || c == '.' ? c : '_';
+  return out;
+}
+
+// ... and in the gnuplot script text goes in single quotes, where gnuplot performs no
+// substitution (backquotes would run a command); a quote is doubled, and control
+// characters (a newline would end the command), '`' and '@' are replaced.
+std::string Quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'') out += "''";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '`' || c == '@') out += '?';
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string AxisLabel(const sim::StateVariable& v) { return Quoted(v.name + " [" + v.unit + "]"); }
+
 }  // namespace
 
 std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
                        const learning::Run& learner, const learning::SolveResult& result,
-                       const std::string& plots_dir) {
+                       const std::string& plots_dir, const std::string& shown_dir) {
   namespace fs = std::filesystem;
   const auto& ha = scene.automaton;
   const int n = ha.StateDimension();
@@ -44,7 +69,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     if (!v || !v->HasTarget()) continue;
     const sim::Location& z = ha.locations[e.location];
     const auto [dx, dy] = SliceDims(z, n);
-    const std::string name = sga.states[e.from].name + "_" + sga.states[e.to].name;
+    const std::string name = FileStem(sga.states[e.from].name + "_" + sga.states[e.to].name);
     std::ostringstream grid;
     grid << std::setprecision(8);
     constexpr int kCells = 60;
@@ -64,10 +89,10 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     experiment::WriteFileAtomically(fs::path(plots_dir) / ("trajectory_" + name + ".dat"), path.str());
     const char letter = static_cast<char>('a' + panel++);
     script << "set output 'v_" << name << ".png'\n"
-           << "set title 'Fig. 6(" << letter << "): V of subtask " << sga.states[e.from].name << " -> "
-           << sga.states[e.to].name << " in " << z.name << " (others at the entry state)'\n"
-           << "set xlabel '" << ha.variables[dx].name << " [" << ha.variables[dx].unit << "]'\n"
-           << "set ylabel '" << ha.variables[dy].name << " [" << ha.variables[dy].unit << "]'\n"
+           << "set title "
+           << Quoted(std::string("Fig. 6(") + letter + "): V of subtask " + sga.states[e.from].name + " -> " +
+                     sga.states[e.to].name + " in " + z.name + " (others at the entry state)")
+           << "\nset xlabel " << AxisLabel(ha.variables[dx]) << "\nset ylabel " << AxisLabel(ha.variables[dy]) << "\n"
            << "set cblabel 'V'\nset view map\nset pm3d map\nset palette rgb 33,13,10\nunset key\n"
            << "splot 'v_" << name << ".dat' using 1:2:3 with pm3d, 'trajectory_" << name
            << ".dat' using 1:2:(0) with lines lw 3 lc rgb 'black'\n"
@@ -90,14 +115,18 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
   for (double t : switches) script << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
   script << "plot ";
   for (int d = 0; d < n; ++d)
-    script << (d ? ", " : "") << "'states.dat' using 1:" << d + 2 << " with lines lw 2 title '" << ha.variables[d].name
-           << " [" << ha.variables[d].unit << "]'";
+    script << (d ? ", " : "") << "'states.dat' using 1:" << d + 2 << " with lines lw 2 title "
+           << AxisLabel(ha.variables[d]);
   script << "\n";
   experiment::WriteFileAtomically(fs::path(plots_dir) / "plots.gp", script.str());
-  if (!render::ProgramOnPath("gnuplot")) return "plots: data and plots.gp in " + plots_dir + "; gnuplot is not installed, so no PNGs";
-  const std::string cmd = "cd '" + plots_dir + "' && gnuplot plots.gp 2> gnuplot.log";
-  if (std::system(cmd.c_str()) != 0) return "plots: gnuplot failed, see " + plots_dir + "/gnuplot.log";
-  return "plots: " + std::to_string(panel) + " value-function slices and states.png in " + plots_dir;
+  if (!render::ProgramOnPath("gnuplot"))
+    return "plots: data and plots.gp in " + shown_dir + "; gnuplot is not installed, so no PNGs";
+  const render::ProgramRun gnuplot = render::RunProgram({"gnuplot", "plots.gp"}, plots_dir,
+                                                        (fs::path(plots_dir) / "gnuplot.log").string(),
+                                                        [] { return StopSignal() != 0; });
+  if (gnuplot.stopped) ThrowIfStopped();
+  if (!gnuplot.Succeeded()) return "plots: gnuplot failed, see " + shown_dir + "/gnuplot.log";
+  return "plots: " + std::to_string(panel) + " value-function slices and states.png in " + shown_dir;
 }
 
 }  // namespace anticipate::app
