@@ -11,10 +11,19 @@ endif()
 option(ANTICIPATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ANTICIPATE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANTICIPATE_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(ANTICIPATE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ANTICIPATE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ANTICIPATE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ANTICIPATE_FUZZ needs clang (CC=clang CXX=clang++)")
+  endif()
+  # Coverage and sanitizers in every library; libFuzzer's main only in fuzz/ targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -33,6 +42,10 @@ add_subdirectory(app)
 
 if(ANTICIPATE_BUILD_BENCH AND NOT ANTICIPATE_SANITIZE)
   add_subdirectory(bench)
+endif()
+
+if(ANTICIPATE_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(ANTICIPATE_BUILD_TESTS)

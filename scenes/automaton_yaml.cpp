@@ -12,7 +12,7 @@ using sim::Vector;
 void Check(const Field& root, const SceneSpec& spec, ScenePart part) { root.context().Check(Validate(spec, part)); }
 
 void ReadVariables(const Field& list, sim::HybridAutomaton& ha) {
-  for (const Field& item : list.Items()) {
+  for (const Field& item : list.Items(SceneLimits::kVariables)) {
     item.Keys({"name", "unit", "reach_tolerance"});
     sim::StateVariable v{item.Required("name").String(), "", 0.0};
     if (item.Child("unit").Present()) v.unit = item.Child("unit").String();
@@ -26,7 +26,7 @@ void ReadVariables(const Field& list, sim::HybridAutomaton& ha) {
 }
 
 void ReadInputs(const Field& list, sim::HybridAutomaton& ha) {
-  for (const Field& item : list.Items()) {
+  for (const Field& item : list.Items(SceneLimits::kInputs)) {
     item.Keys({"name", "unit", "max"});
     sim::Input u{item.Required("name").String(), "", 0};
     if (item.Child("unit").Present()) u.unit = item.Child("unit").String();
@@ -100,7 +100,7 @@ sim::LinearConstraint ReadConstraint(const Field& f) {
 
 std::vector<sim::LinearConstraint> ReadConstraints(const Field& f) {
   std::vector<sim::LinearConstraint> out;
-  for (const Field& item : f.Items()) out.push_back(ReadConstraint(item));
+  for (const Field& item : f.Items(SceneLimits::kConstraints)) out.push_back(ReadConstraint(item));
   return out;
 }
 
@@ -130,7 +130,7 @@ void ReadLinearRow(const Field& f, bool allow_inputs, int row, sim::Matrix& A, s
 
 void ReadLocations(const Field& list, const sim::Box* common, sim::HybridAutomaton& ha) {
   const int n = ha.StateDimension(), m = ha.InputDimension();
-  for (const Field& item : list.Items()) {
+  for (const Field& item : list.Items(SceneLimits::kLocations)) {
     item.Keys({"name", "description", "flow", "invariant", "constraints"});
     sim::Location z;
     z.name = item.Required("name").String();
@@ -156,7 +156,7 @@ int LocationIndex(const Field& f, const sim::HybridAutomaton& ha) {
 
 void ReadTransitions(const Field& list, sim::HybridAutomaton& ha) {
   const int n = ha.StateDimension();
-  for (const Field& item : list.Items()) {
+  for (const Field& item : list.Items(SceneLimits::kTransitions)) {
     item.Keys({"from", "to", "guard", "reset"});
     sim::Transition t;
     t.from = LocationIndex(item.Required("from"), ha);

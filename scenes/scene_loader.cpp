@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <yaml-cpp/depthguard.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,16 +12,40 @@
 
 namespace anticipate::scenes {
 
+namespace {
+
+SceneSpec ReadSpec(const YAML::Node& node, YamlContext& context);
+
+int LineOf(const YAML::Mark& mark, int fallback) { return mark.line >= 0 ? mark.line + 1 : fallback; }
+
+}  // namespace
+
 SceneSpec LoadSceneSpecFromString(const std::string& text, const std::string& origin) {
+  if (text.size() > SceneLimits::kFileBytes)
+    throw SceneError(origin + ": " + std::to_string(text.size()) + " bytes, larger than the limit of " +
+                     std::to_string(SceneLimits::kFileBytes) + " bytes for a scene file");
   YAML::Node node;
   try {
     node = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw SceneError(Printable(origin + ":" + std::to_string(LineOf(e.mark, 1)) + ": not valid YAML: nested deeper than " +
+                               std::to_string(e.depth() - 1) + " levels, the YAML reader's limit"));
   } catch (const YAML::Exception& e) {
-    std::ostringstream out;
-    out << origin << ":" << e.mark.line + 1 << ": not valid YAML: " << e.msg;
-    throw SceneError(out.str());
+    throw SceneError(Printable(origin + ":" + std::to_string(LineOf(e.mark, 1)) + ": not valid YAML: " + e.msg));
   }
   YamlContext context(origin);
+  try {
+    return ReadSpec(node, context);
+  } catch (const YAML::Exception& e) {
+    // The reader checks node types before converting, so this is a backstop: the
+    // library's own message, still with the file, line and the field being read.
+    context.Fail(LineOf(e.mark, context.last_line()), context.last_path(), "YAML error: " + e.msg);
+  }
+}
+
+namespace {
+
+SceneSpec ReadSpec(const YAML::Node& node, YamlContext& context) {
   const Field root(node, "", &context, 1);
   if (!node || node.IsNull()) root.Fail("the file is empty");
   root.Keys({"name", "description", "parameters", "variables", "inputs", "invariant", "locations", "transitions",
@@ -40,16 +67,34 @@ SceneSpec LoadSceneSpecFromString(const std::string& text, const std::string& or
   return spec;
 }
 
+}  // namespace
+
 std::shared_ptr<const Scene> LoadSceneFromString(const std::string& text, const std::string& origin) {
   return Compile(LoadSceneSpecFromString(text, origin), origin);
 }
 
-std::shared_ptr<const Scene> LoadScene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(path + ": cannot open the scene file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return LoadSceneFromString(buffer.str(), path);
+std::string ReadSceneFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!fs::exists(status))
+    throw SceneError(Printable(path + ": cannot open the scene file: " +
+                               (error ? error.message() : std::string("no such file"))));
+  // Only regular files: a directory reads as nothing, /dev/zero never ends.
+  if (fs::is_directory(status)) throw SceneError(Printable(path + ": is a directory, not a scene file"));
+  if (!fs::is_regular_file(status)) throw SceneError(Printable(path + ": not a regular file"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(Printable(path + ": cannot open the scene file"));
+  // Read at most one byte past the limit, whatever the size the file claims.
+  std::string text(SceneLimits::kFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > SceneLimits::kFileBytes)
+    throw SceneError(Printable(path + ": larger than the limit of " + std::to_string(SceneLimits::kFileBytes) +
+                               " bytes for a scene file"));
+  return text;
 }
+
+std::shared_ptr<const Scene> LoadScene(const std::string& path) { return LoadSceneFromString(ReadSceneFile(path), path); }
 
 }  // namespace anticipate::scenes

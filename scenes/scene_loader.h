@@ -11,6 +11,9 @@
 namespace anticipate::scenes {
 
 std::shared_ptr<const Scene> LoadScene(const std::string& path);
+// The text of a scene file: a regular file of at most SceneLimits::kFileBytes
+// (scenes/validate.h); anything else throws a SceneError naming the path.
+std::string ReadSceneFile(const std::string& path);
 // `origin` names the text in messages (a file name, or "<inline>").
 std::shared_ptr<const Scene> LoadSceneFromString(const std::string& text, const std::string& origin = "<inline>");
 

@@ -36,6 +36,17 @@ bool SameGuard(const std::vector<sim::LinearConstraint>& a, const std::vector<si
 
 std::string At(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 bool Positive(double v) { return std::isfinite(v) && v > 0; }
+bool Huge(double v) { return std::isfinite(v) && std::abs(v) > SceneLimits::kMagnitude; }
+template <class M>
+bool AnyHuge(const M& m) { return m.allFinite() && (m.array().abs() > SceneLimits::kMagnitude).any(); }
+std::string TooLarge() { return "magnitude larger than the limit of " + Str(SceneLimits::kMagnitude); }
+// A count over its limit: one issue, and the caller skips the per-item checks (some
+// are quadratic in the count).
+bool TooMany(std::size_t count, std::size_t limit, const char* what, const std::string& path, Issues& out) {
+  if (count <= limit) return false;
+  out.push_back({path, std::to_string(count) + " " + what + ", more than the " + std::to_string(limit) + " allowed"});
+  return true;
+}
 bool InRange(int index, std::size_t size) { return index >= 0 && static_cast<std::size_t>(index) < size; }
 std::string UnknownIndex(const char* what, int index, std::size_t size) {
   return std::string("unknown ") + what + " index " + std::to_string(index) + " (there are " + std::to_string(size) + ")";
@@ -49,13 +60,17 @@ void CheckConstraint(const sim::LinearConstraint& c, long n, const std::string& 
   }
   if (!c.a.allFinite()) out.push_back({path + ".terms", "coefficients must be finite numbers"});
   else if (c.a.isZero()) out.push_back({path + ".terms", "all coefficients are zero"});
+  else if (AnyHuge(c.a)) out.push_back({path + ".terms", "a coefficient has a " + TooLarge()});
   if (std::isnan(c.lo) || std::isnan(c.hi)) out.push_back({path, "bounds must be numbers"});
+  else if (Huge(c.lo) || Huge(c.hi))
+    out.push_back({path, "bounds lo = " + Str(c.lo) + ", hi = " + Str(c.hi) + ": " + TooLarge()});
   else if (std::isinf(c.lo) && std::isinf(c.hi) && c.lo < c.hi) out.push_back({path, "give 'lo', 'hi' or 'equals'"});
   else if (c.lo > c.hi) out.push_back({path, "inverted bounds lo = " + Str(c.lo) + " > hi = " + Str(c.hi)});
   else if (c.lo == c.hi) out.push_back({path, "empty bounds lo = hi = " + Str(c.lo) + "; use 'equals' with a 'tolerance'"});
 }
 
 void CheckVariables(const sim::HybridAutomaton& ha, Issues& out) {
+  if (TooMany(ha.variables.size(), SceneLimits::kVariables, "variables", "variables", out)) return;
   for (std::size_t i = 0; i < ha.variables.size(); ++i) {
     const sim::StateVariable& v = ha.variables[i];
     // 0 means "the learner's reach_tolerance"; the YAML layer rejects an explicit 0.
@@ -71,9 +86,11 @@ void CheckVariables(const sim::HybridAutomaton& ha, Issues& out) {
 }
 
 void CheckInputs(const sim::HybridAutomaton& ha, Issues& out) {
+  if (TooMany(ha.inputs.size(), SceneLimits::kInputs, "inputs", "inputs", out)) return;
   for (std::size_t i = 0; i < ha.inputs.size(); ++i) {
     const sim::Input& u = ha.inputs[i];
     if (!Positive(u.max)) out.push_back({At("inputs", i) + ".max", "input bound must be > 0, got " + Str(u.max)});
+    else if (Huge(u.max)) out.push_back({At("inputs", i) + ".max", "input bound " + Str(u.max) + ": " + TooLarge()});
     bool duplicate = ha.FindVariable(u.name) >= 0;
     for (std::size_t j = 0; j < i; ++j) duplicate = duplicate || ha.inputs[j].name == u.name;
     if (duplicate) out.push_back({At("inputs", i) + ".name", "duplicate name '" + u.name + "'"});
@@ -83,6 +100,7 @@ void CheckInputs(const sim::HybridAutomaton& ha, Issues& out) {
 
 void CheckLocations(const sim::HybridAutomaton& ha, Issues& out) {
   const long n = ha.StateDimension(), m = ha.InputDimension();
+  if (TooMany(ha.locations.size(), SceneLimits::kLocations, "locations", "locations", out)) return;
   for (std::size_t i = 0; i < ha.locations.size(); ++i) {
     const sim::Location& z = ha.locations[i];
     const std::string path = At("locations", i);
@@ -95,8 +113,12 @@ void CheckLocations(const sim::HybridAutomaton& ha, Issues& out) {
       out.push_back({path + ".flow", "flow of location '" + z.name + "' has wrong dimensions"});
     else if (!z.A.allFinite() || !z.B.allFinite() || !z.c.allFinite())
       out.push_back({path + ".flow", "flow of location '" + z.name + "' has a coefficient that is not a finite number"});
+    else if (AnyHuge(z.A) || AnyHuge(z.B) || AnyHuge(z.c))
+      out.push_back({path + ".flow", "flow of location '" + z.name + "' has a coefficient with a " + TooLarge()});
     const Issues box = ValidateBox(z.invariant, ha.variables, path + ".invariant");
     out.insert(out.end(), box.begin(), box.end());
+    if (TooMany(z.invariant_constraints.size(), SceneLimits::kConstraints, "constraints", path + ".constraints", out))
+      continue;
     for (std::size_t j = 0; j < z.invariant_constraints.size(); ++j)
       CheckConstraint(z.invariant_constraints[j], n, At(path + ".constraints", j), out);
   }
@@ -106,6 +128,7 @@ void CheckLocations(const sim::HybridAutomaton& ha, Issues& out) {
 void CheckTransitions(const sim::HybridAutomaton& ha, Issues& out) {
   const long n = ha.StateDimension();
   const std::size_t nz = ha.locations.size();
+  if (TooMany(ha.transitions.size(), SceneLimits::kTransitions, "transitions", "transitions", out)) return;
   for (std::size_t i = 0; i < ha.transitions.size(); ++i) {
     const sim::Transition& t = ha.transitions[i];
     const std::string path = At("transitions", i);
@@ -121,12 +144,15 @@ void CheckTransitions(const sim::HybridAutomaton& ha, Issues& out) {
         out.push_back({path, "duplicate transition"});
         break;
       }
+    if (TooMany(t.guard_constraints.size(), SceneLimits::kConstraints, "constraints", path + ".guard", out)) continue;
     for (std::size_t j = 0; j < t.guard_constraints.size(); ++j)
       CheckConstraint(t.guard_constraints[j], n, At(path + ".guard", j), out);
     if (t.reset.map.rows() != n || t.reset.map.cols() != n || t.reset.offset.size() != n)
       out.push_back({path + ".reset", "reset has wrong dimensions"});
     else if (!t.reset.map.allFinite() || !t.reset.offset.allFinite())
       out.push_back({path + ".reset", "reset has a coefficient that is not a finite number"});
+    else if (AnyHuge(t.reset.map) || AnyHuge(t.reset.offset))
+      out.push_back({path + ".reset", "reset has a coefficient with a " + TooLarge()});
     if (out.size() != before) continue;
     // The guard, within the source invariant, must not be empty.
     if (!learning::PointIn(ha.Guard(static_cast<int>(i))))
@@ -171,6 +197,8 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
   const sim::WorldSpec& w = spec.world;
   const sim::HybridAutomaton& ha = spec.automaton;
   if (!w.present) return;
+  if (TooMany(w.bodies.size(), SceneLimits::kBodies, "bodies", "world.bodies", out)) return;
+  if (TooMany(w.joints.size(), SceneLimits::kJoints, "joints", "world.joints", out)) return;
   if (!Positive(w.time_step)) out.push_back({"world.time_step", "must be > 0, got " + Str(w.time_step)});
   else if (w.time_step > 0.1) out.push_back({"world.time_step", "must be <= 0.1 s, got " + Str(w.time_step)});
   if (!w.table_size.allFinite() || (w.table_size.array() <= 0).any())
@@ -281,6 +309,7 @@ std::vector<ValidationIssue> ValidateBox(const sim::Box& box, const std::vector<
     if (!std::isfinite(lo) || !std::isfinite(hi)) out.push_back({where, "interval " + text.str() + " is not finite"});
     else if (lo > hi) out.push_back({where, "inverted interval " + text.str()});
     else if (lo == hi) out.push_back({where, "empty interval " + text.str()});
+    else if (Huge(lo) || Huge(hi)) out.push_back({where, "interval " + text.str() + ": " + TooLarge()});
   }
   return out;
 }

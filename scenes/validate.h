@@ -3,12 +3,31 @@
 // states inside invariants, joint rules, observed variables, ...), on the plain spec.
 // Files and specs built in code get the same checks and the same messages; the YAML
 // layer only turns an issue's field path into "file:line: path: message".
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include "scenes/scene_spec.h"
 
 namespace anticipate::scenes {
+
+// Limits on a scene's size and numbers. Scene files are untrusted input: within these
+// limits any scene checks in well under a second, and no bound or coefficient is large
+// enough to overflow the learner's quadratic costs and rewards (a bound of 1e308 made
+// value iteration see non-finite rewards). README "Robustness and limits".
+struct SceneLimits {
+  static constexpr std::size_t kFileBytes = 1 << 20;  // a scene file, in bytes
+  static constexpr std::size_t kVariables = 32;
+  static constexpr std::size_t kInputs = 32;
+  static constexpr std::size_t kLocations = 1000;     // `anticipate chain 1000` is the largest generated scene
+  static constexpr std::size_t kTransitions = 4000;
+  static constexpr std::size_t kConstraints = 64;     // per polytope: a guard, a location's `constraints`
+  static constexpr std::size_t kBodies = 64;
+  static constexpr std::size_t kJoints = 64;
+  // |value| of every finite bound (intervals, constraint lo/hi, input max) and every
+  // flow, reset and constraint coefficient, in the scene's own units.
+  static constexpr double kMagnitude = 1e6;
+};
 
 struct ValidationIssue {
   std::string path;     // the field as a scene file spells it: "task.initial.state", "transitions[2].guard[0]"

@@ -127,10 +127,10 @@ void ReadWorld(const Field& f, SceneSpec& scene) {
   }
   // Names resolve to bodies and joints, so what is wrong with those (a duplicated
   // name above all) is reported before anything that refers to them.
-  for (const Field& b : f.Required("bodies").Items()) w.bodies.push_back(ReadBody(b));
+  for (const Field& b : f.Required("bodies").Items(SceneLimits::kBodies)) w.bodies.push_back(ReadBody(b));
   CheckReadSoFar(f, scene, {"world.time_step", "world.table", "world.bodies"});
   if (f.Child("joints").Present())
-    for (const Field& j : f.Child("joints").Items()) w.joints.push_back(ReadJoint(j, w));
+    for (const Field& j : f.Child("joints").Items(SceneLimits::kJoints)) w.joints.push_back(ReadJoint(j, w));
   CheckReadSoFar(f, scene, {"world.joints"});
   w.gripper = BodyIndex(f.Required("gripper"), w);
   // Every variable is observed, exactly once: index -1 marks one Validate reports.

@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <set>
 #include <sstream>
 
 #include "sim/expression.h"
@@ -19,10 +21,26 @@ int YamlContext::LineOf(const std::string& path) const {
   }
 }
 
+std::string Printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto b = static_cast<unsigned char>(c);
+    if (b < 0x20 || b == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", b);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 void YamlContext::Fail(int line, const std::string& path, const std::string& problem) const {
   std::ostringstream out;
   out << origin_ << ":" << line << ": " << (path.empty() ? "(top level)" : path) << ": " << problem;
-  throw SceneError(out.str());
+  throw SceneError(Printable(out.str()));
 }
 
 void YamlContext::Check(const std::vector<ValidationIssue>& issues) const {
@@ -43,7 +61,10 @@ Field::Field(YAML::Node node, std::string path, YamlContext* context, int line)
 }
 
 Field Field::Child(const std::string& key) const {
-  return Field(node_ ? node_[key] : YAML::Node(), Join(key), context_, line_);
+  // A const lookup, and only in a mapping: yaml-cpp's non-const operator[] would turn
+  // a list into a mapping or throw on a scalar.
+  const YAML::Node& node = node_;
+  return Field(node_.IsMap() ? node[key] : YAML::Node(), Join(key), context_, line_);
 }
 
 Field Field::Required(const std::string& key) const {
@@ -57,16 +78,32 @@ void Field::RequireMap() const {
   if (!node_.IsMap()) Fail("expected a mapping, got " + Describe());
 }
 
-void Field::Keys(const std::vector<std::string>& allowed) const {
+std::vector<std::pair<YAML::Node, std::string>> Field::CheckedKeys() const {
   RequireMap();
+  std::vector<std::pair<YAML::Node, std::string>> keys;
+  std::set<std::string> seen;
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    if (!item.first.IsScalar())
+      Field(item.first, path_, context_, line_)
+          .Fail("a key must be a plain name, got " +
+                std::string(item.first.IsSequence() ? "a list" : item.first.IsMap() ? "a mapping" : "nothing"));
+    const std::string& key = item.first.Scalar();
+    // yaml-cpp keeps every entry but a lookup finds only the first: a repeated key
+    // would silently lose its later values.
+    if (!seen.insert(key).second) Field(item.first, Join(key), context_, line_).Fail("repeated key '" + key + "'");
+    keys.emplace_back(item.first, key);
+  }
+  return keys;
+}
+
+void Field::Keys(const std::vector<std::string>& allowed) const {
+  for (const auto& [node, key] : CheckedKeys()) {
     bool ok = false;
     for (const auto& a : allowed) ok = ok || key == a;
     if (!ok) {
       std::string list;
       for (const auto& a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      Field(item.first, Join(key), context_, line_).Fail("unknown key '" + key + "' (expected one of: " + list + ")");
+      Field(node, Join(key), context_, line_).Fail("unknown key '" + key + "' (expected one of: " + list + ")");
     }
   }
 }
@@ -75,19 +112,25 @@ void Field::Keys(std::initializer_list<const char*> allowed) const {
   Keys(std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
-std::vector<Field> Field::Items() const {
+std::vector<Field> Field::Items(std::size_t max_items) const {
   if (!node_.IsSequence()) Fail("expected a list, got " + Describe());
+  if (node_.size() > max_items)
+    Fail(std::to_string(node_.size()) + " items, more than the " + std::to_string(max_items) + " allowed");
   std::vector<Field> items;
-  for (std::size_t i = 0; i < node_.size(); ++i)
-    items.emplace_back(node_[i], path_ + "[" + std::to_string(i) + "]", context_, line_);
+  std::size_t i = 0;
+  for (const auto& item : node_) {
+    items.emplace_back(item, path_ + "[" + std::to_string(i) + "]", context_, line_);
+    ++i;
+  }
   return items;
 }
 
 std::vector<std::pair<std::string, Field>> Field::Entries() const {
-  RequireMap();
   std::vector<std::pair<std::string, Field>> entries;
+  const auto keys = CheckedKeys();
+  std::size_t i = 0;
   for (const auto& item : node_) {
-    const std::string key = item.first.as<std::string>();
+    const std::string& key = keys[i++].second;
     entries.emplace_back(key, Field(item.second, Join(key), context_, line_));
   }
   return entries;

@@ -25,8 +25,15 @@ class YamlContext {
 
   const std::string& origin() const { return origin_; }
 
-  // Field paths to lines, recorded as fields are read (the first record wins).
-  void Record(const std::string& path, int line) { lines_.emplace(path, line); }
+  // Field paths to lines, recorded as fields are read (the first record wins). The
+  // last field recorded is where a YAML library error is reported.
+  void Record(const std::string& path, int line) {
+    lines_.emplace(path, line);
+    last_path_ = path;
+    last_line_ = line;
+  }
+  const std::string& last_path() const { return last_path_; }
+  int last_line() const { return last_line_; }
   // The line of `path`, or of its nearest recorded ancestor ("a.b[2]" -> "a.b" -> "a" -> "").
   int LineOf(const std::string& path) const;
 
@@ -43,7 +50,13 @@ class YamlContext {
  private:
   std::string origin_;
   std::map<std::string, int> lines_;
+  std::string last_path_;
+  int last_line_ = 1;
 };
+
+// `text` with control bytes (a NUL, a newline, ...) written as \xNN, so that a message
+// quoting a key or value from the file is printed whole and on one line.
+std::string Printable(const std::string& text);
 
 // A YAML node with where it came from.
 class Field {
@@ -64,7 +77,10 @@ class Field {
   // Every key must be in `allowed` (the message lists them in this order).
   void Keys(const std::vector<std::string>& allowed) const;
   void Keys(std::initializer_list<const char*> allowed) const;
-  std::vector<Field> Items() const;
+  // A list's items; fails beyond `max_items` (a scene's count limits, validate.h).
+  std::vector<Field> Items(std::size_t max_items = 100000) const;
+  // A mapping's entries in file order; a repeated key or a key that is not a plain
+  // scalar (a list or mapping used as a key) fails at the key's line.
   std::vector<std::pair<std::string, Field>> Entries() const;
   std::string String() const;
   bool Bool() const;
@@ -78,6 +94,8 @@ class Field {
  private:
   std::string Join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   std::string Describe() const;
+  // The mapping's (key node, key text) pairs, checked as Entries() documents.
+  std::vector<std::pair<YAML::Node, std::string>> CheckedKeys() const;
   double Evaluate(const std::map<std::string, double>& parameters) const;
 
   YAML::Node node_;

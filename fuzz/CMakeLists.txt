@@ -1,0 +1,21 @@
+# libFuzzer targets (configure with CC=clang CXX=clang++ -DANTICIPATE_FUZZ=ON; see
+# scripts/fuzz.sh). The whole build is instrumented for coverage and ASan + UBSan by
+# the top-level option; only the targets link libFuzzer's main. Each target builds
+# only the libraries it needs: build them with `--target fuzz_scene ...`.
+set(ANTICIPATE_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined)
+
+add_executable(fuzz_scene fuzz_scene.cpp)
+target_link_libraries(fuzz_scene PRIVATE anticipate_scenes)
+
+add_executable(fuzz_expression fuzz_expression.cpp)
+target_link_libraries(fuzz_expression PRIVATE anticipate_sim)
+
+# The readers of `anticipate render`: trajectory.csv (app/frames.cpp, compiled in
+# as the app has it) and summary.json.
+add_executable(fuzz_run_files fuzz_run_files.cpp ${PROJECT_SOURCE_DIR}/app/frames.cpp)
+target_link_libraries(fuzz_run_files PRIVATE anticipate_scenes anticipate_render anticipate_sim
+  Boost::program_options nlohmann_json::nlohmann_json)
+
+foreach(target fuzz_scene fuzz_expression fuzz_run_files)
+  target_link_options(${target} PRIVATE ${ANTICIPATE_FUZZ_FLAGS})
+endforeach()

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/, in build-fuzz with clang) and runs each for a
+# bounded time on a copy of its seed corpus (fuzz/corpus/<target>/). Any crash, leak,
+# timeout (> 5 s for one input), out-of-memory (> 2 GiB) or sanitizer report fails,
+# and the input is kept in build-fuzz/findings/<target>/.
+#   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
+# Prints one line per target: executions, executions/s, seconds, corpus size.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
+  echo "usage: scripts/fuzz.sh [SECONDS_PER_TARGET]  (a whole number >= 1, got '$seconds')" >&2
+  exit 2
+fi
+targets=(fuzz_scene fuzz_expression fuzz_run_files)
+
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DANTICIPATE_FUZZ=ON \
+  -DANTICIPATE_BUILD_TESTS=OFF -DANTICIPATE_BUILD_BENCH=OFF >/dev/null
+# Only the targets and the libraries they link (not the app, Bullet or the tests).
+cmake --build build-fuzz -j2 --target "${targets[@]}" >&2
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+status=0
+printf '%-16s %12s %9s %8s %8s\n' target executions exec/s seconds corpus
+for t in "${targets[@]}"; do
+  mkdir -p "$work/$t/corpus" "$work/$t/artifacts"
+  cp fuzz/corpus/"$t"/* "$work/$t/corpus/"
+  dict=()
+  [ -f "fuzz/$t.dict" ] && dict=(-dict="fuzz/$t.dict")
+  start=$(date +%s)
+  set +e
+  ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
+    "build-fuzz/fuzz/$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$work/$t/artifacts/" "${dict[@]}" "$work/$t/corpus" >"$work/$t/log" 2>&1
+  rc=$?
+  set -e
+  elapsed=$(( $(date +%s) - start ))
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t/log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/$t/log" | tail -1)
+  corpus=$(find "$work/$t/corpus" -type f | wc -l)
+  printf '%-16s %12s %9s %8s %8s\n' "$t" "${runs:-?}" "${rate:-?}" "$elapsed" "$corpus"
+  if [ "$rc" -ne 0 ]; then
+    status=1
+    mkdir -p "build-fuzz/findings/$t"
+    cp "$work/$t/artifacts/"* "build-fuzz/findings/$t/" 2>/dev/null || true
+    echo "fuzz: $t FAILED (exit $rc); inputs in build-fuzz/findings/$t/; the report:" >&2
+    grep -A30 -m1 -E "ERROR|runtime error|Abort|deadly signal|timeout|out-of-memory" "$work/$t/log" >&2 || tail -40 "$work/$t/log" >&2
+  fi
+done
+exit "$status"
