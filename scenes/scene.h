@@ -19,6 +19,8 @@ struct Scene {
   std::string path;  // the origin given to Compile (a file name for LoadScene)
   std::string name;
   std::string description;
+  // The spec's automaton and world, less the inputs no flow and no joint motor uses
+  // (they would change nothing but the cost; the motors' input indices follow).
   sim::HybridAutomaton automaton;
   sim::WorldSpec world;  // world.present is false without a `world:` section
   learning::SubgoalAutomaton sga;  // BuildSubgoalAutomaton(automaton), built once

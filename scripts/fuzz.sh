@@ -5,6 +5,8 @@
 # and the input is kept in build-fuzz/findings/<target>/.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
 # Prints one line per target: executions, executions/s, seconds, corpus size.
+# FUZZ_TARGETS="fuzz_scene ..." picks targets; FUZZ_RUNS=N also stops a target after
+# N executions (whichever comes first); FUZZ_CORPUS_OUT=DIR keeps the grown corpora.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -12,7 +14,9 @@ if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
   echo "usage: scripts/fuzz.sh [SECONDS_PER_TARGET]  (a whole number >= 1, got '$seconds')" >&2
   exit 2
 fi
-targets=(fuzz_scene fuzz_expression fuzz_run_files)
+read -r -a targets <<<"${FUZZ_TARGETS:-fuzz_scene fuzz_expression fuzz_run_files}"
+runs_option=()
+[ -n "${FUZZ_RUNS:-}" ] && runs_option=(-runs="$FUZZ_RUNS")
 
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DANTICIPATE_FUZZ=ON \
   -DANTICIPATE_BUILD_TESTS=OFF -DANTICIPATE_BUILD_BENCH=OFF >/dev/null
@@ -32,7 +36,7 @@ for t in "${targets[@]}"; do
   set +e
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
-    "build-fuzz/fuzz/$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
+    "build-fuzz/fuzz/$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 "${runs_option[@]}" \
     -artifact_prefix="$work/$t/artifacts/" "${dict[@]}" "$work/$t/corpus" >"$work/$t/log" 2>&1
   rc=$?
   set -e
@@ -40,6 +44,7 @@ for t in "${targets[@]}"; do
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t/log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/$t/log" | tail -1)
   corpus=$(find "$work/$t/corpus" -type f | wc -l)
+  if [ -n "${FUZZ_CORPUS_OUT:-}" ]; then mkdir -p "$FUZZ_CORPUS_OUT/$t" && cp "$work/$t/corpus/"* "$FUZZ_CORPUS_OUT/$t/"; fi
   printf '%-16s %12s %9s %8s %8s\n' "$t" "${runs:-?}" "${rate:-?}" "$elapsed" "$corpus"
   if [ "$rc" -ne 0 ]; then
     status=1

@@ -172,3 +172,43 @@ TEST(SceneLimits, AliasBombsAreRejectedQuickly) {
 
 }  // namespace
 }  // namespace anticipate::scenes
+
+namespace anticipate::scenes {
+namespace {
+
+TEST(SceneLimits, UnusedInputsAreDroppedFromTheCompiledAutomaton) {
+  std::string unused;
+  for (int i = 0; i < 30; ++i) unused += "  - {name: w" + std::to_string(i) + ", max: 1}\n";
+  const std::string text = With("inputs:\n", "inputs:\n" + unused);
+  const auto scene = LoadSceneFromString(text);
+  const auto plain = LoadSceneFromString(Tiny());
+  // The run sees the scene without them, so its cost does not depend on them ...
+  ASSERT_EQ(scene->automaton.InputDimension(), 1);
+  EXPECT_EQ(scene->automaton.inputs[0].name, "u");
+  for (std::size_t z = 0; z < scene->automaton.locations.size(); ++z)
+    EXPECT_EQ(scene->automaton.locations[z].B, plain->automaton.locations[z].B);
+  EXPECT_EQ(scene->sga.edges.size(), plain->sga.edges.size());
+  // ... and the spec keeps them, so the file is written back as it was.
+  EXPECT_EQ(scene->spec.automaton.InputDimension(), 31);
+  EXPECT_NE(WriteSceneYaml(scene->spec).find("w29"), std::string::npos);
+}
+
+TEST(SceneLimits, InputsDrivingAMotorAreKeptAndReindexed) {
+  const std::string path = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml";
+  std::string text = testing::ReadFile(path);
+  // An unused input before the used ones shifts their indices.
+  text = With("  - {name: u1,", "  - {name: unused, max: 1}\n  - {name: u1,", text);
+  const auto scene = LoadSceneFromString(text);
+  const auto plain = LoadScene(path);
+  ASSERT_EQ(scene->automaton.InputDimension(), plain->automaton.InputDimension());
+  ASSERT_EQ(scene->world.joints.size(), plain->world.joints.size());
+  for (std::size_t j = 0; j < scene->world.joints.size(); ++j)
+    EXPECT_EQ(scene->world.joints[j].motor.input, plain->world.joints[j].motor.input);
+  // A motor names an input the flows do not use: it stays.
+  std::string motor_only = With("  - {name: u1,", "  - {name: spare, max: 1}\n  - {name: u1,", testing::ReadFile(path));
+  motor_only = With("input: u1", "input: spare", motor_only);
+  EXPECT_EQ(LoadSceneFromString(motor_only)->automaton.InputDimension(), plain->automaton.InputDimension() + 1);
+}
+
+}  // namespace
+}  // namespace anticipate::scenes
