@@ -60,10 +60,11 @@ SceneSpec ReadSpec(const YAML::Node& node, YamlContext& context) {
   ReadAutomaton(root, spec);
   if (root.Child("learning").Present()) ReadLearning(root.Child("learning"), spec);
   if (root.Child("world").Present()) ReadWorld(root.Child("world"), spec);
-  // Each part was checked as it was read, so errors come in file order; the whole
-  // spec once more for what no part read checks (the two configurations exist),
-  // still with file:line messages.
-  context.Check(Validate(spec));
+  // Each part was checked as it was read, so errors come in file order; the parts
+  // after the automaton once more for what no part read checks (the two
+  // configurations exist), still with file:line messages. (Not the automaton again:
+  // its guard checks are one LP each, and Compile checks the whole spec anyway.)
+  for (const ScenePart part : {ScenePart::kWorld, ScenePart::kLearning}) context.Check(Validate(spec, part));
   return spec;
 }
 

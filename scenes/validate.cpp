@@ -129,6 +129,18 @@ void CheckTransitions(const sim::HybridAutomaton& ha, Issues& out) {
   const long n = ha.StateDimension();
   const std::size_t nz = ha.locations.size();
   if (TooMany(ha.transitions.size(), SceneLimits::kTransitions, "transitions", "transitions", out)) return;
+  // The subgoal automaton has an edge per pair (transition into z, transition out of
+  // z), so a hub location makes it quadratic in the transitions.
+  std::vector<std::size_t> into(nz, 0), out_of(nz, 0);
+  for (const sim::Transition& t : ha.transitions)
+    if (InRange(t.from, nz) && InRange(t.to, nz)) ++out_of[t.from], ++into[t.to];
+  std::size_t edges = 0;
+  for (std::size_t z = 0; z < nz; ++z) edges += into[z] * out_of[z];
+  if (edges > SceneLimits::kSubgoalEdges) {
+    out.push_back({"transitions", "the subgoal automaton would have " + std::to_string(edges) + " edges, more than the " +
+                                      std::to_string(SceneLimits::kSubgoalEdges) + " allowed"});
+    return;
+  }
   for (std::size_t i = 0; i < ha.transitions.size(); ++i) {
     const sim::Transition& t = ha.transitions[i];
     const std::string path = At("transitions", i);
@@ -303,13 +315,13 @@ std::vector<ValidationIssue> ValidateBox(const sim::Box& box, const std::vector<
   }
   for (std::size_t d = 0; d < n; ++d) {
     const double lo = box.lo[d], hi = box.hi[d];
-    const std::string where = path + "." + variables[d].name;
-    std::ostringstream text;
-    text << "[" << Str(lo) << ", " << Str(hi) << "]";
-    if (!std::isfinite(lo) || !std::isfinite(hi)) out.push_back({where, "interval " + text.str() + " is not finite"});
-    else if (lo > hi) out.push_back({where, "inverted interval " + text.str()});
-    else if (lo == hi) out.push_back({where, "empty interval " + text.str()});
-    else if (Huge(lo) || Huge(hi)) out.push_back({where, "interval " + text.str() + ": " + TooLarge()});
+    // The text only for an issue: a valid box is checked for every location.
+    const auto text = [&] { return "[" + Str(lo) + ", " + Str(hi) + "]"; };
+    const auto where = [&] { return path + "." + variables[d].name; };
+    if (!std::isfinite(lo) || !std::isfinite(hi)) out.push_back({where(), "interval " + text() + " is not finite"});
+    else if (lo > hi) out.push_back({where(), "inverted interval " + text()});
+    else if (lo == hi) out.push_back({where(), "empty interval " + text()});
+    else if (Huge(lo) || Huge(hi)) out.push_back({where(), "interval " + text() + ": " + TooLarge()});
   }
   return out;
 }

@@ -20,7 +20,10 @@ struct SceneLimits {
   static constexpr std::size_t kVariables = 32;
   static constexpr std::size_t kInputs = 32;
   static constexpr std::size_t kLocations = 1000;     // `anticipate chain 1000` is the largest generated scene
-  static constexpr std::size_t kTransitions = 4000;
+  static constexpr std::size_t kTransitions = 2000;
+  // Edges of the subgoal automaton: the sum over locations of (transitions in) x
+  // (transitions out), which one hub location makes quadratic.
+  static constexpr std::size_t kSubgoalEdges = 20000;
   static constexpr std::size_t kConstraints = 64;     // per polytope: a guard, a location's `constraints`
   static constexpr std::size_t kBodies = 64;
   static constexpr std::size_t kJoints = 64;

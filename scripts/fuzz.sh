@@ -6,7 +6,9 @@
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
 # Prints one line per target: executions, executions/s, seconds, corpus size.
 # FUZZ_TARGETS="fuzz_scene ..." picks targets; FUZZ_RUNS=N also stops a target after
-# N executions (whichever comes first); FUZZ_CORPUS_OUT=DIR keeps the grown corpora.
+# N executions (whichever comes first); FUZZ_MAX_LEN=BYTES caps the input size (longer
+# seeds are cut to it; default: the largest seed); FUZZ_CORPUS_OUT=DIR
+# keeps the grown corpora.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -17,6 +19,7 @@ fi
 read -r -a targets <<<"${FUZZ_TARGETS:-fuzz_scene fuzz_expression fuzz_run_files}"
 runs_option=()
 [ -n "${FUZZ_RUNS:-}" ] && runs_option=(-runs="$FUZZ_RUNS")
+[ -n "${FUZZ_MAX_LEN:-}" ] && runs_option+=(-max_len="$FUZZ_MAX_LEN")
 
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DANTICIPATE_FUZZ=ON \
   -DANTICIPATE_BUILD_TESTS=OFF -DANTICIPATE_BUILD_BENCH=OFF >/dev/null

@@ -212,3 +212,22 @@ TEST(SceneLimits, InputsDrivingAMotorAreKeptAndReindexed) {
 
 }  // namespace
 }  // namespace anticipate::scenes
+
+namespace anticipate::scenes {
+namespace {
+
+TEST(SceneLimits, AHubLocationCannotMakeTheSubgoalAutomatonQuadratic) {
+  // 150 guards each way between a and b: 150 x 150 subgoal edges through each.
+  std::string transitions = "transitions:\n";
+  for (int k = 0; k < 150; ++k) {
+    const std::string guard = "guard: [{variable: x, lo: " + std::to_string(0.001 * k) + ", hi: " +
+                              std::to_string(0.001 * k + 0.0005) + "}]}\n";
+    transitions += "  - {from: a, to: b, " + guard + "  - {from: b, to: a, " + guard;
+  }
+  std::string text = Tiny();
+  text = text.substr(0, text.find("transitions:")) + transitions + text.substr(text.find("task:"));
+  EXPECT_ERROR(text, "transitions: the subgoal automaton would have 45000 edges, more than the 20000 allowed");
+}
+
+}  // namespace
+}  // namespace anticipate::scenes
