@@ -14,4 +14,7 @@ if [ "$fast" -eq 0 ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
     ctest --test-dir build-asan --output-on-failure -j2
+  # A short, bounded fuzz run of every target (fuzz/, scripts/fuzz.sh): any crash,
+  # leak, sanitizer report or hang fails.
+  scripts/fuzz.sh 45
 fi
