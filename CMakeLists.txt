@@ -11,6 +11,7 @@ endif()
 option(ANTICIPATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ANTICIPATE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANTICIPATE_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(ANTICIPATE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 # The Python module (python/, README "Python"): on where pybind11 and Debian's
 # interpreter are found. Not in the sanitizer build: an extension loaded into an
@@ -43,6 +44,14 @@ if(ANTICIPATE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(ANTICIPATE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ANTICIPATE_FUZZ needs clang (CC=clang CXX=clang++)")
+  endif()
+  # Coverage and sanitizers in every library; libFuzzer's main only in fuzz/ targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -59,6 +68,10 @@ add_subdirectory(app)
 
 if(ANTICIPATE_BUILD_BENCH AND NOT ANTICIPATE_SANITIZE)
   add_subdirectory(bench)
+endif()
+
+if(ANTICIPATE_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(ANTICIPATE_BUILD_TESTS)

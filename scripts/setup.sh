@@ -21,7 +21,8 @@ packages=(build-essential cmake pkg-config
   libbullet-dev libosmesa6-dev libpng-dev coinor-libclp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg gnuplot-nox
-  pybind11-dev python3-dev python3-numpy python3-pytest)
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
