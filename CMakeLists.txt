@@ -22,6 +22,21 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+# The MPI executor (experiment/mpi_executor.cpp) is optional: on by default where
+# Open MPI is found, and the program works without it.
+# The C API through the CXX component (the project enables no C compiler), without
+# the MPI C++ bindings.
+set(MPI_CXX_SKIP_MPICXX ON)
+set(MPI_DETERMINE_LIBRARY_VERSION TRUE)
+find_package(MPI COMPONENTS CXX QUIET)
+set(ANTICIPATE_MPI_DEFAULT OFF)
+if(MPI_CXX_FOUND AND MPI_CXX_LIBRARY_VERSION_STRING MATCHES "Open MPI")
+  set(ANTICIPATE_MPI_DEFAULT ON)
+endif()
+option(ANTICIPATE_MPI "Build the MPI executor (mpirun -np N anticipate bench ...)" ${ANTICIPATE_MPI_DEFAULT})
+if(ANTICIPATE_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "ANTICIPATE_MPI is ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 
 # Includes are written from the repository root: #include "sim/polytope.h".
 add_subdirectory(sim)

@@ -2,3 +2,7 @@ add_executable(anticipate main.cpp check_plan.cpp report.cpp solve.cpp crosschec
   bench.cpp settings_command.cpp family_command.cpp options.cpp)
 target_link_libraries(anticipate PRIVATE anticipate_experiment anticipate_scenes anticipate_learning anticipate_plants anticipate_render anticipate_sim
   Boost::program_options nlohmann_json::nlohmann_json)
+if(TARGET anticipate_mpi)
+  target_link_libraries(anticipate PRIVATE anticipate_mpi)
+  target_compile_definitions(anticipate PRIVATE ANTICIPATE_HAVE_MPI=1)
+endif()

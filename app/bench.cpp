@@ -1,6 +1,7 @@
 // `anticipate bench`: a sweep plus an aggregation. The sweep is a list of RunSpecs
 // (scene or family instance x backend x configuration x planner x --grid values x
-// seed), run by the thread executor, one JSON line per run in DIR/runs.jsonl; the
+// seed), run by the thread executor (or, under mpirun, the MPI executor; --shard
+// takes one slice, --resume skips what is recorded), one JSON line per run in DIR/runs.jsonl; the
 // tables are computed from those records (experiment/aggregate.h), so `anticipate
 // aggregate DIR/runs.jsonl` gives the same tables from the file alone.
 #include <boost/program_options.hpp>
@@ -8,9 +9,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <deque>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -21,6 +25,9 @@
 #include "experiment/execute.h"
 #include "experiment/executor.h"
 #include "experiment/family_report.h"
+#ifdef ANTICIPATE_HAVE_MPI
+#include "experiment/mpi_executor.h"
+#endif
 #include "scenes/families.h"
 #include "sim/plants.h"
 
@@ -72,37 +79,125 @@ std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::str
   return combos;
 }
 
-// The bench's state: the scenes, the executor, the records and where they go.
+// --shard I/N: 0 <= I < N.
+std::pair<int, int> ParseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  int i = -1, n = -1;
+  try {
+    std::size_t used_i = 0, used_n = 0;
+    if (slash != std::string::npos) {
+      i = std::stoi(text.substr(0, slash), &used_i);
+      n = std::stoi(text.substr(slash + 1), &used_n);
+      if (used_i != slash || used_n != text.size() - slash - 1) i = n = -1;
+    }
+  } catch (const std::exception&) {
+    i = n = -1;
+  }
+  if (i < 0 || n < 1 || i >= n || n > 100000)
+    throw po::error("--shard '" + text + "': expected I/N with 0 <= I < N <= 100000 (e.g. 0/4)");
+  return {i, n};
+}
+
+// Runs a batch of specs: the thread executor, or the MPI executor on rank 0.
+using BatchRunner = std::function<void(const std::vector<experiment::RunSpec>&, int threads,
+                                       const experiment::RunFunction&, const experiment::RecordSink&)>;
+
+// The bench's sweep: groups of specs (each group prints its table rows), which this
+// process runs (its shard, less what --resume finds recorded), and the records.
+// Consecutive groups with the same thread count run as one batch, so the executor
+// schedules across groups (a family sweep is one batch).
 class Bench {
  public:
-  Bench(int threads, const std::filesystem::path& out_dir) : threads_(threads) {
-    if (!out_dir.empty()) writer_ = std::make_unique<experiment::LineWriter>(out_dir / "runs.jsonl", false);
+  // `alone`: a batch of its own (a timed comparison must not share the pool).
+  void Add(const std::vector<experiment::RunSpec>& specs, int threads, const std::string& label, bool alone = false) {
+    groups_.push_back({label, threads, alone, specs_.size(), specs.size()});
+    specs_.insert(specs_.end(), specs.begin(), specs.end());
   }
 
-  // Runs one group of specs on `threads` threads and prints its row(s).
-  void Group(const std::vector<experiment::RunSpec>& specs, int threads, const std::string& label) {
-    const bool tty = isatty(STDERR_FILENO);
-    int done = 0;
-    const auto sink = [&](const experiment::RunRecord& r) {
-      experiment::RunRecord record = r;
-      record.index = static_cast<int>(records_.size());
-      if (writer_) writer_->Append(experiment::ToJson(record).dump());
-      records_.push_back(std::move(record));
-      if (tty) std::cerr << "\r" << label << " " << ++done << "/" << specs.size() << "   " << std::flush;
-    };
-    const std::size_t first = records_.size();
-    experiment::ThreadExecutor executor(threads);
-    executor.Run(specs, [&](const experiment::RunSpec& spec) { return RunOne(spec); }, sink);
-    if (tty) std::cerr << "\r" << std::string(80, ' ') << "\r";
-    const std::vector<experiment::RunRecord> group(records_.begin() + static_cast<long>(first), records_.end());
-    for (const auto& row : experiment::AggregateRows(group)) experiment::PrintRow(std::cout, row);
+  // Keeps the specs whose index k in the whole sweep has k % n == i.
+  void Shard(int i, int n) {
+    selected_.assign(specs_.size(), false);
+    for (std::size_t k = 0; k < specs_.size(); ++k) selected_[k] = static_cast<int>(k % n) == i;
+  }
+  std::size_t Selected() const { return static_cast<std::size_t>(std::ranges::count(selected_, true)); }
+
+  // Takes the records already in `path` (matched by spec key, not by line: a record
+  // counts for the first selected spec with its key that has none yet). A torn last
+  // line is cut off, so that appending continues after the last whole record.
+  // Returns how many matched; `unmatched` counts records of no spec in this sweep.
+  std::size_t Resume(const std::filesystem::path& path, std::size_t* unmatched) {
+    int torn = 0;
+    std::size_t valid = 0;
+    auto existing = experiment::ReadRecords(path.string(), &torn, &valid);
+    if (torn) {
+      std::cerr << path.string() << ": cut off a torn last line (its run is done again)\n";
+      std::filesystem::resize_file(path, valid);
+    }
+    std::map<std::string, std::deque<experiment::RunRecord>> by_key;
+    for (auto& r : existing) by_key[experiment::SpecKey(r.spec)].push_back(std::move(r));
+    std::size_t matched = 0;
+    for (std::size_t k = 0; k < specs_.size(); ++k) {
+      if (!selected_[k]) continue;
+      auto it = by_key.find(experiment::SpecKey(specs_[k]));
+      if (it == by_key.end() || it->second.empty()) continue;
+      Keep(k, std::move(it->second.front()));
+      it->second.pop_front();
+      ++matched;
+    }
+    *unmatched = 0;
+    for (const auto& [key, left] : by_key) *unmatched += left.size();
+    return matched;
   }
 
-  const std::vector<experiment::RunRecord>& records() const { return records_; }
-  int threads() const { return threads_; }
+  // Runs every selected spec without a record, batch by batch; appends each record
+  // to `writer` (when given) as it reaches the sink, in spec order within a batch.
+  // With `print`, each group's rows follow its batch.
+  void Execute(const BatchRunner& runner, experiment::LineWriter* writer, bool print) {
+    const bool tty = print && isatty(STDERR_FILENO);
+    for (std::size_t g = 0; g < groups_.size();) {
+      std::size_t end = g + 1;
+      while (end < groups_.size() && !groups_[g].alone && !groups_[end].alone && groups_[end].threads == groups_[g].threads)
+        ++end;
+      std::vector<experiment::RunSpec> todo;
+      std::vector<std::size_t> where;  // index in the whole sweep of each todo spec
+      for (std::size_t k = groups_[g].first; k < groups_[end - 1].first + groups_[end - 1].count; ++k)
+        if (selected_[k] && !present_[k]) {
+          todo.push_back(specs_[k]);
+          where.push_back(k);
+        }
+      int done = 0;
+      const std::string label = groups_[g].label + (end > g + 1 ? " ..." : "");
+      const auto sink = [&](const experiment::RunRecord& r) {
+        experiment::RunRecord record = r;
+        record.index = static_cast<int>(where.at(static_cast<std::size_t>(r.index)));
+        if (writer) writer->Append(experiment::ToJson(record).dump());
+        Keep(static_cast<std::size_t>(record.index), std::move(record));
+        if (tty) std::cerr << "\r" << label << " " << ++done << "/" << todo.size() << "   " << std::flush;
+      };
+      if (!todo.empty()) runner(todo, groups_[g].threads, [&](const experiment::RunSpec& s) { return RunOne(s); }, sink);
+      if (tty) std::cerr << "\r" << std::string(80, ' ') << "\r";
+      if (print)
+        for (; g < end; ++g) {
+          std::vector<experiment::RunRecord> group;
+          for (std::size_t k = groups_[g].first; k < groups_[g].first + groups_[g].count; ++k)
+            if (present_[k]) group.push_back(records_[k]);
+          for (const auto& row : experiment::AggregateRows(group)) experiment::PrintRow(std::cout, row);
+        }
+      g = end;
+    }
+  }
+
+  // The records present (resumed or run), in sweep order.
+  std::vector<experiment::RunRecord> Records() const {
+    std::vector<experiment::RunRecord> out;
+    for (std::size_t k = 0; k < specs_.size(); ++k)
+      if (present_[k]) out.push_back(records_[k]);
+    return out;
+  }
+
+  std::size_t size() const { return specs_.size(); }
   experiment::SceneCache& scenes() { return scenes_; }
 
- private:
   experiment::RunRecord RunOne(const experiment::RunSpec& spec) {
     const experiment::SceneEntry& entry = scenes_.Get(spec.scene);
     experiment::ExecuteOptions options;
@@ -112,10 +207,31 @@ class Bench {
     return out.record;
   }
 
-  int threads_;
-  std::unique_ptr<experiment::LineWriter> writer_;
-  experiment::SceneCache scenes_;
+  // Called once all groups are added.
+  void Seal() {
+    selected_.assign(specs_.size(), true);
+    present_.assign(specs_.size(), false);
+    records_.assign(specs_.size(), {});
+  }
+
+ private:
+  struct Group {
+    std::string label;
+    int threads;
+    bool alone;
+    std::size_t first, count;  // into specs_
+  };
+  void Keep(std::size_t k, experiment::RunRecord record) {
+    records_[k] = std::move(record);
+    records_[k].index = static_cast<int>(k);
+    present_[k] = true;
+  }
+
+  std::vector<Group> groups_;
+  std::vector<experiment::RunSpec> specs_;
+  std::vector<bool> selected_, present_;
   std::vector<experiment::RunRecord> records_;
+  experiment::SceneCache scenes_;
 };
 
 std::vector<experiment::RunSpec> Seeds(experiment::RunSpec base, int seeds) {
@@ -150,14 +266,18 @@ int RunBench(const std::vector<std::string>& args) {
       "chains", po::value<std::string>()->default_value("2,4,8,16,32"), "scaling: chain scenes of these lengths")(
       "time-steps", po::value<std::string>()->default_value("60,120,240"), "scaling: control steps per second")(
       "no-scaling", "skip the scaling runs")("quick", "a smoke run in well under a minute (what CI runs)")(
-      "out", po::value<std::string>(), "write runs.jsonl, bench.json and bench.csv into this folder");
+      "out", po::value<std::string>(), "write runs.jsonl, bench.json and bench.csv into this folder")(
+      "shard", po::value<std::string>(), "I/N: run only the specs whose index k in the sweep has k % N == I")(
+      "resume", "with --out: keep the records already in DIR/runs.jsonl and run only the rest");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(options).run(), vm);
   po::notify(vm);
   if (vm.count("help")) {
     std::cout << "usage: anticipate bench [options]\nSolves every scene x backend x configuration x planner for seeds "
                  "1..N and\nprints success rate, iterations, experience, time to solve and memory side by side.\n"
-                 "With --family, the scenes are a family's instances and a per-family report follows.\n\n"
+                 "With --family, the scenes are a family's instances and a per-family report follows.\n"
+                 "Under mpirun (Open MPI: OMPI_COMM_WORLD_SIZE is set) the runs are spread over the ranks;\n"
+                 "rank 0 writes the records and the tables (see docs/cluster.md).\n\n"
               << options;
     return 0;
   }
@@ -166,6 +286,21 @@ int RunBench(const std::vector<std::string>& args) {
   const int threads = vm["threads"].as<int>();
   if (seeds < 1 || seeds > 10000) throw po::error("--seeds must be in 1..10000");
   if (threads < 1 || threads > 256) throw po::error("--threads must be in 1..256");
+  const auto [shard_i, shard_n] = vm.count("shard") ? ParseShard(vm["shard"].as<std::string>()) : std::pair{0, 1};
+  const bool resume = vm.count("resume") > 0;
+  if (resume && !vm.count("out")) throw po::error("--resume needs --out DIR (it reads DIR/runs.jsonl)");
+  // Started by mpirun: rank 0 leads (files, tables), the other ranks only run specs.
+  const int mpirun_size = experiment::MpirunSize();
+#ifdef ANTICIPATE_HAVE_MPI
+  const bool use_mpi = mpirun_size > 0;
+#else
+  if (mpirun_size > 1)
+    throw po::error("started by mpirun with " + std::to_string(mpirun_size) +
+                    " processes, but this anticipate is built without MPI (ANTICIPATE_MPI=OFF); each would run the "
+                    "whole sweep: build with libopenmpi-dev, or run --shard I/N per process");
+  const bool use_mpi = false;
+#endif
+  const bool lead = !use_mpi || experiment::MpirunRank() == 0;
   auto configs = SplitList(vm["configs"].as<std::string>());
   auto planners = SplitList(vm["planners"].as<std::string>());
   const auto backends = SplitList(vm["backends"].as<std::string>());
@@ -210,10 +345,10 @@ int RunBench(const std::vector<std::string>& args) {
     if (out_dir.empty()) throw po::error("--out must name a folder");
     if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir))
       throw po::error("--out '" + out_dir.string() + "' exists and is not a folder");
-    std::filesystem::create_directories(out_dir);
+    if (lead) std::filesystem::create_directories(out_dir);
   }
 
-  Bench bench(threads, out_dir);
+  Bench bench;
   // Load (and check) every scene first: a bad file or setting fails before any run.
   for (const auto& ref : scene_refs) {
     const auto& scene = *bench.scenes().Get(ref).scene;
@@ -234,7 +369,6 @@ int RunBench(const std::vector<std::string>& args) {
     }
   }
 
-  experiment::PrintHeader(std::cout);
   for (const auto& ref : scene_refs) {
     const auto& scene = *bench.scenes().Get(ref).scene;
     for (const auto& backend : backends) {
@@ -252,13 +386,15 @@ int RunBench(const std::vector<std::string>& args) {
             if (quick) base.overrides.emplace_back("max_iterations", "4");
             const std::string name = vm.count("variant") ? vm["variant"].as<std::string>() : "";
             base.variant = name.empty() && label.empty() ? "-" : name + (name.empty() || label.empty() ? "" : ",") + label;
-            bench.Group(Seeds(base, seeds), threads, scene.name + " " + backend + " " + config + " " + planner);
+            bench.Add(Seeds(base, seeds), threads, scene.name + " " + backend + " " + config + " " + planner);
           }
     }
   }
 
-  if (!family_mode && threads > 1 && !scene_refs.empty()) {
-    // The same seeds on one thread and on `threads`.
+  // The same seeds on one thread and on `threads`: only where one process runs the
+  // whole sweep (a wall-time ratio means nothing across shards or ranks).
+  const bool thread_scaling = !family_mode && threads > 1 && !scene_refs.empty() && !use_mpi && shard_n == 1;
+  if (thread_scaling) {
     const auto& scene = *bench.scenes().Get(scene_refs.front()).scene;
     experiment::RunSpec base;
     base.scene = scene_refs.front();
@@ -266,13 +402,9 @@ int RunBench(const std::vector<std::string>& args) {
     base.overrides = sets;
     const int n = std::max(seeds, 2 * threads);
     base.variant = "threads=1";
-    bench.Group(Seeds(base, n), 1, "threads=1");
+    bench.Add(Seeds(base, n), 1, "threads=1", true);
     base.variant = "threads=" + std::to_string(threads);
-    bench.Group(Seeds(base, n), threads, base.variant);
-    const json scaling = experiment::AggregateJson(bench.records())["scaling"];
-    if (scaling.contains("threads"))
-      std::cout << "thread scaling: " << std::setprecision(3) << scaling["threads"]["speedup"].get<double>() << "x with "
-                << threads << " threads (" << std::thread::hardware_concurrency() << " hardware threads)\n";
+    bench.Add(Seeds(base, n), threads, base.variant, true);
   }
   if (!family_mode && !vm.count("no-scaling") && !scene_refs.empty()) {
     // How time per solved task grows. For centres and time steps TD trials are forced
@@ -287,13 +419,13 @@ int RunBench(const std::vector<std::string>& args) {
       auto spec = base;
       spec.overrides.emplace_back("rbf_centres", std::to_string(c));
       spec.variant = "centres=" + std::to_string(c);
-      bench.Group(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
+      bench.Add(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
     }
     for (int r : rates) {
       auto spec = base;
       spec.overrides.emplace_back("time_step", Shortest(1.0 / r));
       spec.variant = "dt=1/" + std::to_string(r);
-      bench.Group(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
+      bench.Add(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
     }
     for (int n : chains) {
       experiment::RunSpec spec;
@@ -302,33 +434,108 @@ int RunBench(const std::vector<std::string>& args) {
       spec.overrides = sets;
       spec.overrides.emplace_back("max_iterations", "3");
       spec.variant = "locations=" + std::to_string(n);
-      bench.Group(Seeds(spec, std::min(seeds, 3)), threads, spec.variant);
+      bench.Add(Seeds(spec, std::min(seeds, 3)), threads, spec.variant);
     }
   }
+  bench.Seal();
+  bench.Shard(shard_i, shard_n);
 
-  const auto& records = bench.records();
-  std::vector<json> family_rows;
-  if (family_mode) {
-    family_rows = experiment::FamilyRows(records);
-    std::cout << "\n";
-    experiment::PrintFamilyReport(std::cout, family_rows);
+  // Only the lead touches files: the records so far (--resume), then the writer.
+  std::unique_ptr<experiment::LineWriter> writer;
+  if (lead) {
+    if (shard_n > 1)
+      std::cerr << "shard " << shard_i << "/" << shard_n << ": " << bench.Selected() << " of " << bench.size()
+                << " runs\n";
+    const std::filesystem::path runs = out_dir / "runs.jsonl";
+    bool append = false;
+    if (resume && std::filesystem::exists(runs)) {
+      std::size_t unmatched = 0;
+      const std::size_t kept = bench.Resume(runs, &unmatched);
+      std::cerr << "resume: " << kept << " of " << bench.Selected() << " runs already in " << runs.string()
+                << ", running " << bench.Selected() - kept << "\n";
+      if (unmatched)
+        std::cerr << "resume: " << unmatched << " records in " << runs.string()
+                  << " are of no spec in this sweep (kept in the file, left out of the tables)\n";
+      append = true;
+    }
+    if (!out_dir.empty()) writer = std::make_unique<experiment::LineWriter>(runs, append);
   }
-  if (!out_dir.empty()) {
-    json all = experiment::AggregateJson(records);
-    if (family_mode) all["families"] = family_rows;
-    experiment::WriteFileAtomically(out_dir / "bench.json", all.dump(2) + "\n");
-    experiment::WriteFileAtomically(out_dir / "bench.csv", experiment::CsvText(all["rows"]));
-    if (family_mode) experiment::WriteFileAtomically(out_dir / "families.md", experiment::FamilyMarkdown(family_rows));
-    std::cout << "wrote " << (out_dir / "runs.jsonl").string() << ", " << (out_dir / "bench.json").string() << " and "
-              << (out_dir / "bench.csv").string() << "\n";
+
+  BatchRunner runner = [](const std::vector<experiment::RunSpec>& specs, int t, const experiment::RunFunction& run,
+                          const experiment::RecordSink& sink) { experiment::ThreadExecutor(t).Run(specs, run, sink); };
+#ifdef ANTICIPATE_HAVE_MPI
+  std::unique_ptr<experiment::MpiSession> mpi;
+  std::unique_ptr<experiment::MpiExecutor> executor;
+  if (use_mpi) {
+    mpi = std::make_unique<experiment::MpiSession>();
+    try {
+      executor = std::make_unique<experiment::MpiExecutor>(*mpi, threads);
+    } catch (const std::invalid_argument& e) {
+      throw po::error(std::string("--threads: ") + e.what());  // the same on every rank: each exits 2
+    }
+    if (mpi->rank() != 0) {
+      // A failure here is the job's: one rank's error ends every rank.
+      try {
+        executor->Serve([&](const experiment::RunSpec& s) { return bench.RunOne(s); });
+      } catch (const std::exception& e) {
+        std::cerr << "anticipate bench (rank " << mpi->rank() << "): error: " << e.what() << "\n";
+        mpi->Abort(1);
+      }
+      return 0;
+    }
+    runner = [&](const std::vector<experiment::RunSpec>& specs, int t, const experiment::RunFunction& run,
+                 const experiment::RecordSink& sink) {
+      if (t != threads) throw std::logic_error("MPI batches run with --threads threads per rank");
+      executor->Run(specs, run, sink);
+    };
+    std::cerr << "mpi: " << mpi->size() << " ranks x " << threads << " thread(s)\n";
   }
-  const auto failures = experiment::FailureLines(records);
-  if (!failures.empty()) {
-    std::cerr << "anticipate bench: " << failures.size() << " of " << records.size() << " runs failed:\n";
-    for (const auto& f : failures) std::cerr << "  " << f << "\n";
-    return 4;
+#endif
+  int code = 0;
+  try {
+    experiment::PrintHeader(std::cout);
+    bench.Execute(runner, writer.get(), true);
+#ifdef ANTICIPATE_HAVE_MPI
+    if (executor) executor->Finish();
+#endif
+    const auto records = bench.Records();
+    if (thread_scaling) {
+      const json scaling = experiment::AggregateJson(records)["scaling"];
+      if (scaling.contains("threads"))
+        std::cout << "thread scaling: " << std::setprecision(3) << scaling["threads"]["speedup"].get<double>() << "x with "
+                  << threads << " threads (" << std::thread::hardware_concurrency() << " hardware threads)\n";
+    }
+    std::vector<json> family_rows;
+    if (family_mode) {
+      family_rows = experiment::FamilyRows(records);
+      std::cout << "\n";
+      experiment::PrintFamilyReport(std::cout, family_rows);
+    }
+    if (!out_dir.empty()) {
+      json all = experiment::AggregateJson(records);
+      if (family_mode) all["families"] = family_rows;
+      experiment::WriteFileAtomically(out_dir / "bench.json", all.dump(2) + "\n");
+      experiment::WriteFileAtomically(out_dir / "bench.csv", experiment::CsvText(all["rows"]));
+      if (family_mode) experiment::WriteFileAtomically(out_dir / "families.md", experiment::FamilyMarkdown(family_rows));
+      std::cout << "wrote " << (out_dir / "runs.jsonl").string() << ", " << (out_dir / "bench.json").string() << " and "
+                << (out_dir / "bench.csv").string() << "\n";
+    }
+    const auto failures = experiment::FailureLines(records);
+    if (!failures.empty()) {
+      std::cerr << "anticipate bench: " << failures.size() << " of " << records.size() << " runs failed:\n";
+      for (const auto& f : failures) std::cerr << "  " << f << "\n";
+      code = 4;
+    }
+  } catch (const std::exception& e) {
+#ifdef ANTICIPATE_HAVE_MPI
+    if (mpi && mpi->size() > 1) {  // the other ranks wait for rank 0: end the job
+      std::cerr << "anticipate bench: error: " << e.what() << "\n";
+      mpi->Abort(1);
+    }
+#endif
+    throw;
   }
-  return 0;
+  return code;
 }
 
 int RunAggregate(const std::vector<std::string>& args) {
@@ -348,12 +555,29 @@ int RunAggregate(const std::vector<std::string>& args) {
   }
   if (!vm.count("records")) throw po::error("missing RUNS.jsonl (see --help)");
   std::vector<experiment::RunRecord> records;
+  // Shards of one sweep keep the sweep's indices, so (index, spec key) names a run
+  // across files: the same run twice (a shard given twice, or rerun) counts once;
+  // two different records for it mean files of different sweeps or builds.
+  std::map<std::pair<int, std::string>, std::pair<std::string, std::string>> seen;  // -> file, layout-free text
+  int duplicates = 0;
   for (const auto& path : vm["records"].as<std::vector<std::string>>()) {
     int torn = 0;
     auto part = experiment::ReadRecords(path, &torn);
     if (torn) std::cerr << path << ": skipped a torn last line (a run that was cut off)\n";
-    records.insert(records.end(), part.begin(), part.end());
+    for (auto& r : part) {
+      const auto [it, fresh] = seen.try_emplace({r.index, experiment::SpecKey(r.spec)}, path, experiment::LayoutFreeText(r));
+      if (!fresh) {
+        if (it->second.second != experiment::LayoutFreeText(r))
+          throw po::error(path + ": run " + std::to_string(r.index) + " (" + r.spec.scene + ", seed " +
+                          std::to_string(r.spec.seed) + ") differs from its record in " + it->second.first +
+                          " (shards of different sweeps or builds?)");
+        ++duplicates;
+        continue;
+      }
+      records.push_back(std::move(r));
+    }
   }
+  if (duplicates) std::cerr << "aggregate: left out " << duplicates << " duplicate records (the same run in two files)\n";
   experiment::PrintHeader(std::cout);
   const json all = experiment::AggregateJson(records);
   for (const auto& row : all["rows"]) experiment::PrintRow(std::cout, row);

@@ -1,9 +1,12 @@
 #include "experiment/executor.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -22,6 +25,25 @@ double PeakRssMb() {
   return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 }  // namespace
+
+namespace {
+int EnvCount(const char* name) {
+  const char* text = std::getenv(name);
+  if (!text || !*text) return -1;
+  char* end = nullptr;
+  const long n = std::strtol(text, &end, 10);
+  return *end == '\0' && n >= 0 && n < 1000000 ? static_cast<int>(n) : -1;
+}
+}  // namespace
+
+int MpirunSize() { return std::max(EnvCount("OMPI_COMM_WORLD_SIZE"), 0); }
+int MpirunRank() { return std::max(EnvCount("OMPI_COMM_WORLD_RANK"), 0); }
+
+std::string HostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
 
 RunRecord RunGuarded(const RunFunction& run, const RunSpec& spec, int index, int worker, double sweep_start) {
   const double start = SteadySeconds();
@@ -48,6 +70,8 @@ RunRecord RunGuarded(const RunFunction& run, const RunSpec& spec, int index, int
   record.finished = end - sweep_start;
   record.peak_rss_mb = PeakRssMb();
   record.worker = worker;
+  static const std::string host = HostName();
+  record.host = host;
   return record;
 }
 

@@ -4,6 +4,7 @@
 // on. Records reach the sink in spec order whatever finished first, so the JSON
 // lines of a sweep do not depend on the thread count.
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "experiment/record.h"
@@ -41,8 +42,19 @@ class ThreadExecutor final : public Executor {
 
 // Calls `run` and never throws: an exception becomes an error record. Fills the
 // index, the spec and the layout fields (times relative to `sweep_start_seconds`,
-// a steady-clock reading in seconds; peak memory; `worker`).
+// a steady-clock reading in seconds; peak memory; `worker`; the host). `rank` is
+// left 0 for the MPI executor to set.
 RunRecord RunGuarded(const RunFunction& run, const RunSpec& spec, int index, int worker, double sweep_start_seconds);
+
+// The size of the Open MPI job this process was started in (mpirun, or srun with
+// Open MPI's PMIx), from OMPI_COMM_WORLD_SIZE; 0 when not started by one. Needs no
+// MPI library, so that a build without MPI can refuse to run N copies of a sweep.
+int MpirunSize();
+// This process's rank in that job, from OMPI_COMM_WORLD_RANK; 0 when not started by one.
+int MpirunRank();
+
+// This machine's host name ("unknown" when it cannot be read).
+std::string HostName();
 
 // Seconds on the steady clock (for sweep_start_seconds).
 double SteadySeconds();

@@ -45,7 +45,9 @@ json ToJson(const RunRecord& r) {
             {"started", r.started},
             {"finished", r.finished},
             {"peak_rss_mb", r.peak_rss_mb},
-            {"worker", r.worker}};
+            {"worker", r.worker},
+            {"rank", r.rank},
+            {"host", r.host}};
   if (!r.error.empty()) j["error"] = r.error;
   if (!r.family.empty())
     j["family"] = {{"name", r.family}, {"split", r.split}, {"instance", r.instance}, {"route_class", r.route_class},
@@ -75,6 +77,8 @@ RunRecord RunRecordFromJson(const json& j) {
   r.finished = j.at("finished").get<double>();
   r.peak_rss_mb = j.at("peak_rss_mb").get<double>();
   r.worker = j.at("worker").get<int>();
+  r.rank = j.value("rank", 0);  // records from before MPI have neither
+  r.host = j.value("host", std::string());
   if (j.contains("family")) {
     const json& f = j.at("family");
     r.family = f.at("name").get<std::string>();
@@ -89,11 +93,13 @@ RunRecord RunRecordFromJson(const json& j) {
 
 std::string LayoutFreeText(const RunRecord& r) {
   json j = ToJson(r);
-  for (const char* key : {"wall_seconds", "started", "finished", "peak_rss_mb", "worker"}) j.erase(key);
+  for (const char* key : {"wall_seconds", "started", "finished", "peak_rss_mb", "worker", "rank", "host"}) j.erase(key);
   return j.dump();
 }
 
-std::vector<RunRecord> ReadRecords(const std::string& path, int* torn) {
+std::string SpecKey(const RunSpec& spec) { return ToJson(spec).dump(); }
+
+std::vector<RunRecord> ReadRecords(const std::string& path, int* torn, std::size_t* valid_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the records file");
   std::stringstream buffer;
@@ -101,6 +107,7 @@ std::vector<RunRecord> ReadRecords(const std::string& path, int* torn) {
   const std::string text = buffer.str();
   std::vector<RunRecord> out;
   if (torn) *torn = 0;
+  if (valid_bytes) *valid_bytes = 0;
   std::size_t start = 0;
   int line = 0;
   while (start < text.size()) {
@@ -114,6 +121,7 @@ std::vector<RunRecord> ReadRecords(const std::string& path, int* torn) {
       if (torn) ++*torn;
       break;
     }
+    if (valid_bytes) *valid_bytes = start;
     try {
       out.push_back(RunRecordFromJson(json::parse(body)));
     } catch (const std::exception& e) {

@@ -46,7 +46,9 @@ struct RunRecord {
   double wall_seconds = 0;       // of the run itself
   double started = 0, finished = 0;  // s since the sweep started
   double peak_rss_mb = 0;        // of the process when the run finished
-  int worker = 0;                // thread (or rank) that ran it
+  int worker = 0;                // thread (within its rank) that ran it
+  int rank = 0;                  // MPI rank that ran it (0 without MPI)
+  std::string host;              // host name of the process that ran it
 
   bool failed() const { return status == "error"; }
 };
@@ -60,9 +62,15 @@ RunRecord RunRecordFromJson(const nlohmann::json& j);
 // same spec on the same build whatever the executor (tested).
 std::string LayoutFreeText(const RunRecord& record);
 
+// A spec's identity for --resume and for merging shards: its canonical JSON text.
+// Stable across runs of the same sweep whatever the position of the spec.
+std::string SpecKey(const RunSpec& spec);
+
 // Reads a JSON-lines file of records. A torn last line (no newline, or not valid
 // JSON) is skipped and counted in `torn`, when given; a bad line elsewhere throws
 // std::runtime_error naming the file and the line.
-std::vector<RunRecord> ReadRecords(const std::string& path, int* torn = nullptr);
+// `valid_bytes`, when given, is the length of the file up to the end of its last
+// whole line (where an append may continue after truncating a torn line).
+std::vector<RunRecord> ReadRecords(const std::string& path, int* torn = nullptr, std::size_t* valid_bytes = nullptr);
 
 }  // namespace anticipate::experiment

@@ -20,7 +20,8 @@ packages=(build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libboost-program-options-dev
   libbullet-dev libosmesa6-dev libpng-dev coinor-libclp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  ffmpeg gnuplot-nox)
+  ffmpeg gnuplot-nox
+  libopenmpi-dev openmpi-bin)
 
 missing=()
 for p in "${packages[@]}"; do

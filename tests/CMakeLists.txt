@@ -10,4 +10,8 @@ target_compile_definitions(anticipate_tests PRIVATE
   ANTICIPATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ANTICIPATE_BINARY="$<TARGET_FILE:anticipate>")
 add_dependencies(anticipate_tests anticipate)
+if(TARGET anticipate_mpi)  # the MPI sweep test runs mpirun
+  set_source_files_properties(experiment/sweep_layout_test.cpp PROPERTIES
+    COMPILE_DEFINITIONS "ANTICIPATE_MPIRUN=\"${MPIEXEC_EXECUTABLE}\"")
+endif()
 gtest_discover_tests(anticipate_tests DISCOVERY_TIMEOUT 60)
