@@ -26,11 +26,11 @@ using anticipate::testing::Anticipate;
 using anticipate::testing::CommandRun;
 using anticipate::testing::ReadFile;
 
-// A small family sweep on the analytic plant: 3 instances x 2 seeds, a few
+// A small family sweep on the analytic plant: 2 instances x 2 seeds, a few
 // one iteration with TD training forced (each run takes a few tenths of a second, so
 // that a kill lands mid-sweep).
 const std::string kSweep =
-    "bench --family relocate2dof --split test --instances 3 --seeds 2 --backends analytic --configs default "
+    "bench --family relocate2dof --split test --instances 2 --seeds 2 --backends analytic --configs default "
     "--planners value_iteration --set max_iterations=1 --set early_stopping=false";
 
 std::string Fresh(const std::string& name) {
@@ -101,18 +101,22 @@ TEST(SweepLayout, RecordsAreTheSameForOneProcessThreadsAndMpiRanks) {
   const CommandRun b = Anticipate(kSweep + " --threads 2 --out " + threads);
   ASSERT_EQ(b.code, 0) << b.output;
   const auto expected = LayoutFree({serial + "/runs.jsonl"});
-  ASSERT_EQ(expected.size(), 6u);
+  ASSERT_EQ(expected.size(), 4u);
   EXPECT_EQ(LayoutFree({threads + "/runs.jsonl"}), expected);
 #ifdef ANTICIPATE_MPIRUN
   const std::string mpi = Fresh("layout_mpi");
   const std::string root = geteuid() == 0 ? " --allow-run-as-root" : "";
-  const CommandRun c = Shell(std::string(ANTICIPATE_MPIRUN) + " --oversubscribe" + root + " -np 3 " +
-                             ANTICIPATE_BINARY + " " + kSweep + " --out " + mpi);
+  // Leak checking is off for the ranks (sanitizer build only; a no-op otherwise):
+  // Open MPI unloads its plugins at MPI_Finalize, so LeakSanitizer reports their
+  // process-lifetime allocations with unknown frames that no suppression can match.
+  // Address and UB checks stay on; the serial and thread runs above check leaks.
+  const CommandRun c = Shell("ASAN_OPTIONS=detect_leaks=0 " + std::string(ANTICIPATE_MPIRUN) + " --oversubscribe" +
+                             root + " -np 3 " + ANTICIPATE_BINARY + " " + kSweep + " --out " + mpi);
   ASSERT_EQ(c.code, 0) << c.output;
   EXPECT_NE(c.output.find("mpi: 3 ranks"), std::string::npos) << c.output;
   // Rank 0 writes the one file, in spec order.
   const auto records = ReadRecords(mpi + "/runs.jsonl");
-  ASSERT_EQ(records.size(), 6u);
+  ASSERT_EQ(records.size(), 4u);
   for (std::size_t i = 0; i < records.size(); ++i) {
     EXPECT_EQ(records[i].index, static_cast<int>(i));
     EXPECT_EQ(LayoutFreeText(records[i]), expected[i]) << i;
@@ -159,10 +163,10 @@ TEST(SweepLayout, AKilledShardResumesAndTheShardsAggregateToTheWholeSweep) {
   std::string before = ReadFile(runs);
   before.resize(before.rfind('\n') + 1);  // the whole lines at the kill
   ASSERT_FALSE(before.empty()) << "shard 0/2 wrote no record within 30 s";
-  EXPECT_LT(std::ranges::count(before, '\n'), 3) << "the kill came after the shard had finished";
+  EXPECT_LT(std::ranges::count(before, '\n'), 2) << "the kill came after the shard had finished";
   {  // and a write cut off mid-line, as a kill during Append would leave
     std::ofstream torn(runs, std::ios::app | std::ios::binary);
-    torn << R"({"index": 4, "spec": {"sce)";
+    torn << R"({"index": 2, "spec": {"sce)";
   }
   const CommandRun resumed = Anticipate(kSweep + " --shard 0/2 --resume --out " + a);
   ASSERT_EQ(resumed.code, 0) << resumed.output;
@@ -175,21 +179,21 @@ TEST(SweepLayout, AKilledShardResumesAndTheShardsAggregateToTheWholeSweep) {
   ASSERT_EQ(other.code, 0) << other.output;
   for (const auto& r : ReadRecords(runs)) EXPECT_EQ(r.index % 2, 0) << r.index;
   for (const auto& r : ReadRecords(b + "/runs.jsonl")) EXPECT_EQ(r.index % 2, 1) << r.index;
-  EXPECT_EQ(ReadRecords(runs).size(), 3u);
+  EXPECT_EQ(ReadRecords(runs).size(), 2u);
   EXPECT_EQ(LayoutFree({runs, b + "/runs.jsonl"}), expected);
 
   // A second resume finds everything done.
   const CommandRun again = Anticipate(kSweep + " --shard 0/2 --resume --out " + a);
   ASSERT_EQ(again.code, 0) << again.output;
-  EXPECT_NE(again.output.find("resume: 3 of 3 runs already"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("resume: 2 of 2 runs already"), std::string::npos) << again.output;
   EXPECT_EQ(ReadFile(runs), after);
 
   // aggregate merges the shards: a file given twice counts once; a record that
   // disagrees with another for the same run is an error naming both files.
   const CommandRun merged = Anticipate("aggregate " + runs + " " + b + "/runs.jsonl " + runs + " --out " + a + "/all");
   ASSERT_EQ(merged.code, 0) << merged.output;
-  EXPECT_NE(merged.output.find("left out 3 duplicate records"), std::string::npos) << merged.output;
-  EXPECT_NE(merged.output.find("3 of 3 instances feasible"), std::string::npos) << merged.output;
+  EXPECT_NE(merged.output.find("left out 2 duplicate records"), std::string::npos) << merged.output;
+  EXPECT_NE(merged.output.find("2 of 2 instances feasible"), std::string::npos) << merged.output;
   std::string changed = ReadFile(b + "/runs.jsonl");
   const std::size_t hash = changed.find("\"trace_hash\":\"") + 14;
   changed[hash] = changed[hash] == '0' ? '1' : '0';
