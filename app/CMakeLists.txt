@@ -4,3 +4,7 @@ target_link_libraries(anticipate PRIVATE anticipate_experiment anticipate_scenes
   Boost::program_options nlohmann_json::nlohmann_json)
 # Run folders (lock, staging, swap), stop signals and the run-file readers.
 target_sources(anticipate PRIVATE run_folder.cpp run_files.cpp stop.cpp)
+if(TARGET anticipate_mpi)
+  target_link_libraries(anticipate PRIVATE anticipate_mpi)
+  target_compile_definitions(anticipate PRIVATE ANTICIPATE_HAVE_MPI=1)
+endif()

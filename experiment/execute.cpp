@@ -34,9 +34,8 @@ std::vector<std::string> Names(const learning::SubgoalAutomaton& sga, const std:
   return out;
 }
 
-// With `curves`, each subtask also carries its learning curve (the written trace);
-// the trace hash is taken without them, over what the run decided and did.
-std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning::SolveResult& r, bool curves) {
+// One line per iteration; each subtask carries its learning curve.
+std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning::SolveResult& r) {
   std::string text;
   for (const auto& it : r.trace) {
     json line;
@@ -60,7 +59,6 @@ std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning
                           {"entry", ToJson(sub.entry)},
                           {"target", sub.target.size() ? ToJson(sub.target) : json(nullptr)},
                           {"end", ToJson(sub.end)}});
-      if (!curves) continue;
       json curve = json::array();
       for (const auto& p : sub.curve)
         curve.push_back({{"trials", p.trials},
@@ -138,9 +136,9 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   const learning::SolveResult& result = out.run->Solve(options.on_iteration);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const std::string lines = IterationLines(scene->sga, result, true);
+  const std::string lines = IterationLines(scene->sga, result);
   out.trajectory_text = TrajectoryText(scene->automaton, result);
-  out.trace_hash = Hash(IterationLines(scene->sga, result, false) + out.trajectory_text);
+  out.trace_hash = Hash(lines + out.trajectory_text);
   const json header = {{"run", {{"scene", spec.scene},
                                 {"scene_name", scene->name},
                                 {"backend", spec.backend},

@@ -22,7 +22,8 @@ packages=(build-essential cmake pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg gnuplot-nox
   pybind11-dev python3-dev python3-numpy python3-pytest
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin)
 
 missing=()
 for p in "${packages[@]}"; do
