@@ -158,6 +158,7 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   const sim::PhysicsWorld* physics = out.run->plant().Physics();
   r.physics_steps = physics ? physics->PhysicsSteps() : result.sim_steps;
   r.sim_seconds = result.sim_seconds;
+  r.td_samples = result.td_samples;
   r.trace_hash = out.trace_hash;
   r.first_sequence = Names(scene->sga, result.first_sequence);
   r.sequence = Names(scene->sga, result.sequence);

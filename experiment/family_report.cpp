@@ -39,7 +39,7 @@ std::vector<json> FamilyRows(const std::vector<RunRecord>& records) {
     const auto& runs = groups[key];
     std::set<int> instances, feasible_instances, infeasible_instances;
     int runs_feasible = 0, solved = 0, errors = 0, infeasible_runs = 0, infeasible_reported = 0;
-    std::vector<double> iterations, wall, steps;
+    std::vector<double> iterations, wall, steps, samples;
     std::map<std::string, std::pair<int, int>> classes;  // solved, runs (feasible instances)
     std::map<std::string, int> failures;
     for (const RunRecord* r : runs) {
@@ -61,6 +61,7 @@ std::vector<json> FamilyRows(const std::vector<RunRecord>& records) {
         iterations.push_back(r->iterations);
         wall.push_back(r->wall_seconds);
         steps.push_back(static_cast<double>(r->steps));
+        samples.push_back(static_cast<double>(r->td_samples));
       } else {
         ++failures[r->failed() ? "error: " + r->error : r->status];
       }
@@ -68,12 +69,12 @@ std::vector<json> FamilyRows(const std::vector<RunRecord>& records) {
     const WilsonInterval ci = Wilson95(solved, runs_feasible);
     json class_rows = json::object();
     for (const auto& [name, c] : classes) class_rows[name] = {{"solved", c.first}, {"runs", c.second}};
-    std::vector<double> sorted_wall = wall;
-    std::sort(sorted_wall.begin(), sorted_wall.end());
-    auto quantile = [&](double q) {
-      if (sorted_wall.empty()) return static_cast<double>(NAN);
-      return sorted_wall[static_cast<std::size_t>(std::floor(q * (sorted_wall.size() - 1) + 0.5))];
+    auto quantile_of = [](std::vector<double> v, double q) {
+      if (v.empty()) return static_cast<double>(NAN);
+      std::sort(v.begin(), v.end());
+      return v[static_cast<std::size_t>(std::floor(q * (v.size() - 1) + 0.5))];
     };
+    auto quantile = [&](double q) { return quantile_of(wall, q); };
     const auto& [family, split, backend, config, planner, variant] = key;
     rows.push_back({{"family", family},
                     {"split", split},
@@ -93,6 +94,9 @@ std::vector<json> FamilyRows(const std::vector<RunRecord>& records) {
                     {"wall_median", Median(wall)},
                     {"wall_q1", quantile(0.25)},
                     {"wall_q3", quantile(0.75)},
+                    {"samples_median", Median(samples)},
+                    {"samples_q1", quantile_of(samples, 0.25)},
+                    {"samples_q3", quantile_of(samples, 0.75)},
                     {"failures", failures},
                     {"errors", errors},
                     {"infeasible_instances", infeasible_instances.size()},
@@ -134,7 +138,9 @@ void PrintFamilyReport(std::ostream& out, const std::vector<json>& rows) {
     if (row["variant"] != "-") out << ", " << row["variant"].get<std::string>();
     out << ": " << row["feasible_instances"].get<int>() << " of " << row["instances"].get<int>()
         << " instances feasible; solved " << Rate(row) << "; by class: " << Classes(row) << "; median "
-        << Num(row["iterations_median"], 1) << " iterations, " << Num(row["wall_median"], 3) << " s wall\n";
+        << Num(row["iterations_median"], 1) << " iterations, " << Num(row["wall_median"], 3) << " s wall, "
+        << Num(row["samples_median"], 0) << " TD samples (q1-q3 " << Num(row["samples_q1"], 0) << "-"
+        << Num(row["samples_q3"], 0) << ")\n";
     for (const auto& [status, count] : row["failures"].items())
       out << "    not solved (" << count.get<int>() << "): " << status << "\n";
     if (row["infeasible_instances"].get<int>() > 0)
@@ -147,8 +153,8 @@ void PrintFamilyReport(std::ostream& out, const std::vector<json>& rows) {
 std::string FamilyMarkdown(const std::vector<json>& rows) {
   std::ostringstream o;
   o << "| family | split | backend | config | planner | feasible instances | solved (95% CI) | by route class | "
-       "iterations | wall (q1-q3) | infeasible |\n"
-    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       "iterations | wall (q1-q3) | TD samples (q1-q3) | infeasible |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& row : rows) {
     o << "| " << row["family"].get<std::string>() << " | " << row["split"].get<std::string>() << " | "
       << row["backend"].get<std::string>() << " | " << row["config"].get<std::string>() << " | "
@@ -156,7 +162,8 @@ std::string FamilyMarkdown(const std::vector<json>& rows) {
       << " | " << row["feasible_instances"].get<int>() << "/" << row["instances"].get<int>() << " | " << Rate(row)
       << " | " << Classes(row) << " | " << Num(row["iterations_median"], 1) << " | " << Num(row["wall_median"], 2)
       << " s (" << Num(row["wall_q1"], 2) << "-" << Num(row["wall_q3"], 2) << ") | "
-      << row["infeasible_instances"].get<int>() << " (" << row["infeasible_reported"].get<int>() << "/"
+      << Num(row["samples_median"], 0) << " (" << Num(row["samples_q1"], 0) << "-" << Num(row["samples_q3"], 0)
+      << ") | " << row["infeasible_instances"].get<int>() << " (" << row["infeasible_reported"].get<int>() << "/"
       << row["infeasible_runs"].get<int>() << " reported) |\n";
   }
   return o.str();

@@ -36,6 +36,7 @@ json ToJson(const RunRecord& r) {
             {"iterations", r.iterations},
             {"steps", r.steps},
             {"physics_steps", r.physics_steps},
+            {"td_samples", r.td_samples},
             {"sim_seconds", r.sim_seconds},
             {"trace_hash", r.trace_hash},
             {"first_sequence", r.first_sequence},
@@ -67,6 +68,7 @@ RunRecord RunRecordFromJson(const json& j) {
   r.iterations = j.at("iterations").get<int>();
   r.steps = j.at("steps").get<long>();
   r.physics_steps = j.at("physics_steps").get<long>();
+  r.td_samples = j.value("td_samples", 0L);  // absent in records written before it
   r.sim_seconds = j.at("sim_seconds").get<double>();
   r.trace_hash = j.at("trace_hash").get<std::string>();
   r.first_sequence = j.at("first_sequence").get<std::vector<std::string>>();

@@ -33,6 +33,7 @@ struct RunRecord {
   int iterations = 0;
   long steps = 0;                // plant (control) steps
   long physics_steps = 0;        // fixed physics steps (Bullet); = steps on the analytic plant
+  long td_samples = 0;           // TD samples: control steps of learning trials
   double sim_seconds = 0;        // simulated seconds of experience
   std::string trace_hash;        // FNV-1a of the trace and the final trajectory
   std::vector<std::string> first_sequence, sequence;

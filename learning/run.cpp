@@ -250,6 +250,9 @@ void Run::UpdateTotals() {
                             ? (result_.final_state - centre).lpNorm<Eigen::Infinity>()
                             : 0.0;
   result_.sim_steps = plant_->Steps() - steps_before_;
+  result_.td_samples = 0;
+  for (const auto& it : result_.trace)
+    for (const auto& sub : it.subtasks) result_.td_samples += sub.samples;
   result_.sim_seconds = config_.max_sim_seconds - seconds_left_;
 }
 

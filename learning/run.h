@@ -65,6 +65,7 @@ struct SolveResult {
   double final_error = 0;             // |x - x_F|_inf against the final set's centre
   std::string infeasible_reason;      // kInfeasible: which route got farthest and which guard blocks it
   long sim_steps = 0;                 // plant steps, all trials and rollouts
+  long td_samples = 0;                // TD samples: control steps of learning trials (no rollouts)
   double sim_seconds = 0;             // simulated seconds, all trials and rollouts
   std::vector<IterationRecord> trace;
   std::vector<sim::TrajectoryPoint> trajectory;  // the last iteration's execution

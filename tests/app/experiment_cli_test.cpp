@@ -59,6 +59,21 @@ TEST(SetOption, TheResolvedConfigurationIsRecordedAndChangesTheRun) {
   // Training was forced: the run took TD trials, unlike the default.
   const auto first = nlohmann::json::parse(Lines(ReadFile(dir + "/trace.jsonl")).at(1));
   EXPECT_GT(first["subtasks"][0]["trials"].get<int>(), 0);
+  // Each subtask's learning curve: a greedy rollout before training (keep_best) and
+  // after every batch, trials and samples growing, the last at the subtask's totals.
+  for (const auto& sub : first["subtasks"]) {
+    const auto& curve = sub["curve"];
+    ASSERT_GE(curve.size(), 2u) << sub.dump();
+    EXPECT_EQ(curve.front()["trials"], 0);
+    EXPECT_EQ(curve.front()["samples"], 0);
+    EXPECT_EQ(curve.back()["trials"], sub["trials"]);
+    EXPECT_EQ(curve.back()["samples"], sub["samples"]);
+    EXPECT_GT(sub["samples"].get<long>(), 0);
+    for (std::size_t k = 1; k < curve.size(); ++k) {
+      EXPECT_GT(curve[k]["trials"].get<int>(), curve[k - 1]["trials"].get<int>());
+      EXPECT_GT(curve[k]["mean_abs_td"].get<double>(), 0.0);
+    }
+  }
 }
 
 TEST(Sweep, GridGroupsAndAggregateRecomputesTheTablesFromRecords) {
@@ -78,6 +93,7 @@ TEST(Sweep, GridGroupsAndAggregateRecomputesTheTablesFromRecords) {
     EXPECT_EQ(r["spec"]["seed"], static_cast<int>(i % 3) + 1);
     EXPECT_EQ(r["config"]["rbf_centres"], i < 3 ? 5 : 8);
     EXPECT_EQ(r["trace_hash"].get<std::string>().size(), 16u);
+    EXPECT_EQ(r["td_samples"], 0);  // the default solves the paper task on the model alone
   }
   const CommandRun again = Anticipate("aggregate " + dir + "/runs.jsonl --out " + dir + "/again");
   ASSERT_EQ(again.code, 0) << again.output;
