@@ -106,7 +106,7 @@ struct LearnerConfig {
     a.Visit("repeated_failures", c.repeated_failures, "the Eq. 8 failure penalty grows with an edge's consecutive failures, and a route's with its failures");
     a.Visit("moving_targets", c.moving_targets, "with model_prior: a subgoal the model cannot hold at rest (one with a velocity) is tracked along its own trajectory, and Eq. 7 adds the input that best holds it");
     a.Visit("measured_margins", c.measured_margins, "with sequence_subgoals: where a subtask is entered, each invariant slab's margin is at least twice how far the plant was measured to move what the model holds constant there (a carried object's lag)");
-    a.Visit("keep_best", c.keep_best, "every greedy rollout (one before training too) validates the weights it ran with; training ends with the best (reaching beats missing, then the nearer end)");
+    a.Visit("keep_best", c.keep_best, "every greedy rollout (one before training too) validates the weights it ran with; where the last one misses and an earlier one reached, training ends with the best reaching weights");
     a.Visit("td_learning", c.td_learning, "TD trials (Alg. 2) at all; false: every subtask runs V's greedy law as it stands (with model_prior: the model alone), an ablation, not a deviation");
     a.Visit("planner", c.planner, "upper layer: value_iteration (Alg. 1), random (a random simple SGA path) or dirl (shortest path, cost -log p)");
   }

@@ -117,7 +117,7 @@ int AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi,
     lp.AddRow(terms, std::isfinite(lo) ? lo - constant : -kInf, std::isfinite(hi) ? hi - constant : kInf);
     return -1;
   }
-  const double least = std::max(margin.lo, std::min(margin.hi, keep_out / half));
+  const double least = std::max(margin.lo, std::min(margin.hi, half > 0 ? keep_out / half : 0.0));
   const int s = lp.AddColumn(least, margin.hi, -margin.weight);
   auto lower = terms, upper = terms;
   lower.emplace_back(s, -half);  // a.x - s h >= lo
@@ -259,7 +259,13 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
       double keep_out = 0;
       if (static_cast<std::size_t>(t.to) < o.invariant_deviation.size() && k < o.invariant_deviation[t.to].size())
         keep_out = o.deviation_factor * o.invariant_deviation[t.to][k];
-      keep(AddSlab(lp, c.a, next, c.lo, c.hi, m, keep_out));
+      if (fixed && keep_out > 0) {
+        // A fixed first end (an Eq. 9 candidate) still keeps the measured margin, as a
+        // hard bound: no margin is maximised for it, and it is not reported.
+        AddSlab(lp, c.a, next, c.lo, c.hi, MarginSpec{true, 0.0, std::max(1e-12, o.margin_cap), 0.0}, keep_out);
+      } else {
+        keep(AddSlab(lp, c.a, next, c.lo, c.hi, m, keep_out));
+      }
     }
     e = next;
   }

@@ -183,7 +183,8 @@ class SequencePolicy : public ReachablePolicy {
       const double at_plan = objective(best);
       // Only candidates no farther from rest than the plan's point (for flows with
       // A != 0): V_next prefers arriving with the next subtask's velocity already, which
-      // a closed loop aiming at a point cannot deliver.
+      // a law aiming at a resting point cannot deliver (and which, with moving_targets,
+      // the plan's own point already accounts for).
       const sim::Location& z = ha_.locations[e.location];
       const auto drift = [&](const Vector& x) { return (z.A * x + z.c).lpNorm<Eigen::Infinity>(); };
       const double plan_drift = drift(best);

@@ -67,14 +67,16 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   std::vector<double> start(constraints.size(), 0.0), drift(constraints.size(), 0.0);
   for (std::size_t k = 0; k < constraints.size(); ++k) {
     const Vector& a = constraints[k].a;
-    if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) {
-      constant.push_back(static_cast<int>(k));
-      start[k] = a.dot(x0);
-    }
+    if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) constant.push_back(static_cast<int>(k));
   }
+  bool started = false;  // measured from the first state the law sees (a plant may settle x0)
 
   // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
   const auto control = [&](const Vector& x) {
+    if (!started) {
+      for (int k : constant) start[k] = constraints[k].a.dot(x);
+      started = true;
+    }
     for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(x) - start[k]));
     value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
     return value.ControlFromGradient(gradient);  // Eq. 7
@@ -110,7 +112,8 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   result.steps = run.steps;
   result.state = run.state;
   result.mean_abs_td = result.steps ? td_sum / result.steps : 0.0;
-  for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(run.state) - start[k]));
+  if (started)
+    for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(run.state) - start[k]));
   result.constant_drift = std::move(drift);
   return result;
 }
@@ -119,7 +122,8 @@ namespace {
 
 double DistanceInTolerances(const SubtaskGoal& goal, const Vector& x) {
   if (x.size() != goal.target.size()) return INFINITY;
-  return ((x - goal.target).cwiseAbs().array() / goal.tolerance.array().max(1e-300)).maxCoeff();
+  const double d = ((x - goal.target).cwiseAbs().array() / goal.tolerance.array().max(1e-300)).maxCoeff();
+  return std::isfinite(d) ? d : INFINITY;  // a diverged end is the worst, not incomparable
 }
 
 // a is better than b: reaching beats missing, then the smaller distance.
@@ -180,8 +184,10 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
       have_best = true;
     }
   };
+  // Only a reaching rollout is restored over a missing one: among misses the nearer end
+  // is too noisy a measure to throw TD progress away for.
   const auto finish = [&]() {
-    if (config.keep_best && have_best && Better(best, out.curve.back())) {
+    if (config.keep_best && have_best && best.reached && !out.curve.back().reached) {
       value.weights() = best_weights;
       out.rollout = best_rollout;
       out.reached = best.reached;

@@ -78,9 +78,9 @@ struct TrainingResult {
 // (simulated seconds of budget, decremented) runs out.
 // Without config.td_learning only the greedy rollout runs.
 // With config.keep_best every greedy rollout (one before training too) validates the
-// weights it ran with, and training ends with the best of them: reaching beats
-// missing, then the smaller distance; so training never turns a V that reaches into
-// one that misses.
+// weights it ran with; where the last one misses and an earlier one reached, training
+// ends with the weights of the best rollout that reached (the nearest end): training never turns
+// a V that reaches into one that misses.
 // `on_trial`, where set, receives the trajectory of every trial and rollout.
 using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,

@@ -51,6 +51,7 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
     prior_ -= prior_stuck_;
     prior_stuck_ *= config.unremovable_weight;
   }
+  prior_total_ = prior_ + prior_stuck_;
 }
 
 void ValueFunction::SetTarget(const Vector& target) {
@@ -71,7 +72,7 @@ void ValueFunction::SetTarget(const Vector& target) {
   // the invariant: arriving from outside the location is no way to reach x_s.
   const sim::Polytope invariant = z.InvariantSet();
   const int points = 200;
-  const double h = std::max(config_.time_step, config_.trial_seconds / points);
+  const double h = config_.trial_seconds / points;
   Vector y = target;
   orbit_.push_back(y);
   for (int k = 0; k < points; ++k) {
@@ -88,7 +89,7 @@ void ValueFunction::SetTarget(const Vector& target) {
 
 Vector ValueFunction::AimPoint(const Vector& x) const {
   if (orbit_.empty()) return target_;
-  const Matrix P = prior_ + prior_stuck_;
+  const Matrix& P = prior_total_;
   const auto cost = [&](const Vector& y) { const Vector e = x - y; return e.dot(P * e); };
   std::size_t best = 0;
   double best_cost = cost(orbit_[0]);

@@ -69,6 +69,7 @@ class ValueFunction {
   Vector weights_;
   Matrix prior_;        // P of V_model (zero without the prior), removable part
   Matrix prior_stuck_;  // its part outside the reachable directions, weighted
+  Matrix prior_total_;  // prior_ + prior_stuck_: the metric of a moving target's aim point
   Matrix stuck_;        // projector onto the directions the location cannot move
   Vector limits_;
   Vector target_;

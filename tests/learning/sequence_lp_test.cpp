@@ -150,6 +150,12 @@ TEST(SequenceLp, MarginsKeepTwiceTheMeasuredDeviationInsideTheNextInvariant) {
   const SequenceLpResult kept = PlanSequenceLp(ha, steps, Vector::Zero(2), options);
   ASSERT_TRUE(kept.feasible) << kept.reason;
   EXPECT_NEAR(kept.subgoals[0][0], 0.53, 1e-6);
+  // An Eq. 9 candidate (a fixed first end) keeps the measured margin too: x = 0.46 is
+  // in the guard and the invariant, but not 0.08 inside x >= 0.45.
+  const Vector near_face = (Vector(2) << 0.46, 0.0).finished();
+  EXPECT_FALSE(PlanSequenceLp(ha, steps, Vector::Zero(2), options, near_face).feasible);
+  EXPECT_TRUE(PlanSequenceLp(ha, steps, Vector::Zero(2), SequenceLpOptions{}, near_face).feasible);
+  EXPECT_TRUE(PlanSequenceLp(ha, steps, Vector::Zero(2), options, (Vector(2) << 0.55, 0.0).finished()).feasible);
   // A deviation the guard cannot absorb leaves the LP no plan (the sequence policy
   // then plans without the measured margins: a preference, not a reason to give up).
   options.invariant_deviation = {{}, {5.0}};

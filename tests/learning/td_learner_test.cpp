@@ -195,7 +195,6 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
         sim::AnalyticPlant fresh(truth);
         const TrialResult again = RunTrial(fresh, v, goal, Vector::Constant(1, 0.1), config, greedy);
         EXPECT_EQ(again.end == sim::RolloutEnd::kReached, best.reached);
-        EXPECT_EQ(r.reached, best.reached);
         restored += r.restored;
       }
     }
