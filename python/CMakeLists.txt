@@ -3,7 +3,7 @@
 # (PYTHONPATH=build/python); `cmake --install` puts the package into
 # ANTICIPATE_PYTHON_INSTALL_DIR under the install prefix.
 pybind11_add_module(_anticipate MODULE module.cpp env.cpp)
-target_link_libraries(_anticipate PRIVATE anticipate_experiment anticipate_scenes anticipate_learning anticipate_plants
+target_link_libraries(_anticipate PRIVATE anticipate_experiment anticipate_scene_snapshot anticipate_scenes anticipate_learning anticipate_plants
   anticipate_render anticipate_sim)
 set_target_properties(_anticipate PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/anticipate)
 

@@ -19,3 +19,7 @@ add_library(anticipate_scenes
   family_arm3dof.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp)
 target_link_libraries(anticipate_scenes PUBLIC anticipate_sim anticipate_learning PRIVATE yaml-cpp)
+
+# The bridge from a scene to the renderer's snapshot (frames and Python's render()).
+add_library(anticipate_scene_snapshot snapshot.cpp)
+target_link_libraries(anticipate_scene_snapshot PUBLIC anticipate_scenes anticipate_render)
