@@ -489,7 +489,10 @@ int RunBench(const std::vector<std::string>& args) {
       if (t != threads) throw std::logic_error("MPI batches run with --threads threads per rank");
       executor->Run(specs, run, sink);
     };
-    std::cerr << "mpi: " << mpi->size() << " ranks x " << threads << " thread(s)\n";
+    // One write: mpirun forwards each write of a rank on its own, so a line written
+    // piece by piece can come out split around the table on stdout.
+    std::cerr << ("mpi: " + std::to_string(mpi->size()) + " ranks x " + std::to_string(threads) + " thread(s)\n")
+              << std::flush;
   }
 #endif
   int code = 0;

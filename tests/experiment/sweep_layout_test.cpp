@@ -113,7 +113,9 @@ TEST(SweepLayout, RecordsAreTheSameForOneProcessThreadsAndMpiRanks) {
   const CommandRun c = Shell("ASAN_OPTIONS=detect_leaks=0 " + std::string(ANTICIPATE_MPIRUN) + " --oversubscribe" +
                              root + " -np 3 " + ANTICIPATE_BINARY + " " + kSweep + " --out " + mpi);
   ASSERT_EQ(c.code, 0) << c.output;
-  EXPECT_NE(c.output.find("mpi: 3 ranks"), std::string::npos) << c.output;
+  // stdout and stderr reach us as two streams merged by mpirun, so look for the
+  // announcement's words, not for where it lands among the table's lines.
+  EXPECT_NE(c.output.find("3 ranks x 1 thread(s)"), std::string::npos) << c.output;
   // Rank 0 writes the one file, in spec order.
   const auto records = ReadRecords(mpi + "/runs.jsonl");
   ASSERT_EQ(records.size(), 4u);
