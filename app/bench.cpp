@@ -23,6 +23,7 @@
 
 #include "app/commands.h"
 #include "app/run_folder.h"
+#include "experiment/ablation.h"
 #include "experiment/aggregate.h"
 #include "experiment/atomic_file.h"
 #include "experiment/execute.h"
@@ -76,6 +77,26 @@ std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::str
     combos = std::move(next);
   }
   return combos;
+}
+
+// --ablation: each combination three times, both switches set in every mode so that
+// a configuration's own values (paper: no model prior) do not decide the mode.
+std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> WithAblation(
+    const std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>& grid) {
+  static const struct {
+    const char* label;
+    const char* model_prior;
+    const char* td_learning;
+  } kModes[] = {{"model-only", "true", "false"}, {"learning-only", "false", "true"}, {"both", "true", "true"}};
+  std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> out;
+  for (const auto& [overrides, label] : grid)
+    for (const auto& m : kModes) {
+      auto o = overrides;
+      o.emplace_back("model_prior", m.model_prior);
+      o.emplace_back("td_learning", m.td_learning);
+      out.emplace_back(o, label + (label.empty() ? "" : ",") + experiment::kAblationLabelPrefix + m.label);
+    }
+  return out;
 }
 
 // --shard I/N: 0 <= I < N.
@@ -259,6 +280,9 @@ int RunBench(const std::vector<std::string>& args) {
       "grid", po::value<std::vector<std::string>>()->composing(),
       "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable)")(
       "variant", po::value<std::string>(), "a label for this sweep's groups in the tables (e.g. what --set changed)")(
+      "ablation",
+      "every group three ways on the same instances and seeds: model only (td_learning=false), learning only "
+      "(model_prior=false) and both; an ablation table follows")(
       "seeds", po::value<int>()->default_value(20), "seeds 1..N per group")(
       "threads", po::value<int>()->default_value(1), "runs in parallel (one world each); > 1 also times 1 thread")(
       "rbf-centres", po::value<std::string>()->default_value("5,8,12"), "scaling: RBF centres per dimension")(
@@ -313,7 +337,8 @@ int RunBench(const std::vector<std::string>& args) {
   auto chains = SplitInts("--chains", vm["chains"].as<std::string>(), 2, 1000);
   auto rates = SplitInts("--time-steps", vm["time-steps"].as<std::string>(), 10, 10000);
   const auto sets = ParseSettingList(vm, "set");
-  const auto grid = GridCombinations(ParseSettingList(vm, "grid"));
+  auto grid = GridCombinations(ParseSettingList(vm, "grid"));
+  if (vm.count("ablation")) grid = WithAblation(grid);
   const bool family_mode = vm.count("family") > 0;
   std::vector<std::string> scene_refs;
   if (family_mode) {
@@ -515,9 +540,18 @@ int RunBench(const std::vector<std::string>& args) {
       std::cout << "\n";
       experiment::PrintFamilyReport(std::cout, family_rows);
     }
+    const auto ablation_rows = experiment::AblationRows(records);
+    if (!ablation_rows.empty()) {
+      std::cout << "\n";
+      experiment::PrintAblation(std::cout, ablation_rows);
+    }
     if (!out_dir.empty()) {
       json all = experiment::AggregateJson(records);
       if (family_mode) all["families"] = family_rows;
+      if (!ablation_rows.empty()) {
+        all["ablation"] = ablation_rows;
+        experiment::WriteFileAtomically(out_dir / "ablation.md", experiment::AblationMarkdown(ablation_rows));
+      }
       experiment::WriteFileAtomically(out_dir / "bench.json", all.dump(2) + "\n");
       experiment::WriteFileAtomically(out_dir / "bench.csv", experiment::CsvText(all["rows"]));
       if (family_mode) experiment::WriteFileAtomically(out_dir / "families.md", experiment::FamilyMarkdown(family_rows));
@@ -590,11 +624,20 @@ int RunAggregate(const std::vector<std::string>& args) {
     std::cout << "\n";
     experiment::PrintFamilyReport(std::cout, family_rows);
   }
+  const auto ablation_rows = experiment::AblationRows(records);
+  if (!ablation_rows.empty()) {
+    std::cout << "\n";
+    experiment::PrintAblation(std::cout, ablation_rows);
+  }
   if (vm.count("out")) {
     const std::filesystem::path dir = vm["out"].as<std::string>();
     std::filesystem::create_directories(dir);
     json out = all;
     if (!family_rows.empty()) out["families"] = family_rows;
+    if (!ablation_rows.empty()) {
+      out["ablation"] = ablation_rows;
+      experiment::WriteFileAtomically(dir / "ablation.md", experiment::AblationMarkdown(ablation_rows));
+    }
     experiment::WriteFileAtomically(dir / "bench.json", out.dump(2) + "\n");
     experiment::WriteFileAtomically(dir / "bench.csv", experiment::CsvText(all["rows"]));
     if (!family_rows.empty()) experiment::WriteFileAtomically(dir / "families.md", experiment::FamilyMarkdown(family_rows));

@@ -157,4 +157,46 @@ TEST(Family, BenchReportsPerSplitAndClass) {
     EXPECT_NE(run.output.find(cls), std::string::npos) << run.output;
 }
 
+TEST(Family, AblationRunsTheSameRunsThreeWaysAndTabulatesThem) {
+  const std::string dir = ::testing::TempDir() + "/anticipate_ablation";
+  // The paper configuration has no model prior of its own: --ablation sets both
+  // switches in every mode, so "both" still has the model.
+  const CommandRun run = Anticipate("bench --family carriage1dof --split test --instances 2 --seeds 1 --backends "
+                                    "analytic --configs paper --planners value_iteration --ablation --out " + dir);
+  ASSERT_EQ(run.code == 0 || run.code == 4, true) << run.output;
+  const auto records = Lines(ReadFile(dir + "/runs.jsonl"));
+  ASSERT_EQ(records.size(), 6u);
+  int model_only = 0, learning_only = 0, both = 0;
+  for (const auto& line : records) {
+    const auto r = nlohmann::json::parse(line);
+    const bool prior = r["config"]["model_prior"], td = r["config"]["td_learning"];
+    const std::string variant = r["spec"]["variant"];
+    if (prior && !td) {
+      ++model_only;
+      EXPECT_EQ(variant, "learning=model-only");
+      EXPECT_EQ(r["td_samples"], 0);
+    } else if (!prior && td) {
+      ++learning_only;
+      EXPECT_EQ(variant, "learning=learning-only");
+    } else if (prior && td) {
+      ++both;
+      EXPECT_EQ(variant, "learning=both");
+    }
+  }
+  EXPECT_EQ(model_only, 2);
+  EXPECT_EQ(learning_only, 2);
+  EXPECT_EQ(both, 2);
+  EXPECT_NE(run.output.find("ablation carriage1dof test, analytic, paper, value_iteration: model only "),
+            std::string::npos)
+      << run.output;
+  const std::string md = ReadFile(dir + "/ablation.md");
+  EXPECT_NE(md.find("| carriage1dof | test | analytic | paper | value_iteration | "), std::string::npos) << md;
+  const auto bench = nlohmann::json::parse(ReadFile(dir + "/bench.json"));
+  ASSERT_EQ(bench["ablation"].size(), 1u);
+  EXPECT_EQ(bench["ablation"][0]["paired"]["model only"]["pairs"], 2);
+  // The table comes from the records alone.
+  const CommandRun again = Anticipate("aggregate " + dir + "/runs.jsonl --out " + dir + "/again");
+  EXPECT_EQ(ReadFile(dir + "/again/ablation.md"), md);
+}
+
 }  // namespace

@@ -1,0 +1,191 @@
+#include "experiment/ablation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "experiment/aggregate.h"
+#include "experiment/family_report.h"
+
+using nlohmann::json;
+
+namespace anticipate::experiment {
+
+namespace {
+
+const char* const kModes[] = {"model only", "learning only", "both"};
+
+// A setting as recorded: a JSON bool, or the text of one; `fallback` where a record
+// predates the setting.
+bool Flag(const json& config, const char* name, bool fallback) {
+  if (!config.is_object() || !config.contains(name)) return fallback;
+  const json& v = config[name];
+  if (v.is_boolean()) return v.get<bool>();
+  if (v.is_string()) return v.get<std::string>() == "true";
+  return fallback;
+}
+
+// The variant without the --ablation component, so the three modes of one sweep meet
+// in one row.
+std::string BaseVariant(const std::string& variant) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= variant.size()) {
+    const std::size_t comma = std::min(variant.find(',', start), variant.size());
+    const std::string part = variant.substr(start, comma - start);
+    if (part.rfind(kAblationLabelPrefix, 0) != 0) out += (out.empty() ? "" : ",") + part;
+    start = comma + 1;
+  }
+  return out.empty() ? "-" : out;
+}
+
+std::string Num(double v, int precision) {
+  if (std::isnan(v)) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(precision) << v;
+  return o.str();
+}
+
+std::string ModeCell(const json& m) {
+  if (m.is_null()) return "-";
+  const int runs = m["runs"].get<int>(), solved = m["solved"].get<int>();
+  std::ostringstream o;
+  o << solved << "/" << runs;
+  if (runs > 0) o << " = " << Num(100.0 * solved / runs, 0) << "%";
+  return o.str();
+}
+
+std::string CostCell(const json& m) {
+  if (m.is_null() || m["solved"].get<int>() == 0) return "-";
+  return Num(m["samples_median"].get<double>(), 0) + " / " + Num(m["wall_median"].get<double>(), 2) + " s";
+}
+
+std::string PairCell(const json& row, const char* name) {
+  const json& p = row["paired"][name];
+  if (p["pairs"].get<int>() == 0) return "-";
+  return "+" + std::to_string(p["gained"].get<int>()) + " -" + std::to_string(p["lost"].get<int>()) + " of " +
+         std::to_string(p["pairs"].get<int>());
+}
+
+}  // namespace
+
+std::string LearningMode(const json& config) {
+  const bool prior = Flag(config, "model_prior", false), td = Flag(config, "td_learning", true);
+  if (prior && td) return "both";
+  if (prior) return "model only";
+  if (td) return "learning only";
+  return "neither";
+}
+
+std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
+  using Key = std::tuple<std::string, std::string, std::string, std::string, std::string, std::string>;
+  using Pair = std::pair<std::string, std::uint64_t>;  // instance (or scene), seed
+  struct Group {
+    std::map<std::string, std::vector<const RunRecord*>> modes;
+    std::map<std::string, std::map<Pair, bool>> solved;  // mode -> run -> solved
+  };
+  std::vector<Key> order;
+  std::map<Key, Group> groups;
+  for (const auto& r : records) {
+    if (!r.feasible) continue;
+    const bool family = !r.family.empty();
+    const Key key{family ? r.family : r.scene_name, family ? r.split : "-", r.spec.backend, r.spec.config, r.planner,
+                  BaseVariant(r.spec.variant)};
+    auto [it, fresh] = groups.try_emplace(key);
+    if (fresh) order.push_back(key);
+    const std::string mode = LearningMode(r.config);
+    it->second.modes[mode].push_back(&r);
+    it->second.solved[mode][{family ? std::to_string(r.instance) : r.spec.scene, r.spec.seed}] = r.solved;
+  }
+  std::vector<json> rows;
+  for (const auto& key : order) {
+    const Group& g = groups[key];
+    int present = 0;
+    for (const char* m : kModes) present += g.modes.count(m) ? 1 : 0;
+    if (present < 2) continue;
+    const auto& [name, split, backend, config, planner, variant] = key;
+    json row = {{"name", name}, {"split", split},     {"backend", backend},
+                {"config", config}, {"planner", planner}, {"variant", variant}};
+    json modes = json::object();
+    for (const char* m : kModes) {
+      const auto it = g.modes.find(m);
+      if (it == g.modes.end()) {
+        modes[m] = nullptr;
+        continue;
+      }
+      int solved = 0;
+      std::vector<double> samples, wall;
+      for (const RunRecord* r : it->second)
+        if (r->solved) {
+          ++solved;
+          samples.push_back(static_cast<double>(r->td_samples));
+          wall.push_back(r->wall_seconds);
+        }
+      const int runs = static_cast<int>(it->second.size());
+      const WilsonInterval ci = Wilson95(solved, runs);
+      modes[m] = {{"runs", runs},
+                  {"solved", solved},
+                  {"rate", runs ? static_cast<double>(solved) / runs : NAN},
+                  {"ci95", {ci.lo, ci.hi}},
+                  {"samples_median", Median(samples)},
+                  {"wall_median", Median(wall)}};
+    }
+    row["modes"] = modes;
+    // "both" against each other mode, run by run: what adding the other half gains.
+    json paired = json::object();
+    const auto both = g.solved.find("both");
+    for (const char* other : {"model only", "learning only"}) {
+      int pairs = 0, gained = 0, lost = 0;
+      const auto o = g.solved.find(other);
+      if (both != g.solved.end() && o != g.solved.end())
+        for (const auto& [run, solved_both] : both->second) {
+          const auto match = o->second.find(run);
+          if (match == o->second.end()) continue;
+          ++pairs;
+          gained += solved_both && !match->second;
+          lost += !solved_both && match->second;
+        }
+      paired[other] = {{"pairs", pairs}, {"gained", gained}, {"lost", lost}};
+    }
+    row["paired"] = paired;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+void PrintAblation(std::ostream& out, const std::vector<json>& rows) {
+  for (const auto& row : rows) {
+    out << "ablation " << row["name"].get<std::string>();
+    if (row["split"] != "-") out << " " << row["split"].get<std::string>();
+    out << ", " << row["backend"].get<std::string>() << ", " << row["config"].get<std::string>() << ", "
+        << row["planner"].get<std::string>();
+    if (row["variant"] != "-") out << ", " << row["variant"].get<std::string>();
+    out << ": model only " << ModeCell(row["modes"]["model only"]) << ", learning only "
+        << ModeCell(row["modes"]["learning only"]) << ", both " << ModeCell(row["modes"]["both"])
+        << "; both vs model only " << PairCell(row, "model only") << ", vs learning only "
+        << PairCell(row, "learning only") << " runs (gained, lost)\n";
+  }
+}
+
+std::string AblationMarkdown(const std::vector<json>& rows) {
+  std::ostringstream o;
+  o << "| family or scene | split | backend | config | planner | model only | learning only | both | "
+       "both vs model only | both vs learning only | TD samples / wall (median, solved runs): model only; "
+       "learning only; both |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& row : rows) {
+    const json& m = row["modes"];
+    o << "| " << row["name"].get<std::string>() << " | " << row["split"].get<std::string>() << " | "
+      << row["backend"].get<std::string>() << " | " << row["config"].get<std::string>() << " | "
+      << row["planner"].get<std::string>() << (row["variant"] != "-" ? " " + row["variant"].get<std::string>() : "")
+      << " | " << ModeCell(m["model only"]) << " | " << ModeCell(m["learning only"]) << " | " << ModeCell(m["both"])
+      << " | " << PairCell(row, "model only") << " | " << PairCell(row, "learning only") << " | "
+      << CostCell(m["model only"]) << "; " << CostCell(m["learning only"]) << "; " << CostCell(m["both"]) << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace anticipate::experiment

@@ -1,0 +1,33 @@
+#pragma once
+// What learning adds, from run records: the same instances and seeds run three ways
+// (`bench --ablation`): the model alone (td_learning=false), learning alone with no
+// model prior (model_prior=false, the paper's setting) and both. One row per family
+// (or scene), split, backend, configuration, planner and the rest of the variant,
+// with each mode's success and cost and a paired count of the runs that "both" wins
+// or loses against each of the others (same instance, same seed).
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "experiment/record.h"
+
+namespace anticipate::experiment {
+
+// The learning modes, in table order, as the resolved settings say: "model only",
+// "learning only", "both", or "neither" (no model prior and no TD learning).
+std::string LearningMode(const nlohmann::json& resolved_config);
+
+// The --ablation variant component of each mode ("learning=model-only", ...). The
+// report groups runs by their variant with this component taken out; the mode itself
+// is read from the resolved settings, never from the label.
+inline constexpr const char* kAblationLabelPrefix = "learning=";
+
+// Rows only for groups where at least two modes ran. Runs on instances infeasible in
+// the model are left out, as in the family report.
+std::vector<nlohmann::json> AblationRows(const std::vector<RunRecord>& records);
+void PrintAblation(std::ostream& out, const std::vector<nlohmann::json>& rows);
+std::string AblationMarkdown(const std::vector<nlohmann::json>& rows);
+
+}  // namespace anticipate::experiment

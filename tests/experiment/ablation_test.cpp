@@ -1,0 +1,82 @@
+// The ablation table from records: modes read from the resolved settings, runs paired
+// by instance and seed, the --ablation label taken out of the grouping.
+#include "experiment/ablation.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using anticipate::experiment::AblationMarkdown;
+using anticipate::experiment::AblationRows;
+using anticipate::experiment::LearningMode;
+using anticipate::experiment::RunRecord;
+using nlohmann::json;
+
+RunRecord Record(const std::string& mode, int instance, bool solved, const std::string& variant_base = "") {
+  RunRecord r;
+  r.family = "fam";
+  r.split = "test";
+  r.instance = instance;
+  r.scene_name = "fam_test_" + std::to_string(instance);
+  r.spec.scene = "fam:test:" + std::to_string(instance);
+  r.spec.backend = "analytic";
+  r.spec.config = "default";
+  r.spec.seed = 1;
+  r.planner = "value_iteration";
+  const std::string label = mode == "model only" ? "model-only" : mode == "learning only" ? "learning-only" : "both";
+  r.spec.variant = variant_base + (variant_base.empty() ? "" : ",") + "learning=" + label;
+  r.config = {{"model_prior", mode != "learning only"}, {"td_learning", mode != "model only"}};
+  r.solved = solved;
+  r.td_samples = mode == "model only" ? 0 : 1000 * (instance + 1);
+  r.wall_seconds = 0.5;
+  return r;
+}
+
+TEST(Ablation, ModeComesFromTheResolvedSettings) {
+  EXPECT_EQ(LearningMode({{"model_prior", true}, {"td_learning", true}}), "both");
+  EXPECT_EQ(LearningMode({{"model_prior", true}, {"td_learning", false}}), "model only");
+  EXPECT_EQ(LearningMode({{"model_prior", false}, {"td_learning", true}}), "learning only");
+  EXPECT_EQ(LearningMode({{"model_prior", false}, {"td_learning", false}}), "neither");
+  // A record from before td_learning existed learned whenever it trained.
+  EXPECT_EQ(LearningMode({{"model_prior", true}}), "both");
+  EXPECT_EQ(LearningMode({{"model_prior", "false"}, {"td_learning", "true"}}), "learning only");
+}
+
+TEST(Ablation, PairsRunsByInstanceAndSeedAndCountsGainsAndLosses) {
+  std::vector<RunRecord> records;
+  // Instance 0: the model alone solves it; 1: only learning does; 2: only both do;
+  // 3: the model alone solves it and both lose it.
+  const bool model[] = {true, false, false, true}, learning[] = {false, true, false, false},
+             both[] = {true, true, true, false};
+  for (int k = 0; k < 4; ++k) {
+    records.push_back(Record("model only", k, model[k], "x=1"));
+    records.push_back(Record("learning only", k, learning[k], "x=1"));
+    records.push_back(Record("both", k, both[k], "x=1"));
+  }
+  RunRecord infeasible = Record("both", 9, false, "x=1");
+  infeasible.feasible = false;
+  records.push_back(infeasible);
+  records.push_back(Record("both", 0, true, "x=2"));  // a group with one mode has no ablation row
+  const auto rows = AblationRows(records);
+  ASSERT_EQ(rows.size(), 1u);
+  const json& row = rows[0];
+  EXPECT_EQ(row["name"], "fam");
+  EXPECT_EQ(row["variant"], "x=1");
+  EXPECT_EQ(row["modes"]["model only"]["solved"], 2);
+  EXPECT_EQ(row["modes"]["learning only"]["solved"], 1);
+  EXPECT_EQ(row["modes"]["both"]["solved"], 3);
+  EXPECT_EQ(row["modes"]["both"]["runs"], 4);  // the infeasible instance is left out
+  EXPECT_EQ(row["paired"]["model only"]["pairs"], 4);
+  EXPECT_EQ(row["paired"]["model only"]["gained"], 2);
+  EXPECT_EQ(row["paired"]["model only"]["lost"], 1);
+  EXPECT_EQ(row["paired"]["learning only"]["gained"], 2);
+  EXPECT_EQ(row["paired"]["learning only"]["lost"], 0);
+  EXPECT_DOUBLE_EQ(row["modes"]["both"]["samples_median"].get<double>(), 2000);
+  const std::string md = AblationMarkdown(rows);
+  EXPECT_NE(md.find("| fam | test | analytic | default | value_iteration x=1 | 2/4 = 50% | 1/4 = 25% | 3/4 = 75% | "
+                    "+2 -1 of 4 | +2 -0 of 4 |"),
+            std::string::npos)
+      << md;
+}
+
+}  // namespace
