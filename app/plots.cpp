@@ -1,9 +1,12 @@
 #include "app/plots.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 #include "app/stop.h"
@@ -44,7 +47,97 @@ std::string Quoted(const std::string& text) {
   return out + "'";
 }
 
+// ... and in a data file's comment line control characters are replaced (a newline
+// would start a data row).
+std::string OneLine(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return text;
+}
+
 std::string AxisLabel(const sim::StateVariable& v) { return Quoted(v.name + " [" + v.unit + "]"); }
+
+// The learning curve of every subtask that ran learning trials, per iteration: its
+// recorded greedy rollouts (SubtaskRecord::curve, the rows trace.jsonl holds) as
+// learning_<iteration>_<from>_<to>.dat, and learning.gp drawing one 2x2 PNG each:
+// distance to the subgoal (reached / missed marked) and mean |TD error|, against
+// learning trials (left) and TD samples (right). Returns the number of subtasks
+// written; 0 writes no script (a run the model prior solved has nothing to show).
+int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutomaton& sga,
+                        const learning::SolveResult& result, const std::string& plots_dir) {
+  namespace fs = std::filesystem;
+  std::ostringstream script;
+  int written = 0;
+  std::set<std::string> stems;  // distinct names can share a stem once made safe
+  for (const auto& it : result.trace) {
+    for (const auto& sub : it.subtasks) {
+      if (sub.trials == 0 || sub.curve.empty()) continue;
+      const auto& e = sga.edges[sub.edge];
+      const std::string& from = sga.states[e.from].name;
+      const std::string& to = sga.states[e.to].name;
+      std::ostringstream iteration;
+      iteration << std::setw(3) << std::setfill('0') << it.iteration;
+      const std::string base = "learning_" + iteration.str() + "_" + FileStem(from + "_" + to);
+      std::string stem = base;
+      for (int k = 2; !stems.insert(stem).second; ++k) stem = base + "_" + std::to_string(k);
+      // max_digits10: the rows read back as the very doubles trace.jsonl holds. An
+      // undefined distance (null there: a diverged end) is NaN, which gnuplot skips.
+      std::ostringstream data;
+      data << std::setprecision(17) << "# " << OneLine(scene.name + ", iteration " + std::to_string(it.iteration) +
+                                                       ", subtask " + from + " -> " + to)
+           << "\n# trials samples reached distance mean_abs_td\n";
+      double top = 0;  // the largest defined distance, to place undefined ones above it
+      bool undefined = false;
+      for (const auto& p : sub.curve) {
+        data << p.trials << " " << p.samples << " " << (p.reached ? 1 : 0) << " ";
+        if (std::isfinite(p.distance)) data << p.distance;
+        else data << "NaN";
+        data << " " << p.mean_abs_td << "\n";
+        if (std::isfinite(p.distance)) top = std::max(top, p.distance);
+        else undefined = true;
+      }
+      experiment::WriteFileAtomically(fs::path(plots_dir) / (stem + ".dat"), data.str());
+      const std::string dat = Quoted(stem + ".dat");
+      std::ostringstream title;
+      title << scene.name << ": iteration " << it.iteration << ", subtask " << from << " -> " << to << " in "
+            << scene.automaton.locations[e.location].name << ": " << sub.trials << " learning trials, " << sub.samples
+            << " TD samples, " << learning::ToString(sub.outcome) << (sub.restored ? " (keep_best restored an earlier rollout's weights)" : "");
+      script << "reset\nset output " << Quoted(stem + ".png") << "\n"
+             << "set multiplot layout 2,2 title " << Quoted(title.str()) << "\n"
+             << "set grid\nset key top right\nset xrange [0:*]\nset logscale y\nset format y '%g'\n"
+             // A distance of exactly 0 has no place on a log axis: drawn at 1e-3.
+             << "dist(d) = d > 1e-3 ? d : 1e-3\n"
+             << "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead dt 2 lc rgb 'gray40'\n";
+      const char* const xs[2][2] = {{"1", "learning trials"}, {"2", "TD samples (control steps of learning trials)"}};
+      for (const auto& [column, label] : xs) {
+        script << "set title 'greedy rollouts: distance to the subgoal (dashed: 1 tolerance)'\n"
+               << "set xlabel '" << label << "'\nset ylabel 'end distance [tolerances]'\n"
+               << "plot " << dat << " using " << column << ":(valid(4) ? dist($4) : NaN) with lines lc rgb 'gray60' notitle, "
+               << dat << " using " << column << ":($3 == 1 ? dist($4) : NaN) with points pt 7 ps 1.3 lc rgb '#1a9850' title 'reached', "
+               << dat << " using " << column << ":($3 == 0 ? dist($4) : NaN) with points pt 6 ps 1.3 lw 2 lc rgb '#d73027' title 'missed'";
+        if (undefined)
+          script << ", " << dat << " using " << column << ":(valid(4) ? NaN : " << std::max(10.0, 3 * top)
+                 << ") with points pt 2 ps 1.5 lw 2 lc rgb '#d73027' title 'missed, no distance (diverged)'";
+        script << "\n";
+      }
+      script << "unset arrow 1\n";
+      for (const auto& [column, label] : xs)
+        // mean_abs_td is 0 where no batch preceded the rollout (the one before training).
+        script << "set title 'mean |TD error| per step of the trials before each rollout'\n"
+               << "set xlabel '" << label << "'\nset ylabel 'mean |TD error|'\n"
+               << "plot " << dat << " using " << column << ":($5 > 0 ? $5 : NaN) with linespoints pt 7 lw 2 lc rgb '#4575b4' notitle\n";
+      script << "unset multiplot\n";
+      ++written;
+    }
+  }
+  if (written == 0) return 0;
+  experiment::WriteFileAtomically(fs::path(plots_dir) / "learning.gp",
+                                  "set terminal pngcairo size 1200,860 noenhanced font ',10'\n"
+                                  "if (strstrt(GPVAL_TERMINALS, 'pngcairo') == 0) set terminal png size 1200,860\n"
+                                  "set datafile separator whitespace\n" +
+                                      script.str());
+  return written;
+}
 
 }  // namespace
 
@@ -119,14 +212,22 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
            << AxisLabel(ha.variables[d]);
   script << "\n";
   experiment::WriteFileAtomically(fs::path(plots_dir) / "plots.gp", script.str());
+  const int curves = WriteLearningCurves(scene, sga, result, plots_dir);
+  const std::string learning_note =
+      curves ? std::to_string(curves) + " learning curves (learning_*)"
+             : "no learning curves (no subtask ran a learning trial: the model prior alone)";
   if (!render::ProgramOnPath("gnuplot"))
-    return "plots: data and plots.gp in " + shown_dir + "; gnuplot is not installed, so no PNGs";
-  const render::ProgramRun gnuplot = render::RunProgram({"gnuplot", "plots.gp"}, plots_dir,
-                                                        (fs::path(plots_dir) / "gnuplot.log").string(),
+    return "plots: data and " + std::string(curves ? "plots.gp, learning.gp" : "plots.gp") + " in " + shown_dir +
+           ", " + learning_note + "; gnuplot is not installed, so no PNGs";
+  std::vector<std::string> argv = {"gnuplot", "plots.gp"};
+  // One gnuplot session runs both; learning.gp sets its own terminal and resets per plot.
+  if (curves) argv.push_back("learning.gp");
+  const render::ProgramRun gnuplot = render::RunProgram(argv, plots_dir, (fs::path(plots_dir) / "gnuplot.log").string(),
                                                         [] { return StopSignal() != 0; });
   if (gnuplot.stopped) ThrowIfStopped();
   if (!gnuplot.Succeeded()) return "plots: gnuplot failed, see " + shown_dir + "/gnuplot.log";
-  return "plots: " + std::to_string(panel) + " value-function slices and states.png in " + shown_dir;
+  return "plots: " + std::to_string(panel) + " value-function slices, states.png and " + learning_note + " in " +
+         shown_dir;
 }
 
 }  // namespace anticipate::app

@@ -1,8 +1,11 @@
 #pragma once
 // The paper's Fig. 6 for a run: value-function slices of each subtask of the final
 // sequence over two state dimensions with the trajectory on top (a-e), and the state
-// over time with the location switches marked (f). Data files and a gnuplot script
-// are written to DIR/plots/; gnuplot (gnuplot-nox) draws the PNGs where installed.
+// over time with the location switches marked (f); and the learning curve of every
+// subtask that ran learning trials, per iteration (learning_<iteration>_<from>_<to>:
+// greedy-rollout distance and success, mean |TD error|, against trials and TD
+// samples). Data files and gnuplot scripts (plots.gp, learning.gp) are written to
+// DIR/plots/; gnuplot (gnuplot-nox) draws the PNGs where installed.
 #include <string>
 
 #include "learning/run.h"

@@ -48,7 +48,8 @@ int RunSolve(const std::vector<std::string>& args) {
       "fps", po::value<double>()->default_value(30), "frames per second of simulated time")(
       "size", po::value<std::string>()->default_value("640x480"), "frame size WIDTHxHEIGHT")(
       "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)")(
-      "plots", "with --out: the paper's Fig. 6 for this run in DIR/plots/ (needs gnuplot for the PNGs)");
+      "plots", "with --out: the paper's Fig. 6 for this run and the learning curves of the subtasks that trained "
+      "(learning_<iteration>_<from>_<to>.png) in DIR/plots/ (needs gnuplot for the PNGs)");
   po::variables_map vm;
   if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene file or a family instance (NAME:SPLIT:K).",
                   args, options, vm))
