@@ -86,46 +86,63 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
       data << std::setprecision(17) << "# " << OneLine(scene.name + ", iteration " + std::to_string(it.iteration) +
                                                        ", subtask " + from + " -> " + to)
            << "\n# trials samples reached distance mean_abs_td\n";
-      double top = 0;  // the largest defined distance, to place undefined ones above it
+      // A distance of exactly 0 has no place on a log axis: drawn at kFloor.
+      constexpr double kFloor = 1e-3;
+      double low = INFINITY, high = 0;
       bool undefined = false;
       for (const auto& p : sub.curve) {
         data << p.trials << " " << p.samples << " " << (p.reached ? 1 : 0) << " ";
         if (std::isfinite(p.distance)) data << p.distance;
         else data << "NaN";
         data << " " << p.mean_abs_td << "\n";
-        if (std::isfinite(p.distance)) top = std::max(top, p.distance);
-        else undefined = true;
+        if (std::isfinite(p.distance)) {
+          low = std::min(low, std::max(p.distance, kFloor));
+          high = std::max(high, p.distance);
+        } else {
+          undefined = true;
+        }
       }
       experiment::WriteFileAtomically(fs::path(plots_dir) / (stem + ".dat"), data.str());
+      // Undefined distances are drawn as crosses above every defined one.
+      const double diverged = 3 * std::max(high, 10.0);
+      if (undefined) high = diverged;
+      // Whole decades with room around the points, and at least 0.1 .. 10 so that the
+      // line at 1 is among them; set here because gnuplot 5.4's extended autoscale
+      // ([*<0.1:10<*]) does not hold on a log axis.
+      const double y_low = std::pow(10.0, std::floor(std::log10(std::min(0.1, low / 1.3))));
+      const double y_high = std::pow(10.0, std::ceil(std::log10(std::max(10.0, high * 1.3))));
       const std::string dat = Quoted(stem + ".dat");
       std::ostringstream title;
       title << scene.name << ": iteration " << it.iteration << ", subtask " << from << " -> " << to << " in "
             << scene.automaton.locations[e.location].name << ": " << sub.trials << " learning trials, " << sub.samples
-            << " TD samples, " << learning::ToString(sub.outcome) << (sub.restored ? " (keep_best restored an earlier rollout's weights)" : "");
+            << " TD samples, " << learning::ToString(sub.outcome)
+            << (sub.restored ? " (keep_best restored an earlier rollout's weights)" : "");
       script << "reset\nset output " << Quoted(stem + ".png") << "\n"
              << "set multiplot layout 2,2 title " << Quoted(title.str()) << "\n"
-             << "set grid\nset key top right\nset xrange [0:*]\nset logscale y\nset format y '%g'\n"
-             // A distance of exactly 0 has no place on a log axis: drawn at 1e-3.
-             << "dist(d) = d > 1e-3 ? d : 1e-3\n"
+             // The x range fitted to the data plus a margin, so no point sits half on the frame.
+             << "set grid\nunset key\nset autoscale xfix\nset offsets graph 0.03, graph 0.03, 0, 0\n"
+             << "set logscale y\nset format y '%g'\nfloored(d) = d > " << kFloor << " ? d : " << kFloor << "\n"
              << "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead dt 2 lc rgb 'gray40'\n";
       const char* const xs[2][2] = {{"1", "learning trials"}, {"2", "TD samples (control steps of learning trials)"}};
       for (const auto& [column, label] : xs) {
-        script << "set title 'greedy rollouts: distance to the subgoal (dashed: 1 tolerance)'\n"
-               << "set xlabel '" << label << "'\nset ylabel 'end distance [tolerances]'\n"
-               << "plot " << dat << " using " << column << ":(valid(4) ? dist($4) : NaN) with lines lc rgb 'gray60' notitle, "
-               << dat << " using " << column << ":($3 == 1 ? dist($4) : NaN) with points pt 7 ps 1.3 lc rgb '#1a9850' title 'reached', "
-               << dat << " using " << column << ":($3 == 0 ? dist($4) : NaN) with points pt 6 ps 1.3 lw 2 lc rgb '#d73027' title 'missed'";
+        script << "set title 'greedy rollouts: green dot reached, red ring missed"
+               << (undefined ? ", red x diverged" : "") << "'\nset yrange [" << y_low << ":" << y_high << "]\n"
+               << "set xlabel '" << label << "'\nset ylabel 'end distance to the subgoal [tolerances] (dashed: 1)'\n"
+               << "plot " << dat << " using " << column << ":(valid(4) ? floored($4) : NaN) with lines lc rgb 'gray60', "
+               << dat << " using " << column << ":($3 == 1 ? floored($4) : NaN) with points pt 7 ps 1.3 lc rgb '#1a9850', "
+               << dat << " using " << column << ":($3 == 0 ? floored($4) : NaN) with points pt 6 ps 1.3 lw 2 lc rgb '#d73027'";
         if (undefined)
-          script << ", " << dat << " using " << column << ":(valid(4) ? NaN : " << std::max(10.0, 3 * top)
-                 << ") with points pt 2 ps 1.5 lw 2 lc rgb '#d73027' title 'missed, no distance (diverged)'";
+          script << ", " << dat << " using " << column << ":(valid(4) ? NaN : " << diverged
+                 << ") with points pt 2 ps 1.5 lw 2 lc rgb '#d73027'";
         script << "\n";
       }
-      script << "unset arrow 1\n";
+      script << "unset arrow 1\nset yrange [*:*]\n";
       for (const auto& [column, label] : xs)
         // mean_abs_td is 0 where no batch preceded the rollout (the one before training).
-        script << "set title 'mean |TD error| per step of the trials before each rollout'\n"
+        script << "set title 'mean |TD error| per step of the learning trials before each rollout'\n"
                << "set xlabel '" << label << "'\nset ylabel 'mean |TD error|'\n"
-               << "plot " << dat << " using " << column << ":($5 > 0 ? $5 : NaN) with linespoints pt 7 lw 2 lc rgb '#4575b4' notitle\n";
+               << "plot " << dat << " using " << column
+               << ":($5 > 0 ? $5 : NaN) with linespoints pt 7 lw 2 lc rgb '#4575b4'\n";
       script << "unset multiplot\n";
       ++written;
     }
