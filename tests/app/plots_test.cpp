@@ -106,8 +106,11 @@ void ExpectRowsMatch(const std::string& plots, const Curve& c) {
     EXPECT_EQ(std::stol(rows[i][0]), p["trials"].get<long>()) << c.stem << " row " << i;
     EXPECT_EQ(std::stol(rows[i][1]), p["samples"].get<long>()) << c.stem << " row " << i;
     EXPECT_EQ(rows[i][2], p["reached"].get<bool>() ? "1" : "0") << c.stem << " row " << i;
-    if (p["distance"].is_null()) EXPECT_EQ(rows[i][3], "NaN") << c.stem << " row " << i;
-    else EXPECT_EQ(std::stod(rows[i][3]), p["distance"].get<double>()) << c.stem << " row " << i;
+    if (p["distance"].is_null()) {
+      EXPECT_EQ(rows[i][3], "NaN") << c.stem << " row " << i;
+    } else {
+      EXPECT_EQ(std::stod(rows[i][3]), p["distance"].get<double>()) << c.stem << " row " << i;
+    }
     EXPECT_EQ(std::stod(rows[i][4]), p["mean_abs_td"].get<double>()) << c.stem << " row " << i;
   }
 }
@@ -165,7 +168,9 @@ TEST(Plots, NoLearningCurveWithoutLearningTrials) {
   EXPECT_TRUE(LearningFiles(dir + "/plots").empty());
   EXPECT_NE(run.output.find("no learning curves (no subtask ran a learning trial"), std::string::npos) << run.output;
   EXPECT_FALSE(ReadFile(dir + "/plots/plots.gp").empty());  // the rest of --plots is still there
-  if (GnuplotInstalled()) EXPECT_TRUE(IsPng(dir + "/plots/states.png")) << run.output;
+  if (GnuplotInstalled()) {
+    EXPECT_TRUE(IsPng(dir + "/plots/states.png")) << run.output;
+  }
 }
 
 TEST(Plots, LearningScriptQuotesSceneNames) {
@@ -204,8 +209,8 @@ TEST(Plots, LearningScriptQuotesSceneNames) {
   EXPECT_EQ(script.find('`'), std::string::npos) << script;
   EXPECT_EQ(script.find('@'), std::string::npos) << script;
   // The title as single-quoted text: quotes doubled, backquote, '@' and newline '?'.
-  EXPECT_NE(script.find("'tiny'' ?touch PWNED? ?x: iteration 1, subtask s0 -> sa''?touch PWNED??/..-b?system ''touch "
-                        "PWNED'' in a''?touch PWNED??/..: "),
+  EXPECT_NE(script.find("'tiny'' ?touch PWNED? ?x: iteration 1, subtask s0 -> sa''?touch PWNED?\?/..-b?system ''touch "
+                        "PWNED'' in a''?touch PWNED?\?/..: "),
             std::string::npos)
       << script;
   std::istringstream lines(script);
