@@ -111,6 +111,16 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
       // ([*<0.1:10<*]) does not hold on a log axis.
       const double y_low = std::pow(10.0, std::floor(std::log10(std::min(0.1, low / 1.3))));
       const double y_high = std::pow(10.0, std::ceil(std::log10(std::max(10.0, high * 1.3))));
+      // The same for mean |TD error|, over the rollouts a batch preceded.
+      double td_low = INFINITY, td_high = 0;
+      for (const auto& p : sub.curve)
+        if (p.mean_abs_td > 0) {
+          td_low = std::min(td_low, p.mean_abs_td);
+          td_high = std::max(td_high, p.mean_abs_td);
+        }
+      if (td_high == 0) td_low = td_high = 1;
+      const double td_y_low = std::pow(10.0, std::floor(std::log10(td_low / 1.3)));
+      const double td_y_high = std::pow(10.0, std::ceil(std::log10(td_high * 1.3)));
       const std::string dat = Quoted(stem + ".dat");
       std::ostringstream title;
       title << scene.name << ": iteration " << it.iteration << ", subtask " << from << " -> " << to << " in "
@@ -119,15 +129,24 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
             << (sub.restored ? " (keep_best restored an earlier rollout's weights)" : "");
       script << "reset\nset output " << Quoted(stem + ".png") << "\n"
              << "set multiplot layout 2,2 title " << Quoted(title.str()) << "\n"
-             // The x range fitted to the data plus a margin, so no point sits half on the frame.
-             << "set grid\nunset key\nset autoscale xfix\nset offsets graph 0.03, graph 0.03, 0, 0\n"
+             << "set grid\nunset key\n"
              << "set logscale y\nset format y '%g'\nfloored(d) = d > " << kFloor << " ? d : " << kFloor << "\n"
              << "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead dt 2 lc rgb 'gray40'\n";
-      const char* const xs[2][2] = {{"1", "learning trials"}, {"2", "TD samples (control steps of learning trials)"}};
-      for (const auto& [column, label] : xs) {
+      // From 0 (the entry, before any trial) to the last rollout, with a margin so no
+      // point sits half on the frame; a one-point curve is not stretched around itself.
+      const auto x_range = [](double last) {
+        last = std::max(last, 1.0);
+        std::ostringstream r;
+        r << "set xrange [" << -0.03 * last << ":" << 1.03 * last << "]\n";
+        return r.str();
+      };
+      const std::string xs[2][3] = {
+          {"1", "learning trials", x_range(sub.curve.back().trials)},
+          {"2", "TD samples (control steps of learning trials)", x_range(static_cast<double>(sub.curve.back().samples))}};
+      for (const auto& [column, label, range] : xs) {
         script << "set title 'greedy rollouts: green dot reached, red ring missed"
                << (undefined ? ", red x diverged" : "") << "'\nset yrange [" << y_low << ":" << y_high << "]\n"
-               << "set xlabel '" << label << "'\nset ylabel 'end distance to the subgoal [tolerances] (dashed: 1)'\n"
+               << range << "set xlabel '" << label << "'\nset ylabel 'end distance to the subgoal [tolerances] (dashed: 1)'\n"
                << "plot " << dat << " using " << column << ":(valid(4) ? floored($4) : NaN) with lines lc rgb 'gray60', "
                << dat << " using " << column << ":($3 == 1 ? floored($4) : NaN) with points pt 7 ps 1.3 lc rgb '#1a9850', "
                << dat << " using " << column << ":($3 == 0 ? floored($4) : NaN) with points pt 6 ps 1.3 lw 2 lc rgb '#d73027'";
@@ -136,11 +155,11 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
                  << ") with points pt 2 ps 1.5 lw 2 lc rgb '#d73027'";
         script << "\n";
       }
-      script << "unset arrow 1\nset yrange [*:*]\n";
-      for (const auto& [column, label] : xs)
+      script << "unset arrow 1\nset yrange [" << td_y_low << ":" << td_y_high << "]\n";
+      for (const auto& [column, label, range] : xs)
         // mean_abs_td is 0 where no batch preceded the rollout (the one before training).
         script << "set title 'mean |TD error| per step of the learning trials before each rollout'\n"
-               << "set xlabel '" << label << "'\nset ylabel 'mean |TD error|'\n"
+               << range << "set xlabel '" << label << "'\nset ylabel 'mean |TD error|'\n"
                << "plot " << dat << " using " << column
                << ":($5 > 0 ? $5 : NaN) with linespoints pt 7 lw 2 lc rgb '#4575b4'\n";
       script << "unset multiplot\n";

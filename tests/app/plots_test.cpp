@@ -155,6 +155,7 @@ TEST(Plots, LearningCurvesAreTheTracesCurves) {
   } else {
     EXPECT_NE(run.output.find("gnuplot is not installed"), std::string::npos) << run.output;
   }
+  if (!HasFailure()) fs::remove_all(dir);  // kept to look at when the test fails
 }
 
 TEST(Plots, NoLearningCurveWithoutLearningTrials) {
@@ -171,6 +172,7 @@ TEST(Plots, NoLearningCurveWithoutLearningTrials) {
   if (GnuplotInstalled()) {
     EXPECT_TRUE(IsPng(dir + "/plots/states.png")) << run.output;
   }
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 TEST(Plots, LearningScriptQuotesSceneNames) {
@@ -223,6 +225,7 @@ TEST(Plots, LearningScriptQuotesSceneNames) {
     for (const auto& c : curves) EXPECT_TRUE(IsPng(plots + "/" + c.stem + ".png")) << c.stem << "\n" << run.output;
   }
   fs::remove_all(dir + "_scene");
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 }  // namespace
