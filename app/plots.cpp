@@ -251,7 +251,7 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
   const int curves = WriteLearningCurves(scene, sga, result, plots_dir);
   const std::string learning_note =
       curves ? std::to_string(curves) + " learning curves (learning_*)"
-             : "no learning curves (no subtask ran a learning trial: the model prior alone)";
+             : "no learning curves (no subtask ran a learning trial)";
   if (!render::ProgramOnPath("gnuplot"))
     return "plots: data and " + std::string(curves ? "plots.gp, learning.gp" : "plots.gp") + " in " + shown_dir +
            ", " + learning_note + "; gnuplot is not installed, so no PNGs";

@@ -1,6 +1,7 @@
 // `solve --plots`'s learning curves (app/plots.cpp), from the command line: one data
 // row per recorded greedy rollout, exactly trace.jsonl's curve; none for a run that
-// trained nothing; scene names safe in file names and quoted in the gnuplot script.
+// trained nothing; the data and scripts without gnuplot too; scene names safe in file
+// names and quoted in the gnuplot script.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -156,6 +157,24 @@ TEST(Plots, LearningCurvesAreTheTracesCurves) {
     EXPECT_NE(run.output.find("gnuplot is not installed"), std::string::npos) << run.output;
   }
   if (!HasFailure()) fs::remove_all(dir);  // kept to look at when the test fails
+}
+
+TEST(Plots, WithoutGnuplotTheDataAndScriptsAreStillWritten) {
+  const std::string dir = Fresh("no_gnuplot");
+  // No PATH: gnuplot (the only program --plots runs) is not found.
+  const CommandRun run = Shell("PATH=/nonexistent-anticipate " + std::string(ANTICIPATE_BINARY) + " solve " + kScenes +
+                               "paper_arm2dof.yaml --backend analytic --set early_stopping=false -q --plots --out " + dir);
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_NE(run.output.find("gnuplot is not installed, so no PNGs"), std::string::npos) << run.output;
+  int untrained = 0;
+  const std::vector<Curve> curves = TrainedSubtasks(dir, untrained);
+  ASSERT_FALSE(curves.empty());
+  for (const auto& c : curves) {
+    ExpectRowsMatch(dir + "/plots", c);
+    EXPECT_FALSE(fs::exists(dir + "/plots/" + c.stem + ".png")) << c.stem;
+  }
+  EXPECT_FALSE(ReadFile(dir + "/plots/learning.gp").empty());
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 TEST(Plots, NoLearningCurveWithoutLearningTrials) {
