@@ -82,15 +82,24 @@ std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::str
 // --ablation: each combination three times, both switches set in every mode so that
 // a configuration's own values (paper: no model prior) do not decide the mode.
 std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> WithAblation(
-    const std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>& grid) {
-  static const struct {
+    const std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>& grid,
+    const std::vector<std::string>& wanted) {
+  struct Mode {
     const char* label;
     const char* model_prior;
     const char* td_learning;
-  } kModes[] = {{"model-only", "true", "false"}, {"learning-only", "false", "true"}, {"both", "true", "true"}};
+  };
+  static const Mode kModes[] = {{"model-only", "true", "false"}, {"learning-only", "false", "true"}, {"both", "true", "true"}};
+  std::vector<Mode> modes;
+  for (const auto& m : kModes)
+    if (std::ranges::find(wanted, m.label) != wanted.end()) modes.push_back(m);
+  for (const auto& w : wanted)
+    if (std::ranges::none_of(kModes, [&](const Mode& m) { return w == m.label; }))
+      throw po::error("--ablation: unknown mode '" + w + "' (model-only, learning-only, both)");
+  if (modes.size() < 2) throw po::error("--ablation needs at least two modes of model-only, learning-only, both");
   std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> out;
   for (const auto& [overrides, label] : grid)
-    for (const auto& m : kModes) {
+    for (const auto& m : modes) {
       auto o = overrides;
       o.emplace_back("model_prior", m.model_prior);
       o.emplace_back("td_learning", m.td_learning);
@@ -280,9 +289,9 @@ int RunBench(const std::vector<std::string>& args) {
       "grid", po::value<std::vector<std::string>>()->composing(),
       "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable)")(
       "variant", po::value<std::string>(), "a label for this sweep's groups in the tables (e.g. what --set changed)")(
-      "ablation",
+      "ablation", po::value<std::string>()->implicit_value("model-only,learning-only,both"),
       "every group three ways on the same instances and seeds: model only (td_learning=false), learning only "
-      "(model_prior=false) and both; an ablation table follows")(
+      "(model_prior=false) and both (or the comma-separated modes given); an ablation table follows")(
       "seeds", po::value<int>()->default_value(20), "seeds 1..N per group")(
       "threads", po::value<int>()->default_value(1), "runs in parallel (one world each); > 1 also times 1 thread")(
       "rbf-centres", po::value<std::string>()->default_value("5,8,12"), "scaling: RBF centres per dimension")(
@@ -338,7 +347,7 @@ int RunBench(const std::vector<std::string>& args) {
   auto rates = SplitInts("--time-steps", vm["time-steps"].as<std::string>(), 10, 10000);
   const auto sets = ParseSettingList(vm, "set");
   auto grid = GridCombinations(ParseSettingList(vm, "grid"));
-  if (vm.count("ablation")) grid = WithAblation(grid);
+  if (vm.count("ablation")) grid = WithAblation(grid, SplitList(vm["ablation"].as<std::string>()));
   const bool family_mode = vm.count("family") > 0;
   std::vector<std::string> scene_refs;
   if (family_mode) {

@@ -199,4 +199,20 @@ TEST(Family, AblationRunsTheSameRunsThreeWaysAndTabulatesThem) {
   EXPECT_EQ(ReadFile(dir + "/again/ablation.md"), md);
 }
 
+TEST(Family, AblationModesAreCheckedBeforeAnyRun) {
+  const std::string base = "bench --family carriage1dof --instances 1 --seeds 1 --backends analytic --configs default "
+                           "--planners value_iteration --ablation ";
+  const CommandRun bogus = Anticipate(base + "model-only,bogus");
+  EXPECT_EQ(bogus.code, 2) << bogus.output;
+  EXPECT_NE(bogus.output.find("unknown mode 'bogus'"), std::string::npos) << bogus.output;
+  const CommandRun one = Anticipate(base + "both");
+  EXPECT_EQ(one.code, 2) << one.output;
+  EXPECT_NE(one.output.find("at least two modes"), std::string::npos) << one.output;
+  // Two modes: a row of its own with the third left empty.
+  const CommandRun two = Anticipate(base + "model-only,both");
+  ASSERT_EQ(two.code, 0) << two.output;
+  EXPECT_NE(two.output.find("model only 1/1 = 100%, learning only -, both 1/1 = 100%"), std::string::npos)
+      << two.output;
+}
+
 }  // namespace
