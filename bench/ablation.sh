@@ -1,29 +1,35 @@
 #!/usr/bin/env bash
 # Regenerates bench/results/learning/ablation/: what learning adds, family by family.
-# Each family's test split runs three ways on the same instances and seeds (`bench
-# --ablation`: model only, learning only, both) with the default configuration and
-# the value-iteration planner; then one aggregate (ablation.md is the README's table).
-#   bench/ablation.sh [FAMILY ...]      (default: carriage1dof physics2dof relocate2dof)
-#   INSTANCES=20 SEEDS=1 BACKENDS=bullet,analytic bench/ablation.sh
-# physics2dof differs from the paper task only in its Bullet world, so it runs on
-# Bullet alone. Learning-only runs spend far more wall than the others (minutes per
-# family on a 2-core machine).
+# Each family's test split runs on the same instances and seeds in the modes of
+# `bench --ablation` (model only, learning only, both) with the default
+# configuration and the value-iteration planner; then one aggregate (ablation.md is
+# the README's table). About 40 minutes on a 2-core machine.
+#   bench/ablation.sh [FAMILY ...]   (default: every family but the chain)
+#   SEEDS=1 bench/ablation.sh
+# Where a family runs how: physics2dof differs from the paper task only in its Bullet
+# world, so it runs on Bullet alone; learning alone on the 6-D families
+# (two_balls2dof, arm3dof) is the paper's RBF over the whole state, 8^6 = 262,144
+# centres, more than 5 minutes for one run, so they compare model only and both;
+# relocate2dof's learning-only runs on Bullet take about a minute each, so it and the
+# 6-D families run 10 instances, the others 20.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-instances=${INSTANCES:-20}
 seeds=${SEEDS:-1}
-backends=${BACKENDS:-bullet,analytic}
 bin=${ANTICIPATE:-build/app/anticipate}
 out=bench/results/learning/ablation
 mkdir -p "$out"
 families=("$@")
-[ ${#families[@]} -gt 0 ] || families=(carriage1dof physics2dof relocate2dof)
+[ ${#families[@]} -gt 0 ] || families=(carriage1dof physics2dof relocate2dof two_balls2dof arm3dof)
 for f in "${families[@]}"; do
   echo "== $f" >&2
-  b=$backends
-  [ "$f" = physics2dof ] && b=bullet
-  $bin bench --family "$f" --split test --instances "$instances" --seeds "$seeds" --backends "$b" \
-    --configs default --planners value_iteration --ablation --out "$out/$f" > "$out/$f.txt" || true
+  backends=bullet,analytic instances=20 modes=model-only,learning-only,both
+  case "$f" in
+    physics2dof) backends=bullet ;;
+    relocate2dof) instances=10 ;;
+    two_balls2dof | arm3dof) instances=10 modes=model-only,both ;;
+  esac
+  $bin bench --family "$f" --split test --instances "$instances" --seeds "$seeds" --backends "$backends" \
+    --configs default --planners value_iteration --ablation "$modes" --out "$out/$f" > "$out/$f.txt" || true
 done
 $bin aggregate "$out"/*/runs.jsonl --out "$out" > "$out/aggregate.txt" || true
 cat "$out/ablation.md"
