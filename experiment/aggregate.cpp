@@ -1,6 +1,7 @@
 #include "experiment/aggregate.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -106,13 +107,19 @@ json AggregateJson(const std::vector<RunRecord>& records) {
   json scaling = json::object();
   const json* one = nullptr;
   const json* many = nullptr;
+  int threads = 0;
   for (const auto& row : rows) {
     const std::string v = row["variant"].get<std::string>();
-    if (v == "threads=1") one = &row;
-    else if (v.rfind("threads=", 0) == 0) many = &row;
+    if (v == "threads=1") {
+      one = &row;
+    } else if (v.rfind("threads=", 0) == 0) {
+      // A record's variant is text from a file: only a whole number > 1 is a thread count.
+      int t = 0;
+      const auto [end, ec] = std::from_chars(v.data() + 8, v.data() + v.size(), t);
+      if (ec == std::errc() && end == v.data() + v.size() && t > 1) many = &row, threads = t;
+    }
   }
   if (one && many && (*many)["wall_total"].get<double>() > 0) {
-    const int threads = std::stoi((*many)["variant"].get<std::string>().substr(8));
     scaling["threads"] = {{"threads", threads},
                           {"speedup", (*one)["wall_total"].get<double>() / (*many)["wall_total"].get<double>()},
                           {"hardware_threads", std::thread::hardware_concurrency()}};

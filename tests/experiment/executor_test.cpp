@@ -113,6 +113,24 @@ TEST(Aggregate, GroupsMediansAndFailures) {
             "physics_steps_median,steps_per_second,wall_median,wall_min,wall_max,wall_total,peak_rss_mb,failed");
 }
 
+TEST(Aggregate, ThreadScalingReadsOnlyAWholeThreadCountFromTheVariant) {
+  auto record = [](const std::string& variant) {
+    RunRecord r;
+    r.spec.scene = "s";
+    r.spec.variant = variant;
+    r.scene_name = "s";
+    r.solved = true;
+    r.wall_seconds = variant == "threads=1" ? 4.0 : 2.0;
+    r.finished = r.wall_seconds;  // the groups' wall is from first start to last finish
+    return r;
+  };
+  EXPECT_DOUBLE_EQ(AggregateJson({record("threads=1"), record("threads=2")})["scaling"]["threads"]["speedup"].get<double>(),
+                   2.0);
+  // A record file is input: a variant that only looks like a thread count is no scaling row (and no crash).
+  for (const char* bad : {"threads=", "threads=two", "threads=2x", "threads=99999999999999999999", "threads=0"})
+    EXPECT_FALSE(AggregateJson({record("threads=1"), record(bad)})["scaling"].contains("threads")) << bad;
+}
+
 TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporary) {
   const auto dir = std::filesystem::temp_directory_path() / ("anticipate_atomic_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
