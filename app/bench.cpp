@@ -601,6 +601,9 @@ int RunAggregate(const std::vector<std::string>& args) {
     return 0;
   }
   if (!vm.count("records")) throw po::error("missing RUNS.jsonl (see --help)");
+  // The tables replace DIR's: one writer at a time, as for bench (exit 5 for a second).
+  std::optional<OutputLock> lock;
+  if (vm.count("out")) lock.emplace(vm["out"].as<std::string>());
   std::vector<experiment::RunRecord> records;
   // Shards of one sweep keep the sweep's indices, so (index, spec key) names a run
   // across files: the same run twice (a shard given twice, or rerun) counts once;

@@ -213,6 +213,11 @@ TEST(Outputs, ASecondRunIntoTheSameFolderIsRefused) {
   const CommandRun bench = Anticipate("bench --scenes " + kScene + " --backends analytic --configs default "
                                       "--planners value_iteration --seeds 1 --no-scaling --out " + dir);
   EXPECT_EQ(bench.code, 5) << bench.output;
+  const std::string records = dir + "-records.jsonl";
+  std::ofstream(records) << "";
+  const CommandRun aggregate = Anticipate("aggregate " + records + " --out " + dir);
+  EXPECT_EQ(aggregate.code, 5) << aggregate.output;
+  fs::remove(records);
   kill(first, SIGCONT);
   EXPECT_EQ(WaitExit(first), 0) << ReadFile(dir + "-log");
   EXPECT_EQ(CompleteRunSeed(dir), 2);  // the refused runs changed nothing
