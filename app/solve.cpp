@@ -48,7 +48,9 @@ int RunSolve(const std::vector<std::string>& args) {
       "fps", po::value<double>()->default_value(30), "frames per second of simulated time")(
       "size", po::value<std::string>()->default_value("640x480"), "frame size WIDTHxHEIGHT")(
       "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)")(
-      "plots", "with --out: the paper's Fig. 6 for this run in DIR/plots/ (needs gnuplot for the PNGs)");
+      "plots", "with --out: the paper's Fig. 6 for this run in DIR/plots/ (needs gnuplot for the PNGs)")(
+      "threads", po::value<int>()->default_value(1),
+      "learning trials of a batch run at once with parallel_batches=true (same result for any number)");
   po::variables_map vm;
   if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene file or a family instance (NAME:SPLIT:K).",
                   args, options, vm))
@@ -64,6 +66,8 @@ int RunSolve(const std::vector<std::string>& args) {
   spec.config = vm["config"].as<std::string>();
   spec.overrides = ParseSettingList(vm, "set");
   if (vm.count("planner")) spec.overrides.emplace_back("planner", vm["planner"].as<std::string>());
+  const int threads = vm["threads"].as<int>();
+  if (threads < 1) throw po::error("--threads must be >= 1, got " + std::to_string(threads));
   const bool quiet = vm.count("quiet") > 0;
   const FrameOptions frame_options = ParseFrameOptions(vm);
   if ((vm.count("frames") || vm.count("frames-all") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
@@ -96,6 +100,7 @@ int RunSolve(const std::vector<std::string>& args) {
 
   const auto& sga = scene->sga;
   experiment::ExecuteOptions run_options;
+  run_options.trial_threads = threads;
   int trials_rendered = 0;
   if (vm.count("frames-all")) {
     run_options.on_trial = [&](int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>& points) {

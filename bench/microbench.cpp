@@ -78,6 +78,42 @@ void BM_LearnerStepBullet(benchmark::State& state) {
 }
 BENCHMARK(BM_LearnerStepBullet)->Unit(benchmark::kMillisecond);
 
+// A batch of config.parallel_batches (config.trials trials of config.trial_seconds,
+// default configuration, 2-DOF arm in z1, alternately from the entry and from points
+// towards the target, which the tolerance never lets them reach) on fresh Bullet
+// plants, 1 or 2 at once. Wall time: the ratio of the two is the speed-up.
+void BM_ParallelBatchBullet(benchmark::State& state) {
+  const auto& scene = Arm2dof();
+  learning::LearnerConfig config = scene.Config("default");
+  config.parallel_batches = true;
+  sim::BulletPlant plant(scene.automaton, scene.world);
+  learning::ValueFunction v(scene.automaton, 0, config);
+  const sim::Vector target = (sim::Vector(4) << 1.0, 0, 1.1, 0).finished();
+  v.SetTarget(target);
+  const learning::SubtaskGoal goal{target, scene.automaton.locations[0].InvariantSet(), sim::Vector::Constant(4, 1e-9)};
+  const sim::Vector entry = (sim::Vector(4) << 0.8, 0, 1.1, 0).finished();
+  std::vector<sim::Vector> starts;
+  for (int j = 0; j < config.trials; ++j) starts.push_back(j % 2 ? entry : entry + 0.05 * j / config.trials * (target - entry));
+  learning::TrialOptions options;
+  options.max_seconds = config.trial_seconds;
+  const int threads = static_cast<int>(state.range(0));
+  long steps = 0;
+  for (auto _ : state)
+    for (const auto& t : learning::RunBatch(plant, v, goal, starts, config, options, threads)) steps += t.result.steps;
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.SetLabel(std::to_string(config.trials) + " trials of " + std::to_string(static_cast<int>(config.trial_seconds)) +
+                 " s, " + std::to_string(threads) + " thread(s)");
+}
+BENCHMARK(BM_ParallelBatchBullet)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What a batch trial pays for its own world: a fresh 2-DOF Bullet plant, built and
+// placed at the scene's initial state.
+void BM_FreshBulletPlant(benchmark::State& state) {
+  const sim::BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
+  for (auto _ : state) benchmark::DoNotOptimize(plant.Fresh());
+}
+BENCHMARK(BM_FreshBulletPlant)->Unit(benchmark::kMicrosecond);
+
 // The same world stepped by bare stepSimulation calls, as many fixed steps per
 // iteration as one control step of the learner takes: BM_LearnerStepBullet's steps/s
 // over this one's steps/s is the learner's share of a learning step.

@@ -132,6 +132,7 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
                                             sim::MakePlant(spec.backend, scene->automaton, scene->world),
                                             options.routes);
   if (options.on_trial) out.run->SetTrialCallback(options.on_trial);
+  out.run->SetTrialThreads(options.trial_threads);
   const auto start = std::chrono::steady_clock::now();
   const learning::SolveResult& result = out.run->Solve(options.on_iteration);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -156,7 +157,7 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   r.iterations = result.iterations;
   r.steps = result.sim_steps;
   const sim::PhysicsWorld* physics = out.run->plant().Physics();
-  r.physics_steps = physics ? physics->PhysicsSteps() : result.sim_steps;
+  r.physics_steps = physics ? physics->PhysicsSteps() + out.run->OtherPhysicsSteps() : result.sim_steps;
   r.sim_seconds = result.sim_seconds;
   r.td_samples = result.td_samples;
   r.trace_hash = out.trace_hash;
@@ -202,7 +203,7 @@ json SummaryJson(const RunOutput& o, double wall) {
   summary["steps_per_second"] = wall > 0 ? r.sim_steps / wall : 0.0;
   summary["trace_hash"] = o.trace_hash;
   if (const sim::PhysicsWorld* physics = o.run->plant().Physics()) {
-    summary["physics_steps"] = physics->PhysicsSteps();
+    summary["physics_steps"] = physics->PhysicsSteps() + o.run->OtherPhysicsSteps();
     json bodies = json::object();
     const auto poses = physics->Poses();
     for (std::size_t b = 0; b < poses.size(); ++b) {

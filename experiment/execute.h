@@ -28,6 +28,8 @@ struct ExecuteOptions {
   learning::Run::TrialCallback on_trial;
   // The scene's route check, when the sweep has it (SceneEntry::routes): runs share it.
   std::shared_ptr<const learning::FeasibilityReport> routes;
+  // Learning trials of a batch run at once (config.parallel_batches; Run::SetTrialThreads).
+  int trial_threads = 1;
 };
 
 struct RunOutput {

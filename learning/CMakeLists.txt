@@ -17,7 +17,8 @@ add_library(anticipate_learning
   sequence_lp.cpp
   route_feasibility.cpp
   run.cpp)
-target_link_libraries(anticipate_learning PUBLIC anticipate_sim)
+find_package(Threads REQUIRED)  # parallel_batches: a batch's trials on std::threads
+target_link_libraries(anticipate_learning PUBLIC anticipate_sim PRIVATE Threads::Threads)
 # COIN-OR CLP solves the sequence LP (learning/sequence_lp.h); private to this target.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)

@@ -181,7 +181,9 @@ const IterationRecord& Run::Iterate() {
     if (on_trial_)
       observer = [&](const std::vector<sim::TrajectoryPoint>& points) { on_trial_(iteration, edge, trial_index++, points); };
     const TrainingResult training =
-        TrainSubtask(plant, value, decision.goal, entry, config_, start_rng_, seconds_left_, observer);
+        TrainSubtask(plant, value, decision.goal, entry, config_, start_rng_, seconds_left_, observer, trial_threads_);
+    other_steps_ += training.other_plant_steps;
+    other_physics_steps_ += training.other_plant_physics_steps;
     // The execution: one greedy rollout from the entry, recorded.
     TrialOptions execute;
     execute.learn = false;
@@ -249,7 +251,7 @@ void Run::UpdateTotals() {
   result_.final_error = result_.final_state.size() == centre.size()
                             ? (result_.final_state - centre).lpNorm<Eigen::Infinity>()
                             : 0.0;
-  result_.sim_steps = plant_->Steps() - steps_before_;
+  result_.sim_steps = plant_->Steps() - steps_before_ + other_steps_;
   result_.td_samples = 0;
   for (const auto& it : result_.trace)
     for (const auto& sub : it.subtasks) result_.td_samples += sub.samples;

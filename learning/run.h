@@ -7,6 +7,7 @@
 // A Run owns everything one solve needs: the plant, the value store, the upper layer,
 // the subgoal policy, the budget (iterations, simulated seconds) and the random
 // streams. It shares the automaton and the SGA (immutable) with its caller.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -104,6 +105,9 @@ class Run {
   using TrialCallback =
       std::function<void(int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>&)>;
   void SetTrialCallback(TrialCallback callback) { on_trial_ = std::move(callback); }
+  // How many learning trials of a batch run at once with config.parallel_batches (>= 1;
+  // ignored without it). A resource, not a setting: the result is the same for any.
+  void SetTrialThreads(int threads) { trial_threads_ = std::max(1, threads); }
 
   // The value function learned for an SGA edge (null if none yet). For plots.
   const ValueFunction* ValueOf(int edge) const { return values_.ValueOf(edge); }
@@ -112,6 +116,9 @@ class Run {
   const SubgoalAutomaton& sga() const { return *sga_; }
   // The plant, owned by the run; valid while the run lives.
   sim::Plant& plant() { return *plant_; }
+  // Fixed physics steps of trials that ran on plants of their own (parallel_batches):
+  // plant().Physics() does not count them.
+  long OtherPhysicsSteps() const { return other_physics_steps_; }
 
  private:
   void UpdateTotals();  // final_error, sim_steps, sim_seconds of result_
@@ -142,6 +149,8 @@ class Run {
   std::vector<int> route_failures_;
   std::vector<std::vector<double>> failed_under_;
   TrialCallback on_trial_;
+  int trial_threads_ = 1;
+  long other_steps_ = 0, other_physics_steps_ = 0;  // TrainingResult::other_plant_*, summed
 };
 
 }  // namespace anticipate::learning

@@ -1,7 +1,11 @@
 #include "learning/td_learner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <memory>
+#include <thread>
 #include <unordered_map>
 
 #include "learning/linear_model.h"
@@ -118,6 +122,50 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   return result;
 }
 
+std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, const SubtaskGoal& goal,
+                                 const std::vector<Vector>& starts, const LearnerConfig& config,
+                                 const TrialOptions& options, int threads,
+                                 std::vector<std::vector<TrajectoryPoint>>* records) {
+  const int n = static_cast<int>(starts.size());
+  std::vector<BatchTrial> out(n);
+  if (records) records->assign(n, {});
+  std::vector<std::exception_ptr> errors(n);
+  // A plant that cannot make fresh ones runs the batch itself, in order (history and all).
+  std::unique_ptr<sim::Plant> first = plant.Fresh();
+  const bool separate = first != nullptr;
+  const auto run = [&](int j) {
+    try {
+      ValueFunction own = value;  // the batch's starting weights, learned on alone
+      std::unique_ptr<sim::Plant> fresh = j == 0 ? std::move(first) : separate ? plant.Fresh() : nullptr;
+      TrialOptions o = options;
+      o.record = records ? &(*records)[j] : nullptr;
+      out[j].result = RunTrial(fresh ? *fresh : plant, own, goal, starts[j], config, o);
+      out[j].weights = std::move(own.weights());
+      out[j].own_plant = fresh != nullptr;
+      if (fresh && fresh->Physics()) out[j].physics_steps = fresh->Physics()->PhysicsSteps();
+    } catch (...) {
+      errors[j] = std::current_exception();
+    }
+  };
+  const int workers = separate ? std::clamp(threads, 1, std::max(n, 1)) : 1;
+  if (workers == 1) {
+    for (int j = 0; j < n; ++j) run(j);
+  } else {
+    // Trials are taken in order by whichever worker is free; each writes only its slot.
+    std::atomic<int> next{0};
+    const auto work = [&] {
+      for (int j; (j = next.fetch_add(1)) < n;) run(j);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  for (const auto& e : errors)  // the first trial's error, whatever thread saw one first
+    if (e) std::rethrow_exception(e);
+  return out;
+}
+
 namespace {
 
 double DistanceInTolerances(const SubtaskGoal& goal, const Vector& x) {
@@ -136,7 +184,7 @@ bool Better(const LearningPoint& a, const LearningPoint& b) {
 
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
                             const LearnerConfig& config, sim::Rng& rng, double& seconds_left,
-                            const TrialObserver& on_trial) {
+                            const TrialObserver& on_trial, int threads) {
   TrainingResult out;
   std::vector<TrajectoryPoint> recorded;
   const sim::Location& z = value.automaton().locations[value.location()];
@@ -206,15 +254,44 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     if (out.reached && config.early_stopping) return out;
   }
   for (;;) {
-    for (int j = 0; j < config.trials && seconds_left > 0; ++j, ++out.trials) {
-      // The first trial of each batch, and every other one, from the entry itself.
-      const bool from_entry = starts.empty() || out.trials % 2 == 0;
-      const Vector& x0 = from_entry ? entry : starts[out.trials % starts.size()];
-      const TrialResult r = RunTrial(plant, value, goal, x0, config, learn);
-      batch_td += r.mean_abs_td * r.steps;
-      batch_steps += r.steps;
-      out.samples += r.steps;
-      account(r);
+    if (config.parallel_batches) {
+      if (seconds_left > 0) {
+        std::vector<Vector> x0s;
+        for (int j = 0; j < config.trials; ++j) {
+          const int k = out.trials + j;
+          x0s.push_back(starts.empty() || k % 2 == 0 ? entry : starts[k % starts.size()]);
+        }
+        std::vector<std::vector<TrajectoryPoint>> records;
+        const std::vector<BatchTrial> batch =
+            RunBatch(plant, value, goal, x0s, config, learn, threads, on_trial ? &records : nullptr);
+        // In trial order, whatever order the trials finished in: the same sums for any
+        // thread count. The budget ends the batch where the sequential loop would.
+        const Vector w0 = value.weights();
+        for (int j = 0; j < config.trials && seconds_left > 0; ++j, ++out.trials) {
+          const TrialResult& r = batch[j].result;
+          value.weights() += batch[j].weights - w0;
+          batch_td += r.mean_abs_td * r.steps;
+          batch_steps += r.steps;
+          out.samples += r.steps;
+          if (on_trial) recorded = std::move(records[j]);
+          account(r);
+          if (batch[j].own_plant) {
+            out.other_plant_steps += r.steps;
+            out.other_plant_physics_steps += batch[j].physics_steps;
+          }
+        }
+      }
+    } else {
+      for (int j = 0; j < config.trials && seconds_left > 0; ++j, ++out.trials) {
+        // The first trial of each batch, and every other one, from the entry itself.
+        const bool from_entry = starts.empty() || out.trials % 2 == 0;
+        const Vector& x0 = from_entry ? entry : starts[out.trials % starts.size()];
+        const TrialResult r = RunTrial(plant, value, goal, x0, config, learn);
+        batch_td += r.mean_abs_td * r.steps;
+        batch_steps += r.steps;
+        out.samples += r.steps;
+        account(r);
+      }
     }
     validate();
     if (out.reached || !config.train_until_reached || out.trials + config.trials > config.max_trials ||

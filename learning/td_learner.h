@@ -68,6 +68,10 @@ struct TrainingResult {
   TrialResult rollout;    // the final greedy rollout (no learning) from the entry (or the kept one)
   std::vector<LearningPoint> curve;  // one point per greedy rollout, in order
   bool restored = false;  // config.keep_best put back weights of an earlier, better rollout
+  // Of `steps`, those taken on plants of their own (config.parallel_batches), which the
+  // caller's plant does not count; and their fixed physics steps (0 without physics).
+  long other_plant_steps = 0;
+  long other_plant_physics_steps = 0;
 };
 
 // Alg. 2: config.trials trials of config.trial_seconds from `entry` (and, with
@@ -82,9 +86,31 @@ struct TrainingResult {
 // ends with the weights of the best rollout that reached (the nearest end): training never turns
 // a V that reaches into one that misses.
 // `on_trial`, where set, receives the trajectory of every trial and rollout.
+// With config.parallel_batches every learning trial of a batch starts from the weights
+// the batch started with, on its own copy of V and its own plant (plant.Fresh(); where
+// that is null, on `plant` itself, one after another), and the batch ends with those
+// weights plus each trial's change, added in trial order. The greedy rollouts run on
+// `plant`. `threads` (>= 1) trials run at once; the result is the same for any number.
+// Trials past the budget are run but dropped, as the sequential loop never starts them.
 using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
                             const LearnerConfig& config, sim::Rng& rng, double& seconds_left,
-                            const TrialObserver& on_trial = {});
+                            const TrialObserver& on_trial = {}, int threads = 1);
+
+// One batch of config.parallel_batches: trial j of `starts` learns from `value`'s
+// weights on a plant of its own (plant.Fresh(), or `plant` itself where that is null,
+// in order), `threads` at a time. Returns each trial's result and final weights, in the
+// order of `starts`; `value` is not changed. `records`, where not null, receives each
+// trial's trajectory (resized to starts.size()).
+struct BatchTrial {
+  TrialResult result;
+  Vector weights;
+  bool own_plant = false;   // ran on a fresh plant, not on the caller's
+  long physics_steps = 0;   // that plant's fixed physics steps (0 without physics)
+};
+std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, const SubtaskGoal& goal,
+                                 const std::vector<Vector>& starts, const LearnerConfig& config,
+                                 const TrialOptions& options, int threads,
+                                 std::vector<std::vector<TrajectoryPoint>>* records = nullptr);
 
 }  // namespace anticipate::learning

@@ -19,6 +19,7 @@ class AnalyticPlant final : public Plant {
   int Location() const override { return location_; }
   bool Take(int transition) override;
   long Steps() const override { return steps_; }
+  std::unique_ptr<Plant> Fresh() const override { return std::make_unique<AnalyticPlant>(automaton_); }
 
  private:
   const HybridAutomaton& automaton_;

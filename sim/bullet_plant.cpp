@@ -321,6 +321,10 @@ void BulletPlant::StepRaw(int steps) {
   for (int i = 0; i < steps; ++i) impl_->world->stepSimulation(h, 0, h);
 }
 
+std::unique_ptr<Plant> BulletPlant::Fresh() const {
+  return std::make_unique<BulletPlant>(automaton_, impl_->spec);
+}
+
 long BulletPlant::PhysicsSteps() const { return impl_->physics_steps; }
 double BulletPlant::PhysicsTime() const { return impl_->physics_time; }
 

@@ -32,6 +32,9 @@ class BulletPlant final : public Plant, public PhysicsWorld {
   int Location() const override { return location_; }
   bool Take(int transition) override;
   long Steps() const override { return steps_; }
+  // A new world built from the same spec (the Bullet objects are not copied: a fresh
+  // world has no persistent manifolds, pair cache or clock to inherit).
+  std::unique_ptr<Plant> Fresh() const override;
   PhysicsWorld* Physics() override { return this; }
   const PhysicsWorld* Physics() const override { return this; }
 

@@ -3,6 +3,7 @@
 // flows) and the physics plant. The learner sees plants only through this; extras
 // that only a physics backend has are reached through the optional PhysicsWorld
 // capability (Plant::Physics()), never by a downcast.
+#include <memory>
 #include <vector>
 
 #include "sim/polytope.h"
@@ -44,6 +45,12 @@ class Plant {
   virtual bool Take(int transition) = 0;
   // Number of Step calls since construction.
   virtual long Steps() const = 0;
+  // A new plant of the same automaton and world, as if just constructed: nothing of
+  // this plant's history (contact caches, solver warm starts, servo references, its
+  // clock) carries over, so a trial run on it depends only on where it starts. Null
+  // where a backend cannot make one. The result is independent of this plant and may
+  // run on another thread.
+  virtual std::unique_ptr<Plant> Fresh() const { return nullptr; }
   // The physics capability, or null for a plant without a physics world. Owned by
   // the plant, valid as long as it.
   virtual PhysicsWorld* Physics() { return nullptr; }
