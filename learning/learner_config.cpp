@@ -176,6 +176,7 @@ LearnerConfig DefaultConfig() {
   c.moving_targets = true;
   c.measured_margins = true;
   c.keep_best = true;
+  c.parallel_batches = true;  // no loss of success measured (README "Deviations"); trials in parallel
   c.skip_unreachable = true;
   c.reach_tolerance = 0.002;
   return c;

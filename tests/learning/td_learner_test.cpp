@@ -155,7 +155,8 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
   // law settles short of x_s and TD on the plant's trials closes the gap; with
   // k = 0.05 it reaches before any training. Over learning rates and seeds, one
   // forced batch (no early stopping): whatever it does, training ends with the best
-  // rollout's weights, and a V that reached still reaches.
+  // rollout's weights, and a V that reached still reaches. Online (the paper's rule,
+  // where eta = 1 breaks a reaching V) and with parallel_batches.
   const auto model = Line();
   const SubtaskGoal goal = GoalAt(0.8, 0.01);
   int restored = 0, runs = 0, reached_before = 0, learned = 0, rescued = 0;
@@ -163,8 +164,9 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
     auto truth = model;
     truth.locations[0].A = Matrix::Constant(1, 1, -pushback);
     for (double eta : {0.02, 1.0}) {
-      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      for (std::uint64_t seed = 1; seed <= 8; ++seed) {
         LearnerConfig config = DefaultConfig();
+        config.parallel_batches = seed > 4;
         config.early_stopping = false;
         config.train_until_reached = false;
         config.eta = eta;
@@ -173,7 +175,7 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
         ValueFunction v(model, 0, config);
         v.SetTarget(Vector::Constant(1, 0.8));
         sim::AnalyticPlant plant(truth);
-        sim::Rng rng(seed);
+        sim::Rng rng((seed - 1) % 4 + 1);
         double budget = 1e6;
         const TrainingResult r = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
         ++runs;
