@@ -49,7 +49,9 @@ int RunSolve(const std::vector<std::string>& args) {
       "size", po::value<std::string>()->default_value("640x480"), "frame size WIDTHxHEIGHT")(
       "video", "with --frames: also DIR/video.mp4 (needs ffmpeg)")(
       "plots", "with --out: the paper's Fig. 6 for this run and the learning curves of the subtasks that trained "
-      "(learning_<iteration>_<from>_<to>.png) in DIR/plots/ (needs gnuplot for the PNGs)");
+      "(learning_<iteration>_<from>_<to>.png) in DIR/plots/ (needs gnuplot for the PNGs)")(
+      "threads", po::value<int>()->default_value(1),
+      "learning trials of a batch run at once with parallel_batches=true (same result for any number)");
   po::variables_map vm;
   if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene file or a family instance (NAME:SPLIT:K).",
                   args, options, vm))
@@ -65,6 +67,8 @@ int RunSolve(const std::vector<std::string>& args) {
   spec.config = vm["config"].as<std::string>();
   spec.overrides = ParseSettingList(vm, "set");
   if (vm.count("planner")) spec.overrides.emplace_back("planner", vm["planner"].as<std::string>());
+  const int threads = vm["threads"].as<int>();
+  if (threads < 1 || threads > 256) throw po::error("--threads must be in 1..256, got " + std::to_string(threads));
   const bool quiet = vm.count("quiet") > 0;
   const FrameOptions frame_options = ParseFrameOptions(vm);
   if ((vm.count("frames") || vm.count("frames-all") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
@@ -77,7 +81,11 @@ int RunSolve(const std::vector<std::string>& args) {
 
   const auto scene = scenes::LoadSceneRef(spec.scene);
   try {
-    experiment::ResolveConfig(*scene, spec);  // bad --config / --set: exit 2 before any work
+    // Bad --config / --set: exit 2 before any work.
+    if (threads > 1 && !experiment::ResolveConfig(*scene, spec).parallel_batches)
+      std::cerr << "solve: --threads " << threads
+                << " has no effect without parallel_batches (trials build on each other one by one); "
+                   "--set parallel_batches=true runs a batch's trials at once\n";
   } catch (const std::invalid_argument& e) {
     throw po::error(e.what());
   }
@@ -97,6 +105,7 @@ int RunSolve(const std::vector<std::string>& args) {
 
   const auto& sga = scene->sga;
   experiment::ExecuteOptions run_options;
+  run_options.trial_threads = threads;
   int trials_rendered = 0;
   if (vm.count("frames-all")) {
     run_options.on_trial = [&](int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>& points) {
