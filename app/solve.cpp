@@ -82,7 +82,8 @@ int RunSolve(const std::vector<std::string>& args) {
   const auto scene = scenes::LoadSceneRef(spec.scene);
   try {
     // Bad --config / --set: exit 2 before any work.
-    if (threads > 1 && !experiment::ResolveConfig(*scene, spec).parallel_batches)
+    const bool parallel_batches = experiment::ResolveConfig(*scene, spec).parallel_batches;
+    if (threads > 1 && !parallel_batches)
       std::cerr << "solve: --threads " << threads
                 << " has no effect without parallel_batches (trials build on each other one by one); "
                    "--set parallel_batches=true runs a batch's trials at once\n";
