@@ -347,7 +347,15 @@ int RunBench(const std::vector<std::string>& args) {
   auto rates = SplitInts("--time-steps", vm["time-steps"].as<std::string>(), 10, 10000);
   const auto sets = ParseSettingList(vm, "set");
   auto grid = GridCombinations(ParseSettingList(vm, "grid"));
-  if (vm.count("ablation")) grid = WithAblation(grid, SplitList(vm["ablation"].as<std::string>()));
+  if (vm.count("ablation")) {
+    // The modes set these two; a --set or --grid of them would be silently overridden.
+    for (const char* option : {"set", "grid"})
+      for (const auto& [name, value] : ParseSettingList(vm, option))
+        if (name == "model_prior" || name == "td_learning")
+          throw po::error("--ablation sets model_prior and td_learning itself; drop --" + std::string(option) + " " +
+                          name + "=" + value);
+    grid = WithAblation(grid, SplitList(vm["ablation"].as<std::string>()));
+  }
   const bool family_mode = vm.count("family") > 0;
   std::vector<std::string> scene_refs;
   if (family_mode) {

@@ -95,7 +95,9 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
         if (std::isfinite(p.distance)) data << p.distance;
         else data << "NaN";
         data << " " << p.mean_abs_td << "\n";
-        if (std::isfinite(p.distance)) {
+        // A finite distance beyond 1e300 is as diverged as an infinite one (and would
+        // make the axis range infinite).
+        if (std::isfinite(p.distance) && p.distance < 1e300) {
           low = std::min(low, std::max(p.distance, kFloor));
           high = std::max(high, p.distance);
         } else {
@@ -114,7 +116,7 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
       // The same for mean |TD error|, over the rollouts a batch preceded.
       double td_low = INFINITY, td_high = 0;
       for (const auto& p : sub.curve)
-        if (p.mean_abs_td > 0) {
+        if (p.mean_abs_td > 0 && p.mean_abs_td < 1e300) {  // a diverged batch stays off the axis range
           td_low = std::min(td_low, p.mean_abs_td);
           td_high = std::max(td_high, p.mean_abs_td);
         }
@@ -168,8 +170,10 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
   }
   if (written == 0) return 0;
   experiment::WriteFileAtomically(fs::path(plots_dir) / "learning.gp",
-                                  "set terminal pngcairo size 1200,860 noenhanced font ',10'\n"
-                                  "if (strstrt(GPVAL_TERMINALS, 'pngcairo') == 0) set terminal png size 1200,860\n"
+                                  // Asked first, not tried: an unknown terminal ends the script.
+                                  "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+                                  "  set terminal pngcairo size 1200,860 noenhanced font ',10'\n"
+                                  "} else {\n  set terminal png size 1200,860\n}\n"
                                   "set datafile separator whitespace\n" +
                                       script.str());
   return written;
@@ -185,9 +189,10 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
   const int n = ha.StateDimension();
   fs::create_directories(plots_dir);
   std::ostringstream script;
-  script << "set terminal pngcairo size 800,600 noenhanced\n";
-  // Fall back to the plain png terminal where cairo is missing (gnuplot-nox has both).
-  script << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') == 0) set terminal png size 800,600\n";
+  // The plain png terminal where cairo is missing, asked first: setting an unknown
+  // terminal would end the script.
+  script << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n  set terminal pngcairo size 800,600 noenhanced\n"
+            "} else {\n  set terminal png size 800,600\n}\n";
   script << "set datafile separator whitespace\n";
   if (result.trace.empty()) return "plots: nothing to plot";
   const auto& last = result.trace.back();

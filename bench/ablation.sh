@@ -28,8 +28,17 @@ for f in "${families[@]}"; do
     relocate2dof) instances=10 ;;
     two_balls2dof | arm3dof) instances=10 modes=model-only,both ;;
   esac
+  # Exit 4 (some runs failed) still leaves whole records; anything else is a broken
+  # sweep whose old records must not be published as new.
+  code=0
   $bin bench --family "$f" --split test --instances "$instances" --seeds "$seeds" --backends "$backends" \
-    --configs default --planners value_iteration --ablation "$modes" --out "$out/$f" > "$out/$f.txt" || true
+    --configs default --planners value_iteration --ablation "$modes" --out "$out/$f" > "$out/$f.txt" || code=$?
+  if [ "$code" -ne 0 ] && [ "$code" -ne 4 ]; then
+    echo "bench/ablation.sh: $f: bench exited $code (see $out/$f.txt)" >&2
+    exit "$code"
+  fi
 done
-$bin aggregate "$out"/*/runs.jsonl --out "$out" > "$out/aggregate.txt" || true
+code=0
+$bin aggregate "$out"/*/runs.jsonl --out "$out" > "$out/aggregate.txt" || code=$?
+[ "$code" -eq 0 ] || [ "$code" -eq 4 ] || exit "$code"
 cat "$out/ablation.md"

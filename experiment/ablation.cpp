@@ -84,8 +84,9 @@ std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
   using Key = std::tuple<std::string, std::string, std::string, std::string, std::string, std::string>;
   using Pair = std::pair<std::string, std::uint64_t>;  // instance (or scene), seed
   struct Group {
-    std::map<std::string, std::vector<const RunRecord*>> modes;
-    std::map<std::string, std::map<Pair, bool>> solved;  // mode -> run -> solved
+    std::map<std::string, std::vector<const RunRecord*>> modes;  // one record per run
+    std::map<std::string, std::map<Pair, bool>> solved;          // mode -> run -> solved
+    std::map<std::string, int> errors, duplicates;               // per mode: left out
   };
   std::vector<Key> order;
   std::map<Key, Group> groups;
@@ -97,8 +98,19 @@ std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
     auto [it, fresh] = groups.try_emplace(key);
     if (fresh) order.push_back(key);
     const std::string mode = LearningMode(r.config);
+    // A run that threw says nothing about learning; a second record of the same run
+    // (sweeps of one family aggregated together) would count it twice.
+    if (r.failed()) {
+      it->second.modes[mode];  // the mode ran, even where every run of it failed
+      ++it->second.errors[mode];
+      continue;
+    }
+    const Pair run{family ? std::to_string(r.instance) : r.spec.scene, r.spec.seed};
+    if (!it->second.solved[mode].emplace(run, r.solved).second) {
+      ++it->second.duplicates[mode];
+      continue;
+    }
     it->second.modes[mode].push_back(&r);
-    it->second.solved[mode][{family ? std::to_string(r.instance) : r.spec.scene, r.spec.seed}] = r.solved;
   }
   std::vector<json> rows;
   for (const auto& key : order) {
@@ -126,7 +138,13 @@ std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
         }
       const int runs = static_cast<int>(it->second.size());
       const WilsonInterval ci = Wilson95(solved, runs);
+      const auto count = [](const std::map<std::string, int>& c, const char* key) {
+        const auto found = c.find(key);
+        return found == c.end() ? 0 : found->second;
+      };
       modes[m] = {{"runs", runs},
+                  {"errors", count(g.errors, m)},
+                  {"duplicates", count(g.duplicates, m)},
                   {"solved", solved},
                   {"rate", runs ? static_cast<double>(solved) / runs : NAN},
                   {"ci95", {ci.lo, ci.hi}},
@@ -167,6 +185,15 @@ void PrintAblation(std::ostream& out, const std::vector<json>& rows) {
         << ModeCell(row["modes"]["learning only"]) << ", both " << ModeCell(row["modes"]["both"])
         << "; both vs model only " << PairCell(row, "model only") << ", vs learning only "
         << PairCell(row, "learning only") << " runs (gained, lost)\n";
+    for (const char* m : kModes) {
+      const json& mode = row["modes"][m];
+      if (mode.is_null()) continue;
+      if (mode["errors"].get<int>() > 0)
+        out << "    " << m << ": " << mode["errors"].get<int>() << " runs failed with an error (left out)\n";
+      if (mode["duplicates"].get<int>() > 0)
+        out << "    " << m << ": " << mode["duplicates"].get<int>()
+            << " records repeat a run already counted (the first is kept)\n";
+    }
   }
 }
 

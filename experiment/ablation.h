@@ -25,7 +25,8 @@ std::string LearningMode(const nlohmann::json& resolved_config);
 inline constexpr const char* kAblationLabelPrefix = "learning=";
 
 // Rows only for groups where at least two modes ran. Runs on instances infeasible in
-// the model are left out, as in the family report.
+// the model are left out, as in the family report; so are runs that failed with an
+// error and records that repeat a run already counted (both counted per mode).
 std::vector<nlohmann::json> AblationRows(const std::vector<RunRecord>& records);
 void PrintAblation(std::ostream& out, const std::vector<nlohmann::json>& rows);
 std::string AblationMarkdown(const std::vector<nlohmann::json>& rows);

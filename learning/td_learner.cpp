@@ -137,6 +137,8 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
     try {
       ValueFunction own = value;  // the batch's starting weights, learned on alone
       std::unique_ptr<sim::Plant> fresh = j == 0 ? std::move(first) : separate ? plant.Fresh() : nullptr;
+      // Stepping the caller's plant beside other workers would be a race, not a fallback.
+      if (separate && !fresh) throw std::logic_error("Plant::Fresh returned no plant after it had returned one");
       TrialOptions o = options;
       o.record = records ? &(*records)[j] : nullptr;
       out[j].result = RunTrial(fresh ? *fresh : plant, own, goal, starts[j], config, o);
@@ -157,7 +159,12 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
       for (int j; (j = next.fetch_add(1)) < n;) run(j);
     };
     std::vector<std::thread> pool;
-    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    try {
+      for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      // No more threads to be had (ulimit -u): the ones started and this one share the
+      // trials; the result is the same for any number of workers.
+    }
     work();
     for (auto& t : pool) t.join();
   }

@@ -208,6 +208,9 @@ TEST(Family, AblationModesAreCheckedBeforeAnyRun) {
   const CommandRun one = Anticipate(base + "both");
   EXPECT_EQ(one.code, 2) << one.output;
   EXPECT_NE(one.output.find("at least two modes"), std::string::npos) << one.output;
+  const CommandRun clash = Anticipate(base + "--grid td_learning=true,false");
+  EXPECT_EQ(clash.code, 2) << clash.output;
+  EXPECT_NE(clash.output.find("drop --grid td_learning=true,false"), std::string::npos) << clash.output;
   // Two modes: a row of its own with the third left empty.
   const CommandRun two = Anticipate(base + "model-only,both");
   ASSERT_EQ(two.code, 0) << two.output;

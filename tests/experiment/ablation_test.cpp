@@ -57,6 +57,12 @@ TEST(Ablation, PairsRunsByInstanceAndSeedAndCountsGainsAndLosses) {
   infeasible.feasible = false;
   records.push_back(infeasible);
   records.push_back(Record("both", 0, true, "x=2"));  // a group with one mode has no ablation row
+  // A crashed run and a second record of a counted run: left out, counted apart.
+  RunRecord crashed = Record("learning only", 5, false, "x=1");
+  crashed.status = "error";
+  crashed.error = "boom";
+  records.push_back(crashed);
+  records.push_back(Record("model only", 1, true, "x=1"));  // instance 1 again, solved this time
   const auto rows = AblationRows(records);
   ASSERT_EQ(rows.size(), 1u);
   const json& row = rows[0];
@@ -66,6 +72,10 @@ TEST(Ablation, PairsRunsByInstanceAndSeedAndCountsGainsAndLosses) {
   EXPECT_EQ(row["modes"]["learning only"]["solved"], 1);
   EXPECT_EQ(row["modes"]["both"]["solved"], 3);
   EXPECT_EQ(row["modes"]["both"]["runs"], 4);  // the infeasible instance is left out
+  EXPECT_EQ(row["modes"]["learning only"]["runs"], 4);
+  EXPECT_EQ(row["modes"]["learning only"]["errors"], 1);
+  EXPECT_EQ(row["modes"]["model only"]["runs"], 4);
+  EXPECT_EQ(row["modes"]["model only"]["duplicates"], 1);
   EXPECT_EQ(row["paired"]["model only"]["pairs"], 4);
   EXPECT_EQ(row["paired"]["model only"]["gained"], 2);
   EXPECT_EQ(row["paired"]["model only"]["lost"], 1);

@@ -95,7 +95,7 @@ struct Trained {
 // A fresh run of TrainSubtask: its own plant (after `warmup` trials of other
 // subtasks when asked), V and trial-start stream seeded alike.
 Trained Train(const std::string& backend, const Subtask& s, const LearnerConfig& config, int threads,
-              bool warmup = false) {
+              bool warmup = false, double budget = 1e6) {
   const auto& scene = CachedArm2dof();
   auto plant = sim::MakePlant(backend, scene.automaton, scene.world);
   if (warmup) {  // a history: other trials on the same plant, learning or not
@@ -110,7 +110,7 @@ Trained Train(const std::string& backend, const Subtask& s, const LearnerConfig&
   ValueFunction value(scene.automaton, s.location, config);
   value.SetTarget(s.target);
   sim::Rng rng(7);
-  double seconds_left = 1e6;
+  double seconds_left = budget;
   Trained out;
   const TrialObserver observer = [&](const std::vector<TrajectoryPoint>& p) { out.trajectories.push_back(p); };
   out.result = TrainSubtask(*plant, value, s.goal, s.entry, config, rng, seconds_left, observer, threads);
@@ -140,6 +140,32 @@ TEST_P(ParallelBatches, SameResultForOneTwoAndThreeThreads) {
         EXPECT_TRUE(Same(one.trajectories[i].back().x, many.trajectories[i].back().x));
       }
     }
+  }
+}
+
+// A budget that runs out inside a batch: the batch's later trials are run but dropped
+// where the sequential loop would not have started them, for any thread count.
+TEST_P(ParallelBatches, ABudgetEndingInsideABatchEndsItAtTheSameTrialForAnyThreads) {
+  const auto& [backend, location] = GetParam();
+  const Subtask s = MakeSubtask(location);
+  LearnerConfig config = BatchConfig(true);
+  config.keep_best = false;
+  const Trained whole = Train(backend, s, config, 1);
+  ASSERT_GE(whole.result.trials, 2) << "needs a batch of at least two trials to cut";
+  // Enough for the first trial of the first batch (and a little), not for the second.
+  const double budget = whole.trajectories.size() > 0 && !whole.trajectories[0].empty()
+                            ? whole.trajectories[0].back().t - whole.trajectories[0].front().t + 1e-3
+                            : 0.0;
+  ASSERT_GT(budget, 0.0);
+  const Trained one = Train(backend, s, config, 1, false, budget);
+  EXPECT_LT(one.result.trials, whole.result.trials);
+  EXPECT_GE(one.result.trials, 1);
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    const Trained many = Train(backend, s, config, threads, false, budget);
+    ExpectSameTraining(one.result, many.result);
+    EXPECT_TRUE(Same(one.weights, many.weights));
+    EXPECT_EQ(one.trajectories.size(), many.trajectories.size());
   }
 }
 
