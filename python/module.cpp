@@ -260,7 +260,7 @@ PYBIND11_MODULE(_anticipate, m) {
         }, py::arg("path"), py::arg("image"), "Writes an (H, W, 3) uint8 image as PNG (libpng, as the frames are)");
 
   m.def("_solve", [](const SceneHandle& scene, std::uint64_t seed, const std::string& backend, const std::string& config,
-                     const std::vector<std::pair<std::string, std::string>>& overrides) {
+                     const std::vector<std::pair<std::string, std::string>>& overrides, int threads) {
           experiment::RunSpec spec;
           spec.scene = scene.scene->path;
           spec.seed = seed;
@@ -274,7 +274,9 @@ PYBIND11_MODULE(_anticipate, m) {
             py::gil_scoped_release release;  // other Python threads run while this one solves
             experiment::ResolveConfig(*scene.scene, spec);  // a bad config or setting: ValueError before any work
             const auto start = std::chrono::steady_clock::now();
-            experiment::RunOutput output = experiment::Execute(scene.scene, spec);
+            experiment::ExecuteOptions options;
+            options.trial_threads = threads;  // a resource: the same result for any number
+            experiment::RunOutput output = experiment::Execute(scene.scene, spec, options);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             summary = experiment::SummaryJson(output, wall).dump();
             trajectory = output.result().trajectory;
@@ -292,7 +294,8 @@ PYBIND11_MODULE(_anticipate, m) {
                         py::arg("u") = Matrix2(trajectory, false, ha.InputDimension()));
           return py::make_tuple(summary, traj, trace);
         },
-        py::arg("scene"), py::arg("seed"), py::arg("backend"), py::arg("config"), py::arg("overrides"));
+        py::arg("scene"), py::arg("seed"), py::arg("backend"), py::arg("config"), py::arg("overrides"),
+        py::arg("threads") = 1);
 
   m.def("_plant_step_rate", [](const SceneHandle& scene, const std::string& backend, double time_step, long steps) {
           py::gil_scoped_release release;

@@ -40,18 +40,21 @@ def _setting_text(name, value):
     raise ValueError(f"solve: setting {name!r} must be a bool, number or string, got {type(value).__name__}")
 
 
-def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=False):
+def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=False, threads=1):
     """Runs the hierarchical learner (as `anticipate solve`) and returns (summary,
     trajectory): summary.json as a dict, and the final execution as numpy arrays
     {"t": (N,), "location": (N,), "x": (N, n), "u": (N, m)}. With trace=True a third
     item, trace.jsonl's text. Releases the GIL while it runs. `set`: learner settings
     over the configuration ({"trials": 20, "model_prior": False}); bad names or values
-    raise ValueError."""
+    raise ValueError. `threads`: learning trials of a batch run at once where the setting
+    parallel_batches is on (as `solve --threads`; the result is the same for any number)."""
     if isinstance(scene, str):
         scene = load_scene(scene)
     if int(seed) != seed or seed < 0:
         raise ValueError(f"solve: seed must be an integer >= 0, got {seed!r}")
+    if isinstance(threads, bool) or int(threads) != threads or not 1 <= threads <= 256:
+        raise ValueError(f"solve: threads must be an integer in 1..256, got {threads!r}")
     overrides = [(str(k), _setting_text(k, v)) for k, v in (set or {}).items()]
-    summary, trajectory, trace_text = _anticipate._solve(scene, int(seed), backend, config, overrides)
+    summary, trajectory, trace_text = _anticipate._solve(scene, int(seed), backend, config, overrides, int(threads))
     summary = _json.loads(summary)
     return (summary, trajectory, trace_text) if trace else (summary, trajectory)

@@ -76,3 +76,14 @@ def test_solve_releases_the_gil(arm2dof):
     inside = [t for t in stamps if start + quarter < t < end - quarter]
     print(f"solve took {end - start:.3f} s; the other thread ran {len(inside)} loop iterations in its middle half")
     assert inside
+
+
+def test_solve_threads_are_a_resource_with_parallel_batches():
+    settings = {"parallel_batches": True, "early_stopping": False, "max_iterations": 2}
+    one, _ = anticipate.solve("paper_arm1dof", seed=2, backend="bullet", set=settings, threads=1)
+    three, _ = anticipate.solve("paper_arm1dof", seed=2, backend="bullet", set=settings, threads=3)
+    assert one["trace_hash"] == three["trace_hash"]
+    assert one["sim_steps"] == three["sim_steps"] > 0
+    for bad in (0, 257, 1.5, True):
+        with pytest.raises(ValueError, match="threads"):
+            anticipate.solve("paper_arm1dof", backend="analytic", threads=bad)
