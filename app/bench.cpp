@@ -362,9 +362,8 @@ int RunBench(const std::vector<std::string>& args) {
     const std::string family = vm["family"].as<std::string>();
     const int instances = vm["instances"].as<int>();
     if (instances < 1 || instances > 100000) throw po::error("--instances must be in 1..100000");
-    try {
-      scenes::FindFamily(family);
-      scenes::ParseSplit(vm["split"].as<std::string>());
+    try {  // NAME or NAME(option=value,...), as in an instance reference
+      scenes::ParseFamilyRef(family + ":" + vm["split"].as<std::string>() + ":0");
     } catch (const std::invalid_argument& e) {
       throw po::error(e.what());
     }

@@ -111,14 +111,25 @@ class Physics2dof final : public Family {
             {"max_force", "both motors' force limit: log-uniform in [5, 500] N or N m"},
             {"joint_damping", "both joints' damping: uniform in [0, 0.5] (Bullet's fraction of velocity per s)"},
             {"friction", "ball and table friction: uniform in [0.2, 1.0]"},
-            {"restitution", "ball restitution: uniform in [0, 0.3]"}};
+            {"restitution", "ball restitution: uniform in [0, 0.3]"},
+            {"motor_gain", "option, default 1: both velocity motors run at motor_gain x the commanded velocity, "
+                           "a drive calibration the model does not know (0 < motor_gain <= 100; the draws above "
+                           "are the same for any value)"}};
   }
+  std::map<std::string, double> default_options() const override { return {{"motor_gain", 1}}; }
   std::vector<RouteClass> route_classes() const override {
     return {{"paper", "the paper's route s0 s12 s23 s34 sF"}};
   }
   FamilyInstance Generate(int index, Split split, const std::map<std::string, double>& options) const override {
     family_detail::CheckIndex(index, name());
-    if (!options.empty()) throw std::invalid_argument("physics2dof takes no options");
+    auto all = default_options();
+    for (const auto& [k, v] : options) {
+      if (!all.count(k)) throw std::invalid_argument("physics2dof: unknown option '" + k + "' (motor_gain)");
+      all[k] = v;
+    }
+    const double gain = all["motor_gain"];
+    if (!(gain > 0 && gain <= 100))
+      throw std::invalid_argument("physics2dof: option motor_gain = " + std::to_string(gain) + " is not in (0, 100]");
     Draw draw(InstanceSeed(name(), split, index));
     const double mass = draw.LogUniform(0.05, 3.0), force = draw.LogUniform(5, 500);
     const double damping = draw.Uniform(0, 0.5), friction = draw.Uniform(0.2, 1.0), restitution = draw.Uniform(0, 0.3);
@@ -133,14 +144,19 @@ class Physics2dof final : public Family {
     for (const char* joint : {"base_yaw", "reach"}) {
       auto& j = w.joints[JointIndex(out.spec, joint)];
       j.motor.max_force = force;
+      j.motor.gain = gain;
       j.damping = damping;
     }
-    family_detail::Identify(out, name(), split, index, "paper", name());
+    std::ostringstream stem;
+    stem << name();
+    if (gain != 1) stem << "_gain" << gain;
+    family_detail::Identify(out, name(), split, index, "paper", stem.str());
     out.drawn = {{"ball_mass", mass}, {"max_force", force}, {"joint_damping", damping}, {"friction", friction},
-                 {"restitution", restitution}};
+                 {"restitution", restitution}, {"motor_gain", gain}};
     std::ostringstream d;
     d << "physics2dof " << ToString(split) << " instance " << index << ": ball " << mass << " kg, motors " << force
       << ", joint damping " << damping << ", friction " << friction << ", restitution " << restitution;
+    if (gain != 1) d << ", motor gain " << gain << " (unknown to the model)";
     out.spec.description = d.str();
     return out;
   }

@@ -258,6 +258,10 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
     if (!InRange(j.motor.input, ha.inputs.size()))
       out.push_back({path + ".motor.input", UnknownIndex("input", j.motor.input, ha.inputs.size())});
     if (!Positive(j.motor.max_force)) out.push_back({path + ".motor.max_force", "must be > 0, got " + Str(j.motor.max_force)});
+    if (!(j.motor.gain > 0 && j.motor.gain <= 100))
+      out.push_back({path + ".motor.gain", "must be in (0, 100], got " + Str(j.motor.gain)});
+    else if (j.motor.gain != 1 && j.motor.mode != sim::MotorSpec::Mode::kVelocity)
+      out.push_back({path + ".motor.gain", "applies to velocity motors only (this one is a force motor)"});
     if (!(j.damping >= 0 && j.damping < 1)) out.push_back({path + ".damping", "must be in [0, 1), got " + Str(j.damping)});
   }
   if (!InRange(w.gripper, w.bodies.size())) out.push_back({"world.gripper", UnknownIndex("body", w.gripper, w.bodies.size())});

@@ -265,8 +265,9 @@ void BulletPlant::Step(const Vector& u_in, double dt) {
     const JointSpec& js = w.spec.joints[j];
     if (js.motor.mode != MotorSpec::Mode::kVelocity) continue;
     // Correct the lag accumulated so far; then account for this step's command.
-    const double target = u[js.motor.input] + kServoGain * (w.servo_ref[j] - w.JointPosition(static_cast<int>(j)));
-    w.servo_ref[j] = std::clamp(w.servo_ref[j] + u[js.motor.input] * dt, js.lower, js.upper);
+    const double command = js.motor.gain * u[js.motor.input];
+    const double target = command + kServoGain * (w.servo_ref[j] - w.JointPosition(static_cast<int>(j)));
+    w.servo_ref[j] = std::clamp(w.servo_ref[j] + command * dt, js.lower, js.upper);
     if (js.type == JointSpec::Type::kRevolute) {
       static_cast<btHingeConstraint*>(w.joints[j].get())->enableAngularMotor(true, target, js.motor.max_force * h);
     } else {

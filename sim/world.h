@@ -35,6 +35,10 @@ struct MotorSpec {
   Mode mode = Mode::kVelocity;
   int input = -1;          // index of the automaton's input that drives it
   double max_force = 100;  // N (prismatic) or N m (revolute): velocity motors' limit
+  // Velocity motors: joint velocity per unit of command (1: the command is the
+  // velocity, as the automaton's flows say). Another value is a drive whose
+  // calibration the model does not know (a model wrong on purpose).
+  double gain = 1;
 };
 
 struct JointSpec {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -125,6 +127,15 @@ TEST(Validate, InvertedIntervalAndJointRulesAsInTheFile) {
   arm = Arm2dof();
   arm.world.observables[2].index = -1;
   EXPECT_EQ(SpecError(arm), "world.observe: no observable for variable 'l_B'");
+  arm = Arm2dof();
+  arm.world.joints[0].motor.gain = 0;
+  EXPECT_EQ(SpecError(arm), "world.joints[0].motor.gain: must be in (0, 100], got 0");
+  arm.world.joints[0].motor.gain = NAN;
+  EXPECT_EQ(SpecError(arm), "world.joints[0].motor.gain: must be in (0, 100], got nan");
+  arm = Arm2dof();
+  arm.world.joints[0].motor.mode = sim::MotorSpec::Mode::kForce;
+  arm.world.joints[0].motor.gain = 2;
+  EXPECT_EQ(SpecError(arm), "world.joints[0].motor.gain: applies to velocity motors only (this one is a force motor)");
 }
 
 // What only code can get wrong (files cannot express it) is caught too.

@@ -37,6 +37,19 @@ TEST(BulletPlant, MotorsTrackCommandedJointVelocities) {
   EXPECT_NEAR(plant.State()[0], 0.8, 2e-3);
 }
 
+TEST(BulletPlant, AMotorGainScalesTheVelocityACommandGives) {
+  // A drive the model does not know: the joint runs at gain x the command.
+  WorldSpec world = Arm2dof().world;
+  for (auto& j : world.joints) j.motor.gain = 2.0;
+  BulletPlant plant(Arm2dof().automaton, world);
+  plant.SetState(0, V({0.6, 0, 1.1, 0}));
+  Drive(plant, V({0.2, 0}), 0.5);  // the model says 0.1 m; the drive makes it 0.2 m
+  EXPECT_NEAR(plant.State()[0], 0.8, 2e-3);
+  plant.SetState(3, V({0.8, 0.5, 1.1, 0}));
+  Drive(plant, V({0, -0.3}), 0.5);
+  EXPECT_NEAR(plant.State()[1], 0.2, 2e-3);
+}
+
 TEST(BulletPlant, LocationDrivesOnlyTheInputsItsFlowUses) {
   BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
   plant.SetState(0, V({0.8, 0, 1.1, 0}));
