@@ -11,7 +11,8 @@
 # (two_balls2dof, arm3dof) is the paper's RBF over the whole state, 8^6 = 262,144
 # centres, more than 5 minutes for one run, so they compare model only and both;
 # relocate2dof's learning-only runs on Bullet take about a minute each, so it and the
-# 6-D families run 10 instances, the others 20.
+# 6-D families run 10 instances, the others 20. physics2dof(motor_gain=2) is the same
+# instances with drives twice as fast as the model says (model only and both, 10).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seeds=${SEEDS:-1}
@@ -19,12 +20,14 @@ bin=${ANTICIPATE:-build/app/anticipate}
 out=bench/results/learning/ablation
 mkdir -p "$out"
 families=("$@")
-[ ${#families[@]} -gt 0 ] || families=(carriage1dof physics2dof relocate2dof two_balls2dof arm3dof)
+[ ${#families[@]} -gt 0 ] || families=(carriage1dof physics2dof "physics2dof(motor_gain=2)" relocate2dof two_balls2dof arm3dof)
 for f in "${families[@]}"; do
   echo "== $f" >&2
-  backends=bullet,analytic instances=20 modes=model-only,learning-only,both
+  backends=bullet,analytic instances=20 modes=model-only,learning-only,both variant=()
+  dir="${f//[^A-Za-z0-9_]/_}"  # physics2dof(motor_gain=2) -> physics2dof_motor_gain_2_
   case "$f" in
     physics2dof) backends=bullet ;;
+    physics2dof\(*) backends=bullet instances=10 modes=model-only,both options=${f#*\(} variant=(--variant "${options%)}") ;;
     relocate2dof) instances=10 ;;
     two_balls2dof | arm3dof) instances=10 modes=model-only,both ;;
   esac
@@ -32,9 +35,9 @@ for f in "${families[@]}"; do
   # sweep whose old records must not be published as new.
   code=0
   $bin bench --family "$f" --split test --instances "$instances" --seeds "$seeds" --backends "$backends" \
-    --configs default --planners value_iteration --ablation "$modes" --out "$out/$f" > "$out/$f.txt" || code=$?
+    --configs default --planners value_iteration --ablation "$modes" "${variant[@]}" --out "$out/$dir" > "$out/$dir.txt" || code=$?
   if [ "$code" -ne 0 ] && [ "$code" -ne 4 ]; then
-    echo "bench/ablation.sh: $f: bench exited $code (see $out/$f.txt)" >&2
+    echo "bench/ablation.sh: $f: bench exited $code (see $out/$dir.txt)" >&2
     exit "$code"
   fi
 done

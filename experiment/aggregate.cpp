@@ -136,9 +136,16 @@ void PrintHeader(std::ostream& out) {
 }
 
 void PrintRow(std::ostream& out, const json& j) {
-  out << std::left << std::setw(24) << j["scene"].get<std::string>() << std::setw(9) << j["backend"].get<std::string>()
-      << std::setw(8) << j["config"].get<std::string>() << std::setw(16) << j["planner"].get<std::string>()
-      << std::setw(18) << j["variant"].get<std::string>() << std::right << std::setw(4) << j["solved"].get<int>()
+  // A name wider than its column still leaves a space before the next one.
+  const auto cell = [&](const std::string& text, int width) {
+    out << std::left << std::setw(width - 1) << text << ' ';
+  };
+  cell(j["scene"].get<std::string>(), 24);
+  cell(j["backend"].get<std::string>(), 9);
+  cell(j["config"].get<std::string>(), 8);
+  cell(j["planner"].get<std::string>(), 16);
+  cell(j["variant"].get<std::string>(), 18);
+  out << std::right << std::setw(4) << j["solved"].get<int>()
       << "/" << std::left << std::setw(3) << j["seeds"].get<int>() << std::right << std::setw(6)
       << Cell(j["iterations_median"], 1) << std::setw(10) << Cell(j["sim_seconds_median"], 1) << std::setw(10)
       << Cell(j["steps_median"], 0) << std::setw(10) << Cell(j["physics_steps_median"], 0) << std::setw(10)
