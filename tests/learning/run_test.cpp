@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "tests/paper_scenes.h"
+#include "tests/learning/small_automata.h"
 #include "sim/analytic_plant.h"
 
 namespace anticipate::learning {
@@ -68,24 +69,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, Arm2dof, ::testing::Values(1, 2));
 // z1 -> z2 asks x in [0.59, 0.61] and v in [0.6, 0.7] (a hand-over at speed); in z2
 // anything goes. The only subgoal is a moving target.
 sim::HybridAutomaton HandoverAtSpeed() {
-  sim::HybridAutomaton ha;
-  ha.name = "handover_at_speed";
-  ha.variables = {{"x", "m"}, {"v", "m/s"}};
-  ha.inputs = {{"u", "N", 1.0}};
-  const Matrix A = (Matrix(2, 2) << 0, 1, 0, 0).finished();
-  const Matrix B = (Matrix(2, 1) << 0, 1).finished();
-  const sim::Box box{(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()};
-  ha.locations.push_back({"z1", A, B, Vector::Zero(2), box, {}});
-  ha.locations.push_back({"z2", Matrix::Zero(2, 2), Matrix::Zero(2, 1), Vector::Zero(2), box, {}});
-  sim::Transition t;
-  t.from = 0;
-  t.to = 1;
-  t.guard_constraints = {{(Vector(2) << 1, 0).finished(), 0.59, 0.61}, {(Vector(2) << 0, 1).finished(), 0.6, 0.7}};
-  t.reset = {Matrix::Identity(2, 2), Vector::Zero(2), {}};
-  ha.transitions.push_back(t);
-  ha.task = {0, (Vector(2) << 0.1, 0).finished(), 1, box};
-  sim::Validate(ha);
-  return ha;
+  return testing::DoubleIntegratorHandover("handover_at_speed", 0.59, 0.61, 0.6, 0.7, /*z2_moves=*/false, 0.1);
 }
 
 TEST(Run, AGuardThatDemandsASpeedIsMetByTrackingTheMovingTarget) {

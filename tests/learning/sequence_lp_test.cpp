@@ -6,6 +6,7 @@
 
 #include "learning/route_feasibility.h"
 #include "tests/paper_scenes.h"
+#include "tests/learning/small_automata.h"
 
 namespace anticipate::learning {
 namespace {
@@ -71,23 +72,7 @@ TEST(SequenceLp, CoordinatesALocationCannotChangeKeepWhatTheEntryGivesThem) {
 // A double integrator x'' = u, |u| <= 1, on x in [0, 1], |v| <= 1, from rest at 0; the
 // guard into z2 asks x in [d - 0.01, d + 0.01] and v >= 0.9.
 sim::HybridAutomaton Sprint(double d) {
-  using sim::Matrix;
-  sim::HybridAutomaton ha;
-  ha.variables = {{"x", "m"}, {"v", "m/s"}};
-  ha.inputs = {{"u", "N", 1.0}};
-  const Matrix A = (Matrix(2, 2) << 0, 1, 0, 0).finished();
-  const Matrix B = (Matrix(2, 1) << 0, 1).finished();
-  const sim::Box box{(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()};
-  ha.locations.push_back({"z1", A, B, Vector::Zero(2), box, {}});
-  ha.locations.push_back({"z2", A, B, Vector::Zero(2), box, {}});
-  sim::Transition t;
-  t.from = 0;
-  t.to = 1;
-  t.guard_constraints = {{(Vector(2) << 1, 0).finished(), d - 0.01, d + 0.01}, {(Vector(2) << 0, 1).finished(), 0.9, 1.0}};
-  t.reset = {Matrix::Identity(2, 2), Vector::Zero(2), {}};
-  ha.transitions.push_back(t);
-  ha.task = {0, Vector::Zero(2), 1, {(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()}};
-  return ha;
+  return testing::DoubleIntegratorHandover("sprint", d - 0.01, d + 0.01, 0.9, 1.0, /*z2_moves=*/true, 0.0);
 }
 
 TEST(SequenceLp, VelocitiesTheInputBoundCannotReachAreExcluded) {

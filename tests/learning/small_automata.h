@@ -32,4 +32,47 @@ inline sim::HybridAutomaton Chain(int k) {
   return ha;
 }
 
+// x'' = u over (x, v), |u| <= 1 N, in one location z1 on x in [0, 1] m, |v| <= 1 m/s;
+// the task from rest at x = 0 to anywhere in z1 (callers narrow it).
+inline sim::HybridAutomaton DoubleIntegrator(const std::string& name) {
+  using sim::Matrix;
+  using sim::Vector;
+  sim::HybridAutomaton ha;
+  ha.name = name;
+  ha.variables = {{"x", "m"}, {"v", "m/s"}};
+  ha.inputs = {{"u", "N", 1.0}};
+  const Matrix A = (Matrix(2, 2) << 0, 1, 0, 0).finished();
+  const Matrix B = (Matrix(2, 1) << 0, 1).finished();
+  const sim::Box box{(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()};
+  ha.locations.push_back({"z1", A, B, Vector::Zero(2), box, {}});
+  ha.task = {0, Vector::Zero(2), 0, box};
+  return ha;
+}
+
+// Two such locations: z1 -> z2 where x in [x_lo, x_hi] and v in [v_lo, v_hi] (a
+// hand-over at speed); z2 moves as z1 does, or not at all. The task: from rest at x0
+// in z1 to anywhere in z2.
+inline sim::HybridAutomaton DoubleIntegratorHandover(const std::string& name, double x_lo, double x_hi, double v_lo,
+                                                     double v_hi, bool z2_moves, double x0) {
+  using sim::Matrix;
+  using sim::Vector;
+  sim::HybridAutomaton ha = DoubleIntegrator(name);
+  sim::Location z2 = ha.locations[0];
+  z2.name = "z2";
+  if (!z2_moves) {
+    z2.A = Matrix::Zero(2, 2);
+    z2.B = Matrix::Zero(2, 1);
+  }
+  ha.locations.push_back(z2);
+  sim::Transition t;
+  t.from = 0;
+  t.to = 1;
+  t.guard_constraints = {{(Vector(2) << 1, 0).finished(), x_lo, x_hi}, {(Vector(2) << 0, 1).finished(), v_lo, v_hi}};
+  t.reset = {Matrix::Identity(2, 2), Vector::Zero(2), {}};
+  ha.transitions.push_back(t);
+  ha.task = {0, (Vector(2) << x0, 0).finished(), 1, ha.locations[0].invariant};
+  sim::Validate(ha);
+  return ha;
+}
+
 }  // namespace anticipate::testing

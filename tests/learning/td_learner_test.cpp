@@ -7,6 +7,7 @@
 
 #include "learning/value_function.h"
 #include "sim/analytic_plant.h"
+#include "tests/learning/small_automata.h"
 
 namespace anticipate::learning {
 namespace {
@@ -108,14 +109,8 @@ INSTANTIATE_TEST_SUITE_P(PaperAndDefault, SingleLocation, ::testing::Bool(),
 // A double integrator x'' = u, |u| <= 1, on x in [0, 1], |v| <= 1: a target with a
 // velocity is a point the state can only pass through.
 sim::HybridAutomaton Sprinter() {
-  sim::HybridAutomaton ha;
-  ha.name = "sprinter";
-  ha.variables = {{"x", "m"}, {"v", "m/s"}};
-  ha.inputs = {{"u", "N", 1.0}};
-  const Matrix A = (Matrix(2, 2) << 0, 1, 0, 0).finished();
-  const Matrix B = (Matrix(2, 1) << 0, 1).finished();
-  ha.locations = {{"a", A, B, Vector::Zero(2), {(Vector(2) << 0, -1).finished(), (Vector(2) << 1, 1).finished()}, {}}};
-  ha.task = {0, Vector::Zero(2), 0, {(Vector(2) << 0.59, 0.49).finished(), (Vector(2) << 0.61, 0.51).finished()}};
+  sim::HybridAutomaton ha = testing::DoubleIntegrator("sprinter");
+  ha.task.final_set = {(Vector(2) << 0.59, 0.49).finished(), (Vector(2) << 0.61, 0.51).finished()};
   sim::Validate(ha);
   return ha;
 }
