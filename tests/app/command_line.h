@@ -4,10 +4,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -32,6 +35,13 @@ inline CommandRun Shell(const std::string& line) {
 }
 
 inline CommandRun Anticipate(const std::string& args) { return Shell(std::string(ANTICIPATE_BINARY) + " " + args); }
+
+// An empty temporary folder's name, unique to this test process (nothing made there).
+inline std::string FreshFolder(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/anticipate_" + name + "_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  return dir;
+}
 
 // Starts `anticipate args...` without waiting (no shell: the pid is the program's),
 // stdout and stderr to `log`, with `path_prefix:` before PATH if given. Returns the

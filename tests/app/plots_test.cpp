@@ -30,11 +30,7 @@ using nlohmann::json;
 
 const std::string kScenes = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/";
 
-std::string Fresh(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_plots_" + name + "_" + std::to_string(getpid());
-  fs::remove_all(dir);
-  return dir;
-}
+std::string Fresh(const std::string& name) { return anticipate::testing::FreshFolder("plots_" + name); }
 
 bool GnuplotInstalled() { return Shell("command -v gnuplot").code == 0; }
 

@@ -24,6 +24,7 @@ using anticipate::experiment::ReadRecords;
 using anticipate::experiment::RunRecord;
 using anticipate::testing::Anticipate;
 using anticipate::testing::CommandRun;
+using anticipate::testing::FreshFolder;
 using anticipate::testing::ReadFile;
 
 // A small family sweep on the analytic plant: 2 instances x 2 seeds, a few
@@ -33,11 +34,6 @@ const std::string kSweep =
     "bench --family relocate2dof --split test --instances 2 --seeds 2 --backends analytic --configs default "
     "--planners value_iteration --set max_iterations=1 --set early_stopping=false";
 
-std::string Fresh(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_" + name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 // The records of the files, without layout fields, in index order.
 std::vector<std::string> LayoutFree(const std::vector<std::string>& paths) {
@@ -95,7 +91,7 @@ TEST(SweepLayout, RankAndHostAreLayoutAndTheSpecKeySurvivesTheFile) {
 }
 
 TEST(SweepLayout, RecordsAreTheSameForOneProcessThreadsAndMpiRanks) {
-  const std::string serial = Fresh("layout_serial"), threads = Fresh("layout_threads");
+  const std::string serial = FreshFolder("layout_serial"), threads = FreshFolder("layout_threads");
   const CommandRun a = Anticipate(kSweep + " --out " + serial);
   ASSERT_EQ(a.code, 0) << a.output;
   const CommandRun b = Anticipate(kSweep + " --threads 2 --out " + threads);
@@ -104,7 +100,7 @@ TEST(SweepLayout, RecordsAreTheSameForOneProcessThreadsAndMpiRanks) {
   ASSERT_EQ(expected.size(), 4u);
   EXPECT_EQ(LayoutFree({threads + "/runs.jsonl"}), expected);
 #ifdef ANTICIPATE_MPIRUN
-  const std::string mpi = Fresh("layout_mpi");
+  const std::string mpi = FreshFolder("layout_mpi");
   const std::string root = geteuid() == 0 ? " --allow-run-as-root" : "";
   // Leak checking is off for the ranks (sanitizer build only; a no-op otherwise):
   // Open MPI unloads its plugins at MPI_Finalize, so LeakSanitizer reports their
@@ -144,7 +140,7 @@ TEST(SweepLayout, BadShardOrResumeExitsTwoNamingTheOption) {
 }
 
 TEST(SweepLayout, AKilledShardResumesAndTheShardsAggregateToTheWholeSweep) {
-  const std::string whole = Fresh("shard_whole"), a = Fresh("shard_a"), b = Fresh("shard_b");
+  const std::string whole = FreshFolder("shard_whole"), a = FreshFolder("shard_a"), b = FreshFolder("shard_b");
   ASSERT_EQ(Anticipate(kSweep + " --out " + whole).code, 0);
   const auto expected = LayoutFree({whole + "/runs.jsonl"});
 
