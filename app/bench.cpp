@@ -88,21 +88,28 @@ std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::str
     const char* label;
     const char* model_prior;
     const char* td_learning;
+    const char* model_refit;
   };
-  static const Mode kModes[] = {{"model-only", "true", "false"}, {"learning-only", "false", "true"}, {"both", "true", "true"}};
+  static constexpr const char* kModeList = "model-only, model+refit, model+td, learning-only, both";
+  static const Mode kModes[] = {{"model-only", "true", "false", "false"},
+                                {"model+refit", "true", "false", "true"},
+                                {"model+td", "true", "true", "false"},
+                                {"learning-only", "false", "true", "false"},
+                                {"both", "true", "true", "true"}};
   std::vector<Mode> modes;
   for (const auto& m : kModes)
     if (std::ranges::find(wanted, m.label) != wanted.end()) modes.push_back(m);
   for (const auto& w : wanted)
     if (std::ranges::none_of(kModes, [&](const Mode& m) { return w == m.label; }))
-      throw po::error("--ablation: unknown mode '" + w + "' (model-only, learning-only, both)");
-  if (modes.size() < 2) throw po::error("--ablation needs at least two modes of model-only, learning-only, both");
+      throw po::error("--ablation: unknown mode '" + w + "' (" + kModeList + ")");
+  if (modes.size() < 2) throw po::error(std::string("--ablation needs at least two modes of ") + kModeList);
   std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> out;
   for (const auto& [overrides, label] : grid)
     for (const auto& m : modes) {
       auto o = overrides;
       o.emplace_back("model_prior", m.model_prior);
       o.emplace_back("td_learning", m.td_learning);
+      o.emplace_back("model_refit", m.model_refit);
       out.emplace_back(o, label + (label.empty() ? "" : ",") + experiment::kAblationLabelPrefix + m.label);
     }
   return out;
@@ -290,8 +297,10 @@ int RunBench(const std::vector<std::string>& args) {
       "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable)")(
       "variant", po::value<std::string>(), "a label for this sweep's groups in the tables (e.g. what --set changed)")(
       "ablation", po::value<std::string>()->implicit_value("model-only,learning-only,both"),
-      "every group three ways on the same instances and seeds: model only (td_learning=false), learning only "
-      "(model_prior=false) and both (or the comma-separated modes given); an ablation table follows")(
+      "every group three ways on the same instances and seeds: model only (td_learning=false, model_refit=false), "
+      "learning only (model_prior=false, model_refit=false) and both (all three on); or the comma-separated modes "
+      "given, of model-only, model+refit, model+td (the model with one kind of learning), learning-only, both; an "
+      "ablation table follows")(
       "seeds", po::value<int>()->default_value(20), "seeds 1..N per group")(
       "threads", po::value<int>()->default_value(1), "runs in parallel (one world each); > 1 also times 1 thread")(
       "rbf-centres", po::value<std::string>()->default_value("5,8,12"), "scaling: RBF centres per dimension")(
@@ -351,8 +360,9 @@ int RunBench(const std::vector<std::string>& args) {
     // The modes set these two; a --set or --grid of them would be silently overridden.
     for (const char* option : {"set", "grid"})
       for (const auto& [name, value] : ParseSettingList(vm, option))
-        if (name == "model_prior" || name == "td_learning")
-          throw po::error("--ablation sets model_prior and td_learning itself; drop --" + std::string(option) + " " +
+        if (name == "model_prior" || name == "td_learning" || name == "model_refit")
+          throw po::error("--ablation sets model_prior, td_learning and model_refit itself; drop --" +
+                          std::string(option) + " " +
                           name + "=" + value);
     grid = WithAblation(grid, SplitList(vm["ablation"].as<std::string>()));
   }

@@ -30,6 +30,15 @@ namespace po = boost::program_options;
 using nlohmann::json;
 
 namespace anticipate::app {
+namespace {
+
+std::string FormatScale(double scale) {
+  std::ostringstream out;
+  out << std::setprecision(3) << scale;
+  return out.str();
+}
+
+}  // namespace
 
 int RunSolve(const std::vector<std::string>& args) {
   InstallStopHandlers();
@@ -133,7 +142,9 @@ int RunSolve(const std::vector<std::string>& args) {
       for (const auto& sub : it.subtasks)
         std::cout << "  " << sga.states[sga.edges[sub.edge].from].name << " -> "
                   << sga.states[sga.edges[sub.edge].to].name << ": " << learning::ToString(sub.outcome) << " ("
-                  << sub.trials << " trials, " << sub.steps << " steps), target "
+                  << sub.trials << " trials, " << sub.steps << " steps"
+                  << (sub.input_scale < 1 ? ", input bound x" + FormatScale(sub.input_scale) : std::string())
+                  << "), target "
                   << (sub.target.size() ? VectorText(sub.target) : "-") << ", end " << VectorText(sub.end) << "\n";
     } else if (tty) {
       std::cerr << "\riteration " << it.iteration << "/" << max_iterations << std::flush;

@@ -16,7 +16,7 @@ namespace anticipate::experiment {
 
 namespace {
 
-const char* const kModes[] = {"model only", "learning only", "both"};
+const char* const kModes[] = {"model only", "model + refit", "model + TD", "learning only", "both"};
 
 // A setting as recorded: a JSON bool, or the text of one; `fallback` where a record
 // predates the setting.
@@ -73,10 +73,11 @@ std::string PairCell(const json& row, const char* name) {
 }  // namespace
 
 std::string LearningMode(const json& config) {
-  const bool prior = Flag(config, "model_prior", false), td = Flag(config, "td_learning", true);
-  if (prior && td) return "both";
-  if (prior) return "model only";
-  if (td) return "learning only";
+  const bool prior = Flag(config, "model_prior", false), td = Flag(config, "td_learning", true),
+             refit = Flag(config, "model_refit", false);  // records before model_refit: none
+  if (prior && td) return refit ? "both" : "model + TD";
+  if (prior) return refit ? "model + refit" : "model only";
+  if (td) return refit ? "learning + refit" : "learning only";
   return "neither";
 }
 
@@ -155,7 +156,8 @@ std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
     // "both" against each other mode, run by run: what adding the other half gains.
     json paired = json::object();
     const auto both = g.solved.find("both");
-    for (const char* other : {"model only", "learning only"}) {
+    for (const char* other : kModes) {
+      if (std::string(other) == "both") continue;
       int pairs = 0, gained = 0, lost = 0;
       const auto o = g.solved.find(other);
       if (both != g.solved.end() && o != g.solved.end())
@@ -181,10 +183,21 @@ void PrintAblation(std::ostream& out, const std::vector<json>& rows) {
     out << ", " << row["backend"].get<std::string>() << ", " << row["config"].get<std::string>() << ", "
         << row["planner"].get<std::string>();
     if (row["variant"] != "-") out << ", " << row["variant"].get<std::string>();
-    out << ": model only " << ModeCell(row["modes"]["model only"]) << ", learning only "
-        << ModeCell(row["modes"]["learning only"]) << ", both " << ModeCell(row["modes"]["both"])
-        << "; both vs model only " << PairCell(row, "model only") << ", vs learning only "
-        << PairCell(row, "learning only") << " runs (gained, lost)\n";
+    out << ":";
+    const char* sep = " ";
+    for (const char* m : kModes)
+      if (!row["modes"][m].is_null()) {
+        out << sep << m << " " << ModeCell(row["modes"][m]);
+        sep = ", ";
+      }
+    out << "; both vs";
+    sep = " ";
+    for (const char* m : kModes)
+      if (std::string(m) != "both" && !row["modes"][m].is_null()) {
+        out << sep << m << " " << PairCell(row, m);
+        sep = ", ";
+      }
+    out << " runs (gained, lost)\n";
     for (const char* m : kModes) {
       const json& mode = row["modes"][m];
       if (mode.is_null()) continue;
@@ -199,18 +212,24 @@ void PrintAblation(std::ostream& out, const std::vector<json>& rows) {
 
 std::string AblationMarkdown(const std::vector<json>& rows) {
   std::ostringstream o;
-  o << "| family or scene | split | backend | config | planner | model only | learning only | both | "
-       "both vs model only | both vs learning only | TD samples / wall (median, solved runs): model only; "
-       "learning only; both |\n"
-    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  o << "| family or scene | split | backend | config | planner | model only | model + refit | model + TD | "
+       "learning only | both | both vs model only | both vs learning only | TD samples / wall (median, solved "
+       "runs): model only; model + refit; model + TD; learning only; both |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& row : rows) {
     const json& m = row["modes"];
     o << "| " << row["name"].get<std::string>() << " | " << row["split"].get<std::string>() << " | "
       << row["backend"].get<std::string>() << " | " << row["config"].get<std::string>() << " | "
       << row["planner"].get<std::string>() << (row["variant"] != "-" ? " " + row["variant"].get<std::string>() : "")
-      << " | " << ModeCell(m["model only"]) << " | " << ModeCell(m["learning only"]) << " | " << ModeCell(m["both"])
-      << " | " << PairCell(row, "model only") << " | " << PairCell(row, "learning only") << " | "
-      << CostCell(m["model only"]) << "; " << CostCell(m["learning only"]) << "; " << CostCell(m["both"]) << " |\n";
+      << " |";
+    for (const char* mode : kModes) o << " " << ModeCell(m[mode]) << " |";
+    o << " " << PairCell(row, "model only") << " | " << PairCell(row, "learning only") << " |";
+    const char* sep = " ";
+    for (const char* mode : kModes) {
+      o << sep << CostCell(m[mode]);
+      sep = "; ";
+    }
+    o << " |\n";
   }
   return o.str();
 }

@@ -1,7 +1,9 @@
 #pragma once
-// What learning adds, from run records: the same instances and seeds run three ways
-// (`bench --ablation`): the model alone (td_learning=false), learning alone with no
-// model prior (model_prior=false, the paper's setting) and both. One row per family
+// What learning adds, from run records: the same instances and seeds run several ways
+// (`bench --ablation`): the model alone (td_learning=false, model_refit=false), the
+// model refit from its trials (model_refit only), the model with TD (td_learning
+// only), learning alone with no model prior (model_prior=false, the paper's setting)
+// and both (the model, refit and TD). One row per family
 // (or scene), split, backend, configuration, planner and the rest of the variant,
 // with each mode's success and cost and a paired count of the runs that "both" wins
 // or loses against each of the others (same instance, same seed).
@@ -15,8 +17,9 @@
 
 namespace anticipate::experiment {
 
-// The learning modes, in table order, as the resolved settings say: "model only",
-// "learning only", "both", or "neither" (no model prior and no TD learning).
+// The learning mode, as the resolved settings say: in table order "model only",
+// "model + refit", "model + TD", "learning only", "both"; or, left out of the table,
+// "learning + refit" and "neither" (no model prior and no TD learning).
 std::string LearningMode(const nlohmann::json& resolved_config);
 
 // The --ablation variant component of each mode ("learning=model-only", ...). The

@@ -68,6 +68,8 @@ std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning
                          {"mean_abs_td", p.mean_abs_td}});
       subtasks.back()["samples"] = sub.samples;
       subtasks.back()["restored"] = sub.restored;
+      subtasks.back()["input_scale"] = sub.input_scale;
+      subtasks.back()["refits"] = sub.refits;
       subtasks.back()["curve"] = curve;
     }
     line["subtasks"] = subtasks;

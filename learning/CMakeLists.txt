@@ -8,6 +8,7 @@ add_library(anticipate_learning
   linear_model.cpp
   value_function.cpp
   td_learner.cpp
+  model_refit.cpp
   subgoal_selection.cpp
   planners.cpp
   value_store.cpp

@@ -176,6 +176,7 @@ LearnerConfig DefaultConfig() {
   c.moving_targets = true;
   c.measured_margins = true;
   c.keep_best = true;
+  c.model_refit = true;
   // parallel_batches stays off: it loses no success but needs 20-40% more TD samples
   // (README "Deviations"), and samples to solve is what the tables report.
   c.skip_unreachable = true;

@@ -1,5 +1,6 @@
 #include "learning/run.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "learning/route_feasibility.h"
@@ -62,6 +63,7 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
   seconds_left_ = config_.max_sim_seconds;
   done_ = config_.max_iterations <= 0;
   failures_.assign(sga_->edges.size(), 0);
+  input_scales_.assign(automaton_->locations.size(), 1.0);
   if (config_.model_routes) {
     // Which routes the model can realise at all, before any trial: a task none of
     // whose routes it can ends here, honestly, instead of spending its budget.
@@ -176,6 +178,9 @@ const IterationRecord& Run::Iterate() {
       give_up(SubtaskOutcome::kModelUnreachable);
       break;
     }
+    // What any subtask in this location refit of the drive holds for every one there.
+    double& location_scale = input_scales_[e.location];
+    value.SetInputScale(std::min(value.InputScale(), location_scale));
     int trial_index = 0;
     TrialObserver observer;
     if (on_trial_)
@@ -191,6 +196,17 @@ const IterationRecord& Run::Iterate() {
     execute.time_offset = t;
     execute.record = &trajectory;
     const TrialResult run = RunTrial(plant, value, decision.goal, entry, config_, execute);
+    sub.input_scale = value.InputScale();
+    sub.refits = training.refits;
+    if (config_.model_refit && run.end == sim::RolloutEnd::kLeftInvariant) {
+      // The next iteration starts from what this execution measured.
+      const double scale = RefitInputScale(run.response, automaton_->InputLimits(), value.InputScale());
+      if (scale < value.InputScale()) {
+        value.SetInputScale(scale);
+        ++sub.refits;
+      }
+    }
+    location_scale = std::min(location_scale, value.InputScale());
     subgoals_->Observe(e.location, training.rollout.constant_drift);
     subgoals_->Observe(e.location, run.constant_drift);
     seconds_left_ -= run.seconds;

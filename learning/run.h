@@ -43,6 +43,8 @@ struct SubtaskRecord {
   std::vector<LearningPoint> curve;  // greedy rollouts of training (TrainingResult::curve)
   long samples = 0;                  // TD samples of training
   bool restored = false;             // keep_best put back earlier weights
+  double input_scale = 1;            // model_refit: Eq. 7's bound scale the execution ran with
+  int refits = 0;                    // model_refit: trials and rollouts of this subtask that cut it
 };
 
 struct IterationRecord {
@@ -142,6 +144,7 @@ class Run {
   std::vector<bool> tried_;      // executed at least once
   std::vector<bool> failed_;     // the last execution missed its subgoal
   std::vector<int> failures_;    // consecutive failed executions (config.repeated_failures)
+  std::vector<double> input_scales_;  // per location: the bound scale model_refit left it (1: none)
   std::vector<Vector> entries_;  // entry state of the last execution
   // config.model_routes: the SGA sequences the linear model can realise, how often
   // each failed, and the rewards it last failed under (not planned again unchanged).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <thread>
 #include <unordered_map>
 
@@ -74,6 +75,8 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) constant.push_back(static_cast<int>(k));
   }
   bool started = false;  // measured from the first state the law sees (a plant may settle x0)
+  std::optional<InputResponseFit> fit;
+  if (config.model_refit) fit.emplace(value.automaton().locations[z], value.automaton().InputLimits(), value.InputScale());
 
   // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
   const auto control = [&](const Vector& x) {
@@ -87,6 +90,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };
   const auto td_step = [&](const Vector& x, const Vector& u, const Vector& next, bool at_goal, bool left) {
+    if (fit) fit->Add(x, u, next, dt);
     const double r = value.LearnedReward(x, u);
     double v_next = 0;  // V = 0 at the subgoal
     if (left) {
@@ -119,6 +123,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   if (started)
     for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(run.state) - start[k]));
   result.constant_drift = std::move(drift);
+  if (fit) result.response = fit->Result();
   return result;
 }
 
@@ -216,6 +221,7 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
   long batch_steps = 0;
   LearningPoint best;
   Vector best_weights;
+  double best_scale = 1;
   TrialResult best_rollout;
   bool have_best = false;
   // A greedy rollout from the entry: a point of the curve, and (keep_best) a candidate.
@@ -235,6 +241,7 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     if (config.keep_best && (!have_best || Better(p, best))) {
       best = p;
       best_weights = value.weights();
+      best_scale = value.InputScale();
       best_rollout = out.rollout;
       have_best = true;
     }
@@ -244,21 +251,41 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
   const auto finish = [&]() {
     if (config.keep_best && have_best && best.reached && !out.curve.back().reached) {
       value.weights() = best_weights;
+      value.SetInputScale(best_scale);
       out.rollout = best_rollout;
       out.reached = best.reached;
       out.restored = true;
     }
+    out.input_scale = value.InputScale();
     return out;
   };
-  if (!config.td_learning) {  // the ablation: no learning, V as it stands
+  // model_refit: a trial that left the invariant refits the bound; true if it cut it.
+  const auto refit = [&](const TrialResult& r) {
+    if (!config.model_refit || r.end != sim::RolloutEnd::kLeftInvariant) return false;
+    const double scale = RefitInputScale(r.response, value.automaton().InputLimits(), value.InputScale());
+    if (!(scale < value.InputScale())) return false;
+    value.SetInputScale(scale);
+    ++out.refits;
+    return true;
+  };
+  // A greedy rollout, and again at once while its failure cuts the bound.
+  const auto validate_refitting = [&]() {
     validate();
+    for (int k = 0; k < kRefitRollouts && !out.reached && seconds_left > 0 && refit(out.rollout); ++k) validate();
+  };
+  if (!config.td_learning) {  // the ablation: no TD, V as it stands (refit where switched on)
+    validate_refitting();
+    out.input_scale = value.InputScale();
     return out;
   }
   if (config.early_stopping || config.keep_best) {
     // Early stopping: where the value function already reaches (its model part, or
     // what an earlier iteration learned), training could only make it worse.
-    validate();
-    if (out.reached && config.early_stopping) return out;
+    validate_refitting();
+    if (out.reached && config.early_stopping) {
+      out.input_scale = value.InputScale();
+      return out;
+    }
   }
   for (;;) {
     if (config.parallel_batches) {
@@ -282,6 +309,7 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
           out.samples += r.steps;
           if (on_trial) recorded = std::move(records[j]);
           account(r);
+          refit(r);  // in trial order: the same bound for any thread count
           if (batch[j].own_plant) {
             out.other_plant_steps += r.steps;
             out.other_plant_physics_steps += batch[j].physics_steps;
@@ -298,9 +326,10 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
         batch_steps += r.steps;
         out.samples += r.steps;
         account(r);
+        refit(r);
       }
     }
-    validate();
+    validate_refitting();
     if (out.reached || !config.train_until_reached || out.trials + config.trials > config.max_trials ||
         seconds_left <= 0)
       return finish();

@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "learning/model_refit.h"
 #include "learning/value_function.h"
 #include "sim/plant.h"
 #include "sim/simulator.h"
@@ -34,6 +35,9 @@ struct TrialResult {
   // largest |a.x(t) - a.x(0)| over the trial where the linear model says a.x stays
   // constant (a carried object's lag, in a.x's units); 0 for the others.
   std::vector<double> constant_drift;
+  // With config.model_refit: the least-squares fit of the trial's transitions
+  // (learning/model_refit.h); empty otherwise.
+  InputResponse response;
 };
 
 struct TrialOptions {
@@ -68,6 +72,8 @@ struct TrainingResult {
   TrialResult rollout;    // the final greedy rollout (no learning) from the entry (or the kept one)
   std::vector<LearningPoint> curve;  // one point per greedy rollout, in order
   bool restored = false;  // config.keep_best put back weights of an earlier, better rollout
+  double input_scale = 1;  // config.model_refit: the input-bound scale V ended with (ValueFunction::InputScale)
+  int refits = 0;         // trials and rollouts whose refit cut the bound
   // Of `steps`, those taken on plants of their own (config.parallel_batches), which the
   // caller's plant does not count; and their fixed physics steps (0 without physics).
   long other_plant_steps = 0;
@@ -81,6 +87,9 @@ struct TrainingResult {
 // run's trial-start stream). Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
 // Without config.td_learning only the greedy rollout runs.
+// With config.model_refit every trial and rollout that leaves the invariant refits the
+// input bound (RefitInputScale, V.SetInputScale); a greedy rollout whose refit cut the
+// bound is run again at once with the new one (up to kRefitRollouts times in a row).
 // With config.keep_best every greedy rollout (one before training too) validates the
 // weights it ran with; where the last one misses and an earlier one reached, training
 // ends with the weights of the best rollout that reached (the nearest end): training never turns
@@ -92,6 +101,7 @@ struct TrainingResult {
 // weights plus each trial's change, added in trial order. The greedy rollouts run on
 // `plant`. `threads` (>= 1) trials run at once; the result is the same for any number.
 // Trials past the budget are run but dropped, as the sequential loop never starts them.
+inline constexpr int kRefitRollouts = 4;
 using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;
 TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
                             const LearnerConfig& config, sim::Rng& rng, double& seconds_left,

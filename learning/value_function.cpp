@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <stdexcept>
 
 #include "learning/linear_model.h"
 
@@ -154,9 +155,14 @@ Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {
   Vector u(drive.size());
   for (int i = 0; i < u.size(); ++i) {
     const double offset = drive_offset_.size() ? drive_offset_[i] : 0.0;  // u = u_ff where dV/dx = 0
-    u[i] = (2.0 / std::numbers::pi) * limits_[i] * std::atan(drive[i] / config_.nu + offset);
+    u[i] = (2.0 / std::numbers::pi) * input_scale_ * limits_[i] * std::atan(drive[i] / config_.nu + offset);
   }
   return u;
+}
+
+void ValueFunction::SetInputScale(double scale) {
+  if (!(scale > 0 && scale <= 1)) throw std::invalid_argument("ValueFunction: input scale must be in (0, 1]");
+  input_scale_ = scale;
 }
 
 double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& limits, double nu) {

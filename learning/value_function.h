@@ -56,6 +56,10 @@ class ValueFunction {
   bool MovingTarget() const { return !orbit_.empty(); }
   const Vector& feedforward() const { return feedforward_; }  // u_ff, input units
   Vector ControlFromGradient(const Vector& gradient) const;  // Eq. 7 given dV/dx
+  // config.model_refit: Eq. 7's input times `scale` in (0, 1], the bound the refit
+  // model leaves the location (learning/model_refit.h); 1 until a refit cuts it.
+  void SetInputScale(double scale);
+  double InputScale() const { return input_scale_; }
   double Reward(const Vector& x, const Vector& u) const;  // r(x, u) (needs a target)
 
   Vector& weights() { return weights_; }
@@ -72,6 +76,7 @@ class ValueFunction {
   Matrix prior_total_;  // prior_ + prior_stuck_: the metric of a moving target's aim point
   Matrix stuck_;        // projector onto the directions the location cannot move
   Vector limits_;
+  double input_scale_ = 1.0;
   Vector target_;
   bool has_target_ = false;
   Vector feedforward_;          // u_ff: zero unless config.moving_targets

@@ -211,11 +211,49 @@ TEST(Family, AblationModesAreCheckedBeforeAnyRun) {
   const CommandRun clash = Anticipate(base + "--grid td_learning=true,false");
   EXPECT_EQ(clash.code, 2) << clash.output;
   EXPECT_NE(clash.output.find("drop --grid td_learning=true,false"), std::string::npos) << clash.output;
-  // Two modes: a row of its own with the third left empty.
+  const CommandRun refit = Anticipate(base + "model-only,both --set model_refit=false");
+  EXPECT_EQ(refit.code, 2) << refit.output;
+  EXPECT_NE(refit.output.find("drop --set model_refit=false"), std::string::npos) << refit.output;
+  // Two modes: a row of their own, the others left out.
   const CommandRun two = Anticipate(base + "model-only,both");
   ASSERT_EQ(two.code, 0) << two.output;
-  EXPECT_NE(two.output.find("model only 1/1 = 100%, learning only -, both 1/1 = 100%"), std::string::npos)
+  EXPECT_NE(two.output.find("model only 1/1 = 100%, both 1/1 = 100%; both vs model only +0 -0 of 1 runs"),
+            std::string::npos)
       << two.output;
+}
+
+}  // namespace
+
+namespace {
+
+// physics2dof with drives twice as strong as the model says (instance 1: a 1.25 kg
+// ball on strong motors): at the model's bound the carried ball trails the turning arm
+// out of its 10 mrad invariant within a control step. The model alone fails every
+// iteration; refit from that one failed rollout, it carries the ball at a cut bound.
+TEST(ModelRefit, ThePhysicsFamilyWithAMiscalibratedDriveIsSolvedOnlyWithTheRefit) {
+  const std::string base = "solve \"physics2dof(motor_gain=2):test:1\" --set td_learning=false -q";
+  const CommandRun alone = Anticipate(base + " --set model_refit=false");
+  EXPECT_EQ(alone.code, 3) << alone.output;
+  EXPECT_NE(alone.output.find("NOT SOLVED"), std::string::npos) << alone.output;
+  const std::string dir = anticipate::testing::FreshFolder("refit");
+  const CommandRun refit = Anticipate(base + " --set model_refit=true --out " + dir);
+  ASSERT_EQ(refit.code, 0) << refit.output;
+  EXPECT_NE(refit.output.find("SOLVED: solved"), std::string::npos) << refit.output;
+  std::istringstream trace(ReadFile(dir + "/trace.jsonl"));
+  std::string line;
+  double smallest = 1;
+  int refits = 0;
+  while (std::getline(trace, line)) {
+    const auto j = nlohmann::json::parse(line);
+    if (!j.contains("subtasks")) continue;
+    for (const auto& sub : j["subtasks"]) {
+      smallest = std::min(smallest, sub["input_scale"].get<double>());
+      refits += sub["refits"].get<int>();
+    }
+  }
+  EXPECT_LT(smallest, 0.8);
+  EXPECT_GT(smallest, 0.05);
+  EXPECT_GE(refits, 1);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ TEST(LearnerSettings, EverySettingOnceWithTypeAndDoc) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
     EXPECT_TRUE(s.type == "bool" || s.type == "int" || s.type == "double" || s.type == "string") << s.name;
   }
-  EXPECT_EQ(settings.size(), 36u);
+  EXPECT_EQ(settings.size(), 37u);
   EXPECT_TRUE(names.count("eta") && names.count("planner") && names.count("early_stopping"));
 }
 

@@ -1,0 +1,81 @@
+#include "learning/model_refit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/QR>
+
+#include "learning/linear_model.h"
+
+namespace anticipate::learning {
+
+InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& limits, double scale)
+    : location_(location),
+      threshold_(0.2 * scale * limits),
+      pinv_b_(location.B.completeOrthogonalDecomposition().pseudoInverse()),
+      gain_(Vector::Zero(location.B.cols())),
+      vv_(Matrix::Zero(location.B.cols(), location.B.cols())) {
+  const Matrix basis = ReachableBasis(location);
+  const auto& constraints = location.invariant_constraints;
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    const Vector& a = constraints[k].a;
+    if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) held_.push_back(static_cast<int>(k));
+  }
+  start_.assign(constraints.size(), 0.0);
+  vy_.assign(constraints.size(), Vector::Zero(location.B.cols()));
+}
+
+void InputResponseFit::Add(const Vector& x, const Vector& u, const Vector& next, double dt) {
+  const auto& constraints = location_.invariant_constraints;
+  if (!started_) {
+    for (std::size_t k = 0; k < constraints.size(); ++k) start_[k] = constraints[k].a.dot(x);
+    started_ = true;
+  }
+  const Vector v = pinv_b_ * ((next - x) / dt - location_.A * x - location_.c);
+  if (!v.allFinite()) return;  // a diverged plant teaches nothing about its drive
+  for (int j = 0; j < v.size(); ++j)
+    if (std::abs(u[j]) >= threshold_[j] && threshold_[j] > 0) gain_[j] = std::max(gain_[j], std::abs(v[j] / u[j]));
+  vv_ += v * v.transpose();
+  for (int k : held_) vy_[k] += v * (constraints[k].a.dot(next) - start_[k]);
+  ++samples_;
+}
+
+InputResponse InputResponseFit::Result() const {
+  InputResponse r;
+  r.gain = gain_;
+  const auto& constraints = location_.invariant_constraints;
+  r.sensitivity.assign(constraints.size(), Vector());
+  r.room.assign(constraints.size(), 0.0);
+  for (std::size_t k = 0; k < constraints.size(); ++k)
+    r.room[k] = std::max(0.0, std::min(constraints[k].hi - start_[k], start_[k] - constraints[k].lo));
+  if (samples_ == 0) return r;
+  // Least squares K = pinv(sum v v') sum v y: an input the trial never used gets no
+  // sensitivity rather than an arbitrary one.
+  Eigen::CompleteOrthogonalDecomposition<Matrix> solver(vv_);
+  solver.setThreshold(1e-9);
+  for (int k : held_) {
+    if (vy_[k].norm() == 0) continue;
+    const Vector sensitivity = solver.solve(vy_[k]);
+    if (sensitivity.allFinite()) r.sensitivity[k] = sensitivity;
+  }
+  return r;
+}
+
+double RefitInputScale(const InputResponse& response, const Vector& limits, double scale) {
+  double refit = scale;
+  for (std::size_t k = 0; k < response.sensitivity.size(); ++k) {
+    const Vector& sensitivity = response.sensitivity[k];
+    if (sensitivity.size() != limits.size() || k >= response.room.size()) continue;
+    double predicted = 0;  // movement of a.x at full bound (scale 1)
+    for (int j = 0; j < limits.size(); ++j) {
+      // An input never commanded hard enough to measure its gain keeps the model's, 1.
+      const double gain = j < response.gain.size() && response.gain[j] > 0 ? response.gain[j] : 1.0;
+      predicted += std::abs(sensitivity[j]) * gain * limits[j];
+    }
+    if (!(predicted > 0) || !std::isfinite(predicted)) continue;
+    refit = std::min(refit, 0.5 * response.room[k] / predicted);
+  }
+  return std::min(scale, std::max(refit, kMinInputScale));
+}
+
+}  // namespace anticipate::learning

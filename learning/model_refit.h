@@ -1,0 +1,70 @@
+#pragma once
+// Model refit from experience (config.model_refit, a deviation from the paper): what a
+// trial measured of how the plant answers the inputs, fitted by least squares on its
+// observed transitions, and the input bound that keeps what the model holds constant
+// (a carried object's lag) inside the location's invariant.
+//
+// The linear model says x' = A x + B u + c: a velocity command is realised exactly and
+// a combination a.x with a orthogonal to what the location can move stays where it is.
+// A real drive realises G u (a calibration the model does not know), and a carried
+// object trails the hand by an amount that grows with the speed. Per trial we fit
+//   v     = pinv(B) (x' - A x - c)        the realised input (input units), per step
+//   G_j   = max |v_j| / |u_j|             the realised gain of input j (where |u_j| is
+//                                         at least a fifth of the bound in use)
+//   a.x - a.x(0) = K v                    each held combination's response to the
+//                                         motion (least squares through the origin)
+// and the refit predicts a held combination at input bound s umax to move by
+// sum_j |K_j| G_j s umax_j. The bound is cut to the s at which that is half the
+// combination's room in its invariant slab (the same factor 2 as measured_margins).
+#include <vector>
+
+#include "sim/hybrid_automaton.h"
+
+namespace anticipate::learning {
+
+using sim::Matrix;
+using sim::Vector;
+
+struct InputResponse {
+  // Per input: the realised over the commanded input, largest over the trial (0: never
+  // commanded enough to tell).
+  Vector gain;
+  // Per invariant constraint of the location (in its order): K, d(a.x)/dv (a.x's units
+  // per input unit), for those the model holds constant and the trial moved; empty for
+  // the others.
+  std::vector<Vector> sensitivity;
+  // Per invariant constraint: min(hi - a.x(0), a.x(0) - lo), the room on either side
+  // at the trial's start (a.x's units).
+  std::vector<double> room;
+};
+
+// Accumulates one trial's transitions in `location` (the model's A, B, c; inputs
+// bounded by `limits` times `scale`) into the fit above.
+class InputResponseFit {
+ public:
+  InputResponseFit(const sim::Location& location, const Vector& limits, double scale);
+  // One control step of dt seconds from x with input u to next.
+  void Add(const Vector& x, const Vector& u, const Vector& next, double dt);
+  InputResponse Result() const;
+
+ private:
+  const sim::Location& location_;
+  Vector threshold_;  // |u_j| at least this to measure G_j
+  Matrix pinv_b_;
+  std::vector<int> held_;  // constraints a.x the model holds constant
+  std::vector<double> start_;
+  bool started_ = false;
+  Vector gain_;
+  Matrix vv_;               // sum v v'
+  std::vector<Vector> vy_;  // per held constraint: sum v (a.x - a.x(0))
+  long samples_ = 0;
+};
+
+// The input-bound scale in (0, 1] after a trial that left the invariant measured
+// `response`: the smaller of `scale` and the largest s at which every held
+// combination's predicted movement is at most half its room; never below kMinInputScale.
+// Unchanged where the response tells nothing (no held combination moved).
+inline constexpr double kMinInputScale = 0.05;
+double RefitInputScale(const InputResponse& response, const Vector& limits, double scale);
+
+}  // namespace anticipate::learning

@@ -1,0 +1,141 @@
+#include "learning/model_refit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "learning/td_learner.h"
+#include "learning/value_function.h"
+#include "sim/analytic_plant.h"
+
+namespace anticipate::learning {
+namespace {
+
+// A hand x and the object it carries y: the model moves both with u (x' = y' = u,
+// |u| <= 1 m/s) and holds x - y in [-0.01, 0.01] m. `gain` and `lag` make the truth:
+// x' = gain u, and y trails x as a first-order lag, y' = (x - y) / lag, so at a
+// steady speed w the object trails by lag * w.
+sim::HybridAutomaton Carry(double gain = 1, double lag = 0) {
+  sim::HybridAutomaton ha;
+  ha.name = "carry";
+  ha.variables = {{"x", "m"}, {"y", "m"}};
+  ha.inputs = {{"u", "m/s", 1.0}};
+  Matrix A = Matrix::Zero(2, 2);
+  Matrix B = (Matrix(2, 1) << 1, 1).finished();
+  if (lag > 0) {
+    A << 0, 0, 1 / lag, -1 / lag;
+    B << gain, 0;
+  }
+  const sim::Box box{Vector::Zero(2), Vector::Constant(2, 2.0)};
+  ha.locations = {{"carry", A, B, Vector::Zero(2), box, {{(Vector(2) << 1, -1).finished(), -0.01, 0.01}}}};
+  ha.task = {0, (Vector(2) << 0.2, 0.2).finished(), 0,
+             {(Vector(2) << 1.49, 1.48).finished(), (Vector(2) << 1.51, 1.52).finished()}};
+  sim::Validate(ha);
+  return ha;
+}
+
+SubtaskGoal CarryGoal() {
+  const auto model = Carry();
+  return {(Vector(2) << 1.5, 1.5).finished(), model.locations[0].InvariantSet(), (Vector(2) << 0.01, 0.02).finished()};
+}
+
+TEST(ModelRefit, FitsTheRealisedGainAndHowFarTheCarriedObjectTrails) {
+  // Transitions of the truth with gain 2 and a 5 ms lag, at inputs ramping up: the
+  // realised input is twice the command, and x - y grows 5 mm per m/s of it.
+  const auto model = Carry();
+  InputResponseFit fit(model.locations[0], model.InputLimits(), 1.0);
+  const double dt = 0.01, gain = 2, lag = 0.005;
+  Vector x = (Vector(2) << 0.2, 0.2).finished();
+  for (int k = 1; k <= 20; ++k) {
+    const Vector u = Vector::Constant(1, 0.05 * k);
+    const double w = gain * u[0];
+    Vector next(2);
+    next << x[0] + w * dt, x[0] + w * dt - lag * w;  // the object at its steady trail
+    fit.Add(x, u, next, dt);
+    x = next;
+  }
+  const InputResponse r = fit.Result();
+  ASSERT_EQ(r.gain.size(), 1);
+  // v = pinv(B) x' averages x' and y': the first step's y' includes the trail building up.
+  EXPECT_GT(r.gain[0], 1.9);
+  EXPECT_LT(r.gain[0], 2.6);
+  ASSERT_EQ(r.sensitivity.size(), 1u);
+  ASSERT_EQ(r.sensitivity[0].size(), 1);
+  EXPECT_NEAR(r.sensitivity[0][0], lag, 0.001);
+  EXPECT_DOUBLE_EQ(r.room[0], 0.01);
+  // At full bound the fit predicts a trail of lag * gain * 1 m/s; half the room is 5 mm.
+  const double scale = RefitInputScale(r, model.InputLimits(), 1.0);
+  EXPECT_NEAR(scale, 0.005 / (r.sensitivity[0][0] * r.gain[0]), 1e-12);
+  EXPECT_LT(scale, 0.6);
+}
+
+TEST(ModelRefit, NeverRaisesTheBoundNorCutsItWithoutAMeasurement) {
+  const auto model = Carry();
+  const Vector limits = model.InputLimits();
+  InputResponse nothing;  // a trial that moved nothing held
+  EXPECT_EQ(RefitInputScale(nothing, limits, 0.7), 0.7);
+  InputResponse tiny;
+  tiny.gain = Vector::Constant(1, 1.0);
+  tiny.sensitivity = {Vector::Constant(1, 1e-6)};  // a trail far inside the room
+  tiny.room = {0.01};
+  EXPECT_EQ(RefitInputScale(tiny, limits, 0.4), 0.4);
+  InputResponse huge = tiny;
+  huge.sensitivity = {Vector::Constant(1, 10.0)};  // no speed keeps it inside
+  EXPECT_EQ(RefitInputScale(huge, limits, 1.0), kMinInputScale);
+  InputResponse unmeasured = tiny;
+  unmeasured.gain = Vector::Zero(1);  // never commanded hard enough: the model's gain 1
+  unmeasured.sensitivity = {Vector::Constant(1, 0.01)};
+  EXPECT_DOUBLE_EQ(RefitInputScale(unmeasured, limits, 1.0), 0.5);
+}
+
+TEST(ModelRefit, TheRefitBoundCarriesWhereTheModelsBoundLosesTheObject) {
+  // Truth: a drive twice as strong as the model says, and an object that trails by
+  // 10 ms of motion. At the model's bound the object trails by 2 cm and the carry
+  // leaves its 1 cm invariant; the refit bound keeps it within 5 mm and arrives.
+  const auto model = Carry();
+  const auto truth = Carry(2.0, 0.01);
+  for (const bool refit : {false, true}) {
+    LearnerConfig config = DefaultConfig();
+    config.td_learning = false;
+    config.model_refit = refit;
+    ValueFunction v(model, 0, config);
+    v.SetTarget((Vector(2) << 1.5, 1.5).finished());
+    sim::AnalyticPlant plant(truth);
+    sim::Rng rng(1);
+    double budget = 1e6;
+    const TrainingResult r = TrainSubtask(plant, v, CarryGoal(), model.task.initial_state, config, rng, budget);
+    if (!refit) {
+      EXPECT_FALSE(r.reached);
+      EXPECT_EQ(r.rollout.end, sim::RolloutEnd::kLeftInvariant) << ToString(r.rollout.end);
+      EXPECT_EQ(r.input_scale, 1.0);
+      EXPECT_EQ(r.refits, 0);
+      continue;
+    }
+    EXPECT_TRUE(r.reached) << ToString(r.rollout.end) << " at scale " << r.input_scale;
+    EXPECT_GE(r.refits, 1);
+    EXPECT_LT(r.input_scale, 0.5);
+    EXPECT_EQ(v.InputScale(), r.input_scale);
+    ASSERT_EQ(r.rollout.constant_drift.size(), 1u);
+    // Inside the room, above the half the refit aims at: the trial it refit from lost
+    // the object while the trail was still building up, so the fit under-reads it.
+    EXPECT_LT(r.rollout.constant_drift[0], 0.01);
+    EXPECT_GT(r.rollout.constant_drift[0], 0.004);
+    ASSERT_GE(r.curve.size(), 2u);                    // the rollout that lost the object, then the one that carried it
+    EXPECT_FALSE(r.curve.front().reached);
+    EXPECT_TRUE(r.curve.back().reached);
+  }
+}
+
+TEST(ModelRefit, ScalesEq7AndRefusesAScaleOutsideZeroToOne) {
+  const auto model = Carry();
+  ValueFunction v(model, 0, DefaultConfig());
+  const Vector g = (Vector(2) << 3.0, 1.0).finished();
+  const Vector full = v.ControlFromGradient(g);
+  v.SetInputScale(0.25);
+  EXPECT_NEAR(v.ControlFromGradient(g)[0], 0.25 * full[0], 1e-15);
+  for (double bad : {0.0, -0.5, 1.5, std::nan("")}) EXPECT_THROW(v.SetInputScale(bad), std::invalid_argument) << bad;
+  EXPECT_EQ(v.InputScale(), 0.25);
+}
+
+}  // namespace
+}  // namespace anticipate::learning
