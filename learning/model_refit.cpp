@@ -9,26 +9,37 @@
 
 namespace anticipate::learning {
 
-InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& limits, double scale)
+InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& limits, double scale,
+                                   const Vector& target, const Vector& tolerance)
     : location_(location),
       threshold_(0.2 * scale * limits),
       pinv_b_(location.B.completeOrthogonalDecomposition().pseudoInverse()),
       gain_(Vector::Zero(location.B.cols())),
       vv_(Matrix::Zero(location.B.cols(), location.B.cols())) {
+  for (const auto& c : location.invariant_constraints) {
+    rows_.push_back(c.a);
+    lo_.push_back(c.lo);
+    hi_.push_back(c.hi);
+  }
+  const int n = static_cast<int>(location.A.rows());
+  if (target.size() == n && tolerance.size() == n)
+    for (int d = 0; d < n; ++d) {
+      rows_.push_back(Vector::Unit(n, d));
+      lo_.push_back(target[d] - tolerance[d]);
+      hi_.push_back(target[d] + tolerance[d]);
+    }
   const Matrix basis = ReachableBasis(location);
-  const auto& constraints = location.invariant_constraints;
-  for (std::size_t k = 0; k < constraints.size(); ++k) {
-    const Vector& a = constraints[k].a;
+  for (std::size_t k = 0; k < rows_.size(); ++k) {
+    const Vector& a = rows_[k];
     if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) held_.push_back(static_cast<int>(k));
   }
-  start_.assign(constraints.size(), 0.0);
-  vy_.assign(constraints.size(), Vector::Zero(location.B.cols()));
+  start_.assign(rows_.size(), 0.0);
+  vy_.assign(rows_.size(), Vector::Zero(location.B.cols()));
 }
 
 void InputResponseFit::Add(const Vector& x, const Vector& u, const Vector& next, double dt) {
-  const auto& constraints = location_.invariant_constraints;
   if (!started_) {
-    for (std::size_t k = 0; k < constraints.size(); ++k) start_[k] = constraints[k].a.dot(x);
+    for (std::size_t k = 0; k < rows_.size(); ++k) start_[k] = rows_[k].dot(x);
     started_ = true;
   }
   const Vector v = pinv_b_ * ((next - x) / dt - location_.A * x - location_.c);
@@ -36,18 +47,16 @@ void InputResponseFit::Add(const Vector& x, const Vector& u, const Vector& next,
   for (int j = 0; j < v.size(); ++j)
     if (std::abs(u[j]) >= threshold_[j] && threshold_[j] > 0) gain_[j] = std::max(gain_[j], std::abs(v[j] / u[j]));
   vv_ += v * v.transpose();
-  for (int k : held_) vy_[k] += v * (constraints[k].a.dot(next) - start_[k]);
+  for (int k : held_) vy_[k] += v * (rows_[k].dot(next) - start_[k]);
   ++samples_;
 }
 
 InputResponse InputResponseFit::Result() const {
   InputResponse r;
   r.gain = gain_;
-  const auto& constraints = location_.invariant_constraints;
-  r.sensitivity.assign(constraints.size(), Vector());
-  r.room.assign(constraints.size(), 0.0);
-  for (std::size_t k = 0; k < constraints.size(); ++k)
-    r.room[k] = std::max(0.0, std::min(constraints[k].hi - start_[k], start_[k] - constraints[k].lo));
+  r.sensitivity.assign(rows_.size(), Vector());
+  r.room.assign(rows_.size(), 0.0);
+  for (std::size_t k = 0; k < rows_.size(); ++k) r.room[k] = std::max(0.0, std::min(hi_[k] - start_[k], start_[k] - lo_[k]));
   if (samples_ == 0) return r;
   // Least squares K = pinv(sum v v') sum v y: an input the trial never used gets no
   // sensitivity rather than an arbitrary one.

@@ -13,7 +13,9 @@
 //                                         at least a fifth of the bound in use)
 //   a.x - a.x(0) = K v                    each held combination's response to the
 //                                         motion (least squares through the origin)
-// and the refit predicts a held combination at input bound s umax to move by
+// The same for each coordinate the location cannot move (the model holds it; a held
+// joint the turning arm flings outward), whose room is the subtask's tolerance on it.
+// The refit predicts a held combination at input bound s umax to move by
 // sum_j |K_j| G_j s umax_j. The bound is cut to the s at which that is half the
 // combination's room in its invariant slab (the same factor 2 as measured_margins).
 #include <vector>
@@ -29,29 +31,34 @@ struct InputResponse {
   // Per input: the realised over the commanded input, largest over the trial (0: never
   // commanded enough to tell).
   Vector gain;
-  // Per invariant constraint of the location (in its order): K, d(a.x)/dv (a.x's units
-  // per input unit), for those the model holds constant and the trial moved; empty for
-  // the others.
+  // Per held row: the location's invariant constraints (in their order), then, with a
+  // goal, its coordinates (in theirs). K, d(a.x)/dv (a.x's units per input unit), for
+  // the rows the model holds constant and the trial moved; empty for the others.
   std::vector<Vector> sensitivity;
-  // Per invariant constraint: min(hi - a.x(0), a.x(0) - lo), the room on either side
-  // at the trial's start (a.x's units).
+  // Per row: for a constraint min(hi - a.x(0), a.x(0) - lo), the room on either side
+  // at the trial's start; for a coordinate, the goal's tolerance less its start's
+  // distance to the target (a.x's units).
   std::vector<double> room;
 };
 
 // Accumulates one trial's transitions in `location` (the model's A, B, c; inputs
-// bounded by `limits` times `scale`) into the fit above.
+// bounded by `limits` times `scale`) into the fit above; the coordinate rows only with
+// a `target` and `tolerance` (state units; empty: none).
 class InputResponseFit {
  public:
-  InputResponseFit(const sim::Location& location, const Vector& limits, double scale);
+  InputResponseFit(const sim::Location& location, const Vector& limits, double scale, const Vector& target = {},
+                   const Vector& tolerance = {});
   // One control step of dt seconds from x with input u to next.
   void Add(const Vector& x, const Vector& u, const Vector& next, double dt);
   InputResponse Result() const;
 
  private:
   const sim::Location& location_;
+  std::vector<Vector> rows_;  // a of every row: constraints, then coordinates
+  std::vector<double> lo_, hi_;  // a constraint row's slab; a coordinate row's goal window
   Vector threshold_;  // |u_j| at least this to measure G_j
   Matrix pinv_b_;
-  std::vector<int> held_;  // constraints a.x the model holds constant
+  std::vector<int> held_;  // rows a.x the model holds constant
   std::vector<double> start_;
   bool started_ = false;
   Vector gain_;
@@ -60,7 +67,7 @@ class InputResponseFit {
   long samples_ = 0;
 };
 
-// The input-bound scale in (0, 1] after a trial that left the invariant measured
+// The input-bound scale in (0, 1] after a trial that failed measured
 // `response`: the smaller of `scale` and the largest s at which every held
 // combination's predicted movement is at most half its room; never below kMinInputScale.
 // Unchanged where the response tells nothing (no held combination moved).

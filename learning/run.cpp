@@ -198,7 +198,7 @@ const IterationRecord& Run::Iterate() {
     const TrialResult run = RunTrial(plant, value, decision.goal, entry, config_, execute);
     sub.input_scale = value.InputScale();
     sub.refits = training.refits;
-    if (config_.model_refit && run.end == sim::RolloutEnd::kLeftInvariant) {
+    if (config_.model_refit && run.end != sim::RolloutEnd::kReached) {
       // The next iteration starts from what this execution measured.
       const double scale = RefitInputScale(run.response, automaton_->InputLimits(), value.InputScale());
       if (scale < value.InputScale()) {

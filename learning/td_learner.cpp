@@ -76,7 +76,9 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   }
   bool started = false;  // measured from the first state the law sees (a plant may settle x0)
   std::optional<InputResponseFit> fit;
-  if (config.model_refit) fit.emplace(value.automaton().locations[z], value.automaton().InputLimits(), value.InputScale());
+  if (config.model_refit)
+    fit.emplace(value.automaton().locations[z], value.automaton().InputLimits(), value.InputScale(), goal.target,
+                goal.tolerance);
 
   // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
   const auto control = [&](const Vector& x) {
@@ -259,9 +261,9 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     out.input_scale = value.InputScale();
     return out;
   };
-  // model_refit: a trial that left the invariant refits the bound; true if it cut it.
+  // model_refit: a trial that failed refits the bound; true if it cut it.
   const auto refit = [&](const TrialResult& r) {
-    if (!config.model_refit || r.end != sim::RolloutEnd::kLeftInvariant) return false;
+    if (!config.model_refit || r.end == sim::RolloutEnd::kReached) return false;
     const double scale = RefitInputScale(r.response, value.automaton().InputLimits(), value.InputScale());
     if (!(scale < value.InputScale())) return false;
     value.SetInputScale(scale);

@@ -87,7 +87,8 @@ struct TrainingResult {
 // run's trial-start stream). Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
 // Without config.td_learning only the greedy rollout runs.
-// With config.model_refit every trial and rollout that leaves the invariant refits the
+// With config.model_refit every trial and rollout that fails (leaves the invariant or
+// times out) refits the
 // input bound (RefitInputScale, V.SetInputScale); a greedy rollout whose refit cut the
 // bound is run again at once with the new one (up to kRefitRollouts times in a row).
 // With config.keep_best every greedy rollout (one before training too) validates the
