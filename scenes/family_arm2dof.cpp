@@ -102,8 +102,9 @@ class Physics2dof final : public Family {
   std::string name() const override { return "physics2dof"; }
   std::string description() const override {
     return "The paper's 2-DOF task with the automaton unchanged and the Bullet world varied: a heavier or lighter "
-           "ball, weaker or stronger motors, joint damping and friction. The model is wrong on purpose (it knows "
-           "none of this); the family measures what learning adds on the Bullet backend. On the analytic backend "
+           "ball, weaker or stronger motors, drives that run faster or slower than commanded, joint damping and "
+           "friction. The model is wrong on purpose (it knows none of this); the family measures what learning adds "
+           "on the Bullet backend. On the analytic backend "
            "every instance is the paper's task. Feasible in the model: always (the paper's route).";
   }
   std::vector<FamilyParameter> parameters() const override {
@@ -112,11 +113,11 @@ class Physics2dof final : public Family {
             {"joint_damping", "both joints' damping: uniform in [0, 0.5] (Bullet's fraction of velocity per s)"},
             {"friction", "ball and table friction: uniform in [0.2, 1.0]"},
             {"restitution", "ball restitution: uniform in [0, 0.3]"},
-            {"motor_gain", "option, default 1: both velocity motors run at motor_gain x the commanded velocity, "
-                           "a drive calibration the model does not know (0 < motor_gain <= 100; the draws above "
-                           "are the same for any value)"}};
+            {"motor_gain", "both velocity motors run at motor_gain x the commanded velocity, a drive calibration "
+                           "the model does not know: log-uniform in [0.5, 3]; the option motor_gain=G (0 < G <= 100) "
+                           "fixes it instead (0, the default: drawn), the draws above are the same either way"}};
   }
-  std::map<std::string, double> default_options() const override { return {{"motor_gain", 1}}; }
+  std::map<std::string, double> default_options() const override { return {{"motor_gain", 0}}; }
   std::vector<RouteClass> route_classes() const override {
     return {{"paper", "the paper's route s0 s12 s23 s34 sF"}};
   }
@@ -127,12 +128,15 @@ class Physics2dof final : public Family {
       if (!all.count(k)) throw std::invalid_argument("physics2dof: unknown option '" + k + "' (motor_gain)");
       all[k] = v;
     }
-    const double gain = all["motor_gain"];
-    if (!(gain > 0 && gain <= 100))
-      throw std::invalid_argument("physics2dof: option motor_gain = " + std::to_string(gain) + " is not in (0, 100]");
+    const double fixed_gain = all["motor_gain"];
+    if (!(fixed_gain == 0 || (fixed_gain > 0 && fixed_gain <= 100)))
+      throw std::invalid_argument("physics2dof: option motor_gain = " + std::to_string(fixed_gain) +
+                                  " is not 0 (drawn) or in (0, 100]");
     Draw draw(InstanceSeed(name(), split, index));
     const double mass = draw.LogUniform(0.05, 3.0), force = draw.LogUniform(5, 500);
     const double damping = draw.Uniform(0, 0.5), friction = draw.Uniform(0.2, 1.0), restitution = draw.Uniform(0, 0.3);
+    const double drawn_gain = draw.LogUniform(0.5, 3.0);  // drawn last: the others do not depend on the option
+    const double gain = fixed_gain > 0 ? fixed_gain : drawn_gain;
     FamilyInstance out;
     out.spec = BaseSpec("paper_arm2dof");
     auto& w = out.spec.world;
@@ -149,14 +153,14 @@ class Physics2dof final : public Family {
     }
     std::ostringstream stem;
     stem << name();
-    if (gain != 1) stem << "_gain" << gain;
+    if (fixed_gain > 0) stem << "_gain" << fixed_gain;
     family_detail::Identify(out, name(), split, index, "paper", stem.str());
     out.drawn = {{"ball_mass", mass}, {"max_force", force}, {"joint_damping", damping}, {"friction", friction},
                  {"restitution", restitution}, {"motor_gain", gain}};
     std::ostringstream d;
     d << "physics2dof " << ToString(split) << " instance " << index << ": ball " << mass << " kg, motors " << force
       << ", joint damping " << damping << ", friction " << friction << ", restitution " << restitution;
-    if (gain != 1) d << ", motor gain " << gain << " (unknown to the model)";
+    d << ", motor gain " << gain << " (unknown to the model)";
     out.spec.description = d.str();
     return out;
   }

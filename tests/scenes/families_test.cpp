@@ -148,25 +148,42 @@ TEST(FamilyRefs, ParseAndReject) {
   EXPECT_NE(InstanceSeed("relocate2dof", Split::kTrain, 3), InstanceSeed("relocate2dof", Split::kTest, 3));
 }
 
-TEST(Physics2dof, AMotorGainOptionChangesTheDrivesAndNothingElse) {
+TEST(Physics2dof, TheDrivesGainIsDrawnOrFixedByTheOptionAndNothingElseChanges) {
   const FamilyInstance plain = Generate(ParseFamilyRef("physics2dof:test:3"));
   const FamilyInstance fast = Generate(ParseFamilyRef("physics2dof(motor_gain=2):test:3"));
-  for (const auto& j : plain.spec.world.joints) EXPECT_EQ(j.motor.gain, 1.0);
+  const FamilyInstance exact = Generate(ParseFamilyRef("physics2dof(motor_gain=1):test:3"));
+  const double drawn = plain.spec.world.joints[0].motor.gain;
+  EXPECT_GE(drawn, 0.5);
+  EXPECT_LE(drawn, 3.0);
+  EXPECT_NE(drawn, 1.0);
+  for (const auto& j : plain.spec.world.joints) EXPECT_EQ(j.motor.gain, drawn);
   for (const auto& j : fast.spec.world.joints) EXPECT_EQ(j.motor.gain, 2.0);
+  for (const auto& j : exact.spec.world.joints) EXPECT_EQ(j.motor.gain, 1.0);
   ASSERT_EQ(plain.drawn.size(), fast.drawn.size());
   for (std::size_t k = 0; k < plain.drawn.size(); ++k) {
     EXPECT_EQ(plain.drawn[k].first, fast.drawn[k].first);
     if (plain.drawn[k].first != "motor_gain") EXPECT_EQ(plain.drawn[k].second, fast.drawn[k].second) << k;
   }
+  // Over the test split the draw spans its range: some drives slower, some faster.
+  int slower = 0, faster = 0;
+  for (int k = 0; k < 50; ++k) {
+    const double g = Generate(ParseFamilyRef("physics2dof:test:" + std::to_string(k))).spec.world.joints[0].motor.gain;
+    EXPECT_GE(g, 0.5);
+    EXPECT_LE(g, 3.0);
+    slower += g < 1;
+    faster += g > 1.5;
+  }
+  EXPECT_GT(slower, 5);
+  EXPECT_GT(faster, 10);
   EXPECT_EQ(fast.spec.name, "physics2dof_gain2_test_3");
   EXPECT_EQ(plain.spec.name, "physics2dof_test_3");
   // The gain survives a scene file, and the model is the paper's either way.
   const SceneSpec back = LoadSceneSpecFromString(WriteSceneYaml(fast.spec), "fast.yaml");
   for (const auto& j : back.world.joints) EXPECT_EQ(j.motor.gain, 2.0);
-  EXPECT_EQ(WriteSceneYaml(plain.spec).find("gain:"), std::string::npos);
+  EXPECT_EQ(WriteSceneYaml(exact.spec).find("gain:"), std::string::npos);
   for (std::size_t z = 0; z < plain.spec.automaton.locations.size(); ++z)
     EXPECT_EQ(plain.spec.automaton.locations[z].B, fast.spec.automaton.locations[z].B);
-  for (const char* bad : {"physics2dof(motor_gain=0):0", "physics2dof(motor_gain=101):0", "physics2dof(gain=2):0"})
+  for (const char* bad : {"physics2dof(motor_gain=-1):0", "physics2dof(motor_gain=101):0", "physics2dof(gain=2):0"})
     EXPECT_THROW(Generate(ParseFamilyRef(bad)), std::invalid_argument) << bad;
 }
 
