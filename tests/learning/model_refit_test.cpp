@@ -69,6 +69,40 @@ TEST(ModelRefit, FitsTheRealisedGainAndHowFarTheCarriedObjectTrails) {
   EXPECT_LT(scale, 0.6);
 }
 
+TEST(ModelRefit, ACoordinateTheLocationCannotMoveHasTheGoalsToleranceAsItsRoom) {
+  // A turning arm (phi' = u) whose reach l the model holds; the plant flings l outward
+  // by 2 cm per rad/s of turning. With a goal, l is a row of its own: its room is the
+  // tolerance (5 mm) less the start's distance to the target (1 mm).
+  sim::HybridAutomaton ha;
+  ha.name = "turn";
+  ha.variables = {{"phi", "rad"}, {"l", "m"}};
+  ha.inputs = {{"u", "rad/s", 1.0}};
+  ha.locations = {{"turn", Matrix::Zero(2, 2), (Matrix(2, 1) << 1, 0).finished(), Vector::Zero(2),
+                   {(Vector(2) << -4, 0.5).finished(), (Vector(2) << 4, 1.2).finished()}, {}}};
+  ha.task = {0, (Vector(2) << 0, 0.8).finished(), 0, {(Vector(2) << 0.9, 0.7).finished(), (Vector(2) << 1.1, 0.9).finished()}};
+  sim::Validate(ha);
+  const Vector target = (Vector(2) << 1.0, 0.801).finished(), tolerance = Vector::Constant(2, 0.005);
+  InputResponseFit fit(ha.locations[0], ha.InputLimits(), 1.0, target, tolerance);
+  InputResponseFit without(ha.locations[0], ha.InputLimits(), 1.0);
+  Vector x = ha.task.initial_state;
+  for (int k = 1; k <= 10; ++k) {
+    const double w = 0.1 * k;
+    Vector next(2);
+    next << x[0] + w * 0.01, 0.8 + 0.02 * w;
+    fit.Add(x, Vector::Constant(1, w), next, 0.01);
+    without.Add(x, Vector::Constant(1, w), next, 0.01);
+    x = next;
+  }
+  const InputResponse r = fit.Result();
+  ASSERT_EQ(r.sensitivity.size(), 2u);  // no invariant constraints: phi's row, then l's
+  EXPECT_EQ(r.sensitivity[0].size(), 0);  // phi moves: not held
+  ASSERT_EQ(r.sensitivity[1].size(), 1);
+  EXPECT_NEAR(r.sensitivity[1][0], 0.02, 1e-9);
+  EXPECT_NEAR(r.room[1], 0.004, 1e-12);
+  EXPECT_NEAR(RefitInputScale(r, ha.InputLimits(), 1.0), 0.5 * 0.004 / (0.02 * r.gain[0]), 1e-9);
+  EXPECT_TRUE(without.Result().sensitivity.empty());  // no goal, no coordinate rows
+}
+
 TEST(ModelRefit, NeverRaisesTheBoundNorCutsItWithoutAMeasurement) {
   const auto model = Carry();
   const Vector limits = model.InputLimits();
