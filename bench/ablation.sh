@@ -37,7 +37,7 @@ for f in "${families[@]}"; do
   # Exit 4 (some runs failed) still leaves whole records; anything else is a broken
   # sweep whose old records must not be published as new.
   code=0
-  rm -rf "${out:?}/$dir"  # a sweep resumes into its folder: old records must not stand in for new runs
+  rm -rf "${out:?}/$dir"  # files an older sweep wrote and this one does not must not stay beside its records
   $bin bench --family "$f" --split test --instances "$instances" --seeds "$seeds" --backends "$backends" \
     --configs default --planners value_iteration --ablation "$modes" "${variant[@]}" --threads "$threads" \
     --out "$out/$dir" > "$out/$dir.txt" || code=$?

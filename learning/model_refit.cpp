@@ -12,6 +12,7 @@ namespace anticipate::learning {
 InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& limits, double scale,
                                    const Vector& target, const Vector& tolerance)
     : location_(location),
+      limits_(limits),
       threshold_(0.2 * scale * limits),
       pinv_b_(location.B.completeOrthogonalDecomposition().pseudoInverse()),
       gain_(Vector::Zero(location.B.cols())),
@@ -34,6 +35,7 @@ InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& 
     if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) held_.push_back(static_cast<int>(k));
   }
   start_.assign(rows_.size(), 0.0);
+  moved_.assign(rows_.size(), 0.0);
   vy_.assign(rows_.size(), Vector::Zero(location.B.cols()));
 }
 
@@ -44,16 +46,23 @@ void InputResponseFit::Add(const Vector& x, const Vector& u, const Vector& next,
   }
   const Vector v = pinv_b_ * ((next - x) / dt - location_.A * x - location_.c);
   if (!v.allFinite()) return;  // a diverged plant teaches nothing about its drive
+  // A step no drive makes (an angle wrapping round at +-pi, a reset) is not data.
+  if ((v.cwiseAbs().array() > kMaxRealisedGain * limits_.array()).any()) return;
   for (int j = 0; j < v.size(); ++j)
     if (std::abs(u[j]) >= threshold_[j] && threshold_[j] > 0) gain_[j] = std::max(gain_[j], std::abs(v[j] / u[j]));
   vv_ += v * v.transpose();
-  for (int k : held_) vy_[k] += v * (rows_[k].dot(next) - start_[k]);
+  for (int k : held_) {
+    const double y = rows_[k].dot(next) - start_[k];
+    vy_[k] += v * y;
+    moved_[k] = std::max(moved_[k], std::abs(y));
+  }
   ++samples_;
 }
 
 InputResponse InputResponseFit::Result() const {
   InputResponse r;
   r.gain = gain_;
+  r.moved = moved_;
   r.sensitivity.assign(rows_.size(), Vector());
   r.room.assign(rows_.size(), 0.0);
   for (std::size_t k = 0; k < rows_.size(); ++k) r.room[k] = std::max(0.0, std::min(hi_[k] - start_[k], start_[k] - lo_[k]));
@@ -74,7 +83,8 @@ double RefitInputScale(const InputResponse& response, const Vector& limits, doub
   double refit = scale;
   for (std::size_t k = 0; k < response.sensitivity.size(); ++k) {
     const Vector& sensitivity = response.sensitivity[k];
-    if (sensitivity.size() != limits.size() || k >= response.room.size()) continue;
+    if (sensitivity.size() != limits.size() || k >= response.room.size() || k >= response.moved.size()) continue;
+    if (!(response.moved[k] > response.room[k])) continue;  // inside its room: not why the trial failed
     double predicted = 0;  // movement of a.x at full bound (scale 1)
     for (int j = 0; j < limits.size(); ++j) {
       // An input never commanded hard enough to measure its gain keeps the model's, 1.

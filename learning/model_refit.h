@@ -39,7 +39,16 @@ struct InputResponse {
   // at the trial's start; for a coordinate, the goal's tolerance less its start's
   // distance to the target (a.x's units).
   std::vector<double> room;
+  // Per row: the largest |a.x - a.x(0)| over the trial (a.x's units). Only a row that
+  // moved past its room is refit from: a held row that stayed inside did not fail the
+  // trial, and what it moved may have nothing to do with the drive (a released ball
+  // rolling on).
+  std::vector<double> moved;
 };
+
+// A step whose realised input exceeds this many times its bound is a discontinuity
+// of the observation (an angle wrapping round), not a drive: it is left out.
+inline constexpr double kMaxRealisedGain = 20;
 
 // Accumulates one trial's transitions in `location` (the model's A, B, c; inputs
 // bounded by `limits` times `scale`) into the fit above; the coordinate rows only with
@@ -54,6 +63,7 @@ class InputResponseFit {
 
  private:
   const sim::Location& location_;
+  Vector limits_;
   std::vector<Vector> rows_;  // a of every row: constraints, then coordinates
   std::vector<double> lo_, hi_;  // a constraint row's slab; a coordinate row's goal window
   Vector threshold_;  // |u_j| at least this to measure G_j
@@ -63,14 +73,15 @@ class InputResponseFit {
   bool started_ = false;
   Vector gain_;
   Matrix vv_;               // sum v v'
-  std::vector<Vector> vy_;  // per held constraint: sum v (a.x - a.x(0))
+  std::vector<Vector> vy_;  // per held row: sum v (a.x - a.x(0))
+  std::vector<double> moved_;
   long samples_ = 0;
 };
 
-// The input-bound scale in (0, 1] after a trial that failed measured
-// `response`: the smaller of `scale` and the largest s at which every held
-// combination's predicted movement is at most half its room; never below kMinInputScale.
-// Unchanged where the response tells nothing (no held combination moved).
+// The input-bound scale in (0, 1] after a trial that failed measured `response`: the
+// smaller of `scale` and the largest s at which every held row that moved past its
+// room is predicted to move at most half of it; never below kMinInputScale.
+// Unchanged where the response tells nothing (no held row moved past its room).
 inline constexpr double kMinInputScale = 0.05;
 double RefitInputScale(const InputResponse& response, const Vector& limits, double scale);
 

@@ -40,11 +40,11 @@ SubtaskGoal CarryGoal() {
 }
 
 TEST(ModelRefit, FitsTheRealisedGainAndHowFarTheCarriedObjectTrails) {
-  // Transitions of the truth with gain 2 and a 5 ms lag, at inputs ramping up: the
-  // realised input is twice the command, and x - y grows 5 mm per m/s of it.
+  // Transitions of the truth with gain 2 and a 6 ms lag, at inputs ramping up: the
+  // realised input is twice the command, and x - y grows 6 mm per m/s of it, to 12 mm.
   const auto model = Carry();
   InputResponseFit fit(model.locations[0], model.InputLimits(), 1.0);
-  const double dt = 0.01, gain = 2, lag = 0.005;
+  const double dt = 0.01, gain = 2, lag = 0.006;
   Vector x = (Vector(2) << 0.2, 0.2).finished();
   for (int k = 1; k <= 20; ++k) {
     const Vector u = Vector::Constant(1, 0.05 * k);
@@ -63,6 +63,7 @@ TEST(ModelRefit, FitsTheRealisedGainAndHowFarTheCarriedObjectTrails) {
   ASSERT_EQ(r.sensitivity[0].size(), 1);
   EXPECT_NEAR(r.sensitivity[0][0], lag, 0.001);
   EXPECT_DOUBLE_EQ(r.room[0], 0.01);
+  EXPECT_NEAR(r.moved[0], lag * gain * 1.0, 1e-12);  // the trail at the last, fastest step
   // At full bound the fit predicts a trail of lag * gain * 1 m/s; half the room is 5 mm.
   const double scale = RefitInputScale(r, model.InputLimits(), 1.0);
   EXPECT_NEAR(scale, 0.005 / (r.sensitivity[0][0] * r.gain[0]), 1e-12);
@@ -99,6 +100,7 @@ TEST(ModelRefit, ACoordinateTheLocationCannotMoveHasTheGoalsToleranceAsItsRoom) 
   ASSERT_EQ(r.sensitivity[1].size(), 1);
   EXPECT_NEAR(r.sensitivity[1][0], 0.02, 1e-9);
   EXPECT_NEAR(r.room[1], 0.004, 1e-12);
+  EXPECT_NEAR(r.moved[1], 0.02, 1e-12);  // past its room: refit from
   EXPECT_NEAR(RefitInputScale(r, ha.InputLimits(), 1.0), 0.5 * 0.004 / (0.02 * r.gain[0]), 1e-9);
   EXPECT_TRUE(without.Result().sensitivity.empty());  // no goal, no coordinate rows
 }
@@ -112,6 +114,7 @@ TEST(ModelRefit, NeverRaisesTheBoundNorCutsItWithoutAMeasurement) {
   tiny.gain = Vector::Constant(1, 1.0);
   tiny.sensitivity = {Vector::Constant(1, 1e-6)};  // a trail far inside the room
   tiny.room = {0.01};
+  tiny.moved = {0.02};
   EXPECT_EQ(RefitInputScale(tiny, limits, 0.4), 0.4);
   InputResponse huge = tiny;
   huge.sensitivity = {Vector::Constant(1, 10.0)};  // no speed keeps it inside
@@ -120,6 +123,9 @@ TEST(ModelRefit, NeverRaisesTheBoundNorCutsItWithoutAMeasurement) {
   unmeasured.gain = Vector::Zero(1);  // never commanded hard enough: the model's gain 1
   unmeasured.sensitivity = {Vector::Constant(1, 0.01)};
   EXPECT_DOUBLE_EQ(RefitInputScale(unmeasured, limits, 1.0), 0.5);
+  InputResponse inside = unmeasured;  // the same fit, but the row stayed inside its room
+  inside.moved = {0.009};
+  EXPECT_EQ(RefitInputScale(inside, limits, 1.0), 1.0);
 }
 
 TEST(ModelRefit, TheRefitBoundCarriesWhereTheModelsBoundLosesTheObject) {
