@@ -213,9 +213,9 @@ void PrintAblation(std::ostream& out, const std::vector<json>& rows) {
 std::string AblationMarkdown(const std::vector<json>& rows) {
   std::ostringstream o;
   o << "| family or scene | split | backend | config | planner | model only | model + refit | model + TD | "
-       "learning only | both | both vs model only | both vs learning only | TD samples / wall (median, solved "
-       "runs): model only; model + refit; model + TD; learning only; both |\n"
-    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       "learning only | both | both vs model only | both vs model + refit | both vs model + TD | both vs learning "
+       "only | TD samples / wall (median, solved runs): model only; model + refit; model + TD; learning only; both |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& row : rows) {
     const json& m = row["modes"];
     o << "| " << row["name"].get<std::string>() << " | " << row["split"].get<std::string>() << " | "
@@ -223,7 +223,8 @@ std::string AblationMarkdown(const std::vector<json>& rows) {
       << row["planner"].get<std::string>() << (row["variant"] != "-" ? " " + row["variant"].get<std::string>() : "")
       << " |";
     for (const char* mode : kModes) o << " " << ModeCell(m[mode]) << " |";
-    o << " " << PairCell(row, "model only") << " | " << PairCell(row, "learning only") << " |";
+    for (const char* mode : kModes)
+      if (std::string(mode) != "both") o << " " << PairCell(row, mode) << " |";
     const char* sep = " ";
     for (const char* mode : kModes) {
       o << sep << CostCell(m[mode]);

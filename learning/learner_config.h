@@ -56,7 +56,7 @@ struct LearnerConfig {
   bool moving_targets = false;     // V_model and Eq. 7 track a target the model cannot hold at rest
   bool measured_margins = false;   // next-invariant margins at least twice the plant's measured deviation
   bool keep_best = false;          // training ends with the weights of its best greedy rollout
-  bool model_refit = false;        // a failed trial refits the drive's gain and what it moves of what the model holds; the bound is cut to match
+  bool model_refit = false;        // a failed greedy rollout refits the drive's gain and what it moves of what the model holds; the bound is cut to match
   bool parallel_batches = false;   // a batch's trials all learn from its starting weights, each on a fresh plant; changes summed
   bool td_learning = true;         // false: no TD trials, every subtask runs V's greedy law as it is (an ablation)
 
@@ -109,7 +109,7 @@ struct LearnerConfig {
     a.Visit("moving_targets", c.moving_targets, "with model_prior: a subgoal the model cannot hold at rest (one with a velocity) is tracked along its own trajectory, and Eq. 7 adds the input that best holds it");
     a.Visit("measured_margins", c.measured_margins, "with sequence_subgoals: where a subtask is entered, each invariant slab's margin is at least twice how far the plant was measured to move what the model holds constant there (a carried object's lag)");
     a.Visit("keep_best", c.keep_best, "every greedy rollout (one before training too) validates the weights it ran with; where the last one misses and an earlier one reached, training ends with the best reaching weights");
-    a.Visit("model_refit", c.model_refit, "a trial that fails refits, by least squares on its transitions, the inputs' realised gain and how what the model holds constant (a carried object's lag, a coordinate the location cannot move) moves with them; the location's input bound is cut until the refit model keeps that within half its room in the invariant or the subtask's tolerance");
+    a.Visit("model_refit", c.model_refit, "a greedy rollout that fails refits, by least squares on its transitions, the inputs' realised gain and how what the model holds constant (a carried object's lag, a coordinate the location cannot move) moves with them; the location's input bound is cut until the refit model keeps that within half its room in the invariant or the subtask's tolerance");
     a.Visit("parallel_batches", c.parallel_batches, "every trial of a batch learns online from the weights the batch started with, on a fresh plant of its own (so trials can run in parallel, `solve --threads`); the batch ends with the weights plus every trial's change, summed in trial order");
     a.Visit("td_learning", c.td_learning, "TD trials (Alg. 2) at all; false: every subtask runs V's greedy law as it stands (with model_prior: the model alone), an ablation, not a deviation");
     a.Visit("planner", c.planner, "upper layer: value_iteration (Alg. 1), random (a random simple SGA path) or dirl (shortest path, cost -log p)");

@@ -34,27 +34,37 @@ InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& 
     const Vector& a = rows_[k];
     if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) held_.push_back(static_cast<int>(k));
   }
-  start_.assign(rows_.size(), 0.0);
+  y_.assign(rows_.size(), 0.0);
   moved_.assign(rows_.size(), 0.0);
+  toward_.assign(rows_.size(), 0.0);
   vy_.assign(rows_.size(), Vector::Zero(location.B.cols()));
 }
 
 void InputResponseFit::Add(const Vector& x, const Vector& u, const Vector& next, double dt) {
   if (!started_) {
+    start_.resize(rows_.size());
     for (std::size_t k = 0; k < rows_.size(); ++k) start_[k] = rows_[k].dot(x);
     started_ = true;
   }
-  const Vector v = pinv_b_ * ((next - x) / dt - location_.A * x - location_.c);
-  if (!v.allFinite()) return;  // a diverged plant teaches nothing about its drive
-  // A step no drive makes (an angle wrapping round at +-pi, a reset) is not data.
+  const Vector step = next - x;
+  const Vector v = pinv_b_ * (step / dt - location_.A * x - location_.c);
+  if (!v.allFinite() || !step.allFinite()) return;  // a diverged plant teaches nothing about its drive
+  // A step no drive makes is not data: an angle wrapping round at +-pi (a jump across
+  // half the invariant's box in one control step, in any coordinate, moved or held),
+  // a reset. Rows add up accepted steps only, so a skipped jump leaves no offset.
+  const Vector width = location_.invariant.hi - location_.invariant.lo;
+  if ((step.cwiseAbs().array() > 0.5 * width.array()).any()) return;
   if ((v.cwiseAbs().array() > kMaxRealisedGain * limits_.array()).any()) return;
   for (int j = 0; j < v.size(); ++j)
     if (std::abs(u[j]) >= threshold_[j] && threshold_[j] > 0) gain_[j] = std::max(gain_[j], std::abs(v[j] / u[j]));
   vv_ += v * v.transpose();
   for (int k : held_) {
-    const double y = rows_[k].dot(next) - start_[k];
+    const double y = y_[k] += rows_[k].dot(step);
     vy_[k] += v * y;
-    moved_[k] = std::max(moved_[k], std::abs(y));
+    if (std::abs(y) > moved_[k]) {
+      moved_[k] = std::abs(y);
+      toward_[k] = y;
+    }
   }
   ++samples_;
 }
@@ -65,7 +75,12 @@ InputResponse InputResponseFit::Result() const {
   r.moved = moved_;
   r.sensitivity.assign(rows_.size(), Vector());
   r.room.assign(rows_.size(), 0.0);
-  for (std::size_t k = 0; k < rows_.size(); ++k) r.room[k] = std::max(0.0, std::min(hi_[k] - start_[k], start_[k] - lo_[k]));
+  // The room on the side the row moved toward (either side's nearer one if it did
+  // not move): an entry off the slab's centre has more room one way than the other.
+  for (std::size_t k = 0; k < rows_.size() && started_; ++k) {
+    const double up = hi_[k] - start_[k], down = start_[k] - lo_[k];
+    r.room[k] = std::max(0.0, toward_[k] > 0 ? up : toward_[k] < 0 ? down : std::min(up, down));
+  }
   if (samples_ == 0) return r;
   // Least squares K = pinv(sum v v') sum v y: an input the trial never used gets no
   // sensitivity rather than an arbitrary one.

@@ -35,11 +35,11 @@ struct InputResponse {
   // goal, its coordinates (in theirs). K, d(a.x)/dv (a.x's units per input unit), for
   // the rows the model holds constant and the trial moved; empty for the others.
   std::vector<Vector> sensitivity;
-  // Per row: for a constraint min(hi - a.x(0), a.x(0) - lo), the room on either side
-  // at the trial's start; for a coordinate, the goal's tolerance less its start's
-  // distance to the target (a.x's units).
+  // Per row: the room from the trial's start a.x(0) to the face of its slab on the
+  // side the row moved toward (hi - a.x(0) or a.x(0) - lo); for a coordinate the slab
+  // is the goal's window, target +- tolerance (a.x's units).
   std::vector<double> room;
-  // Per row: the largest |a.x - a.x(0)| over the trial (a.x's units). Only a row that
+  // Per row: the largest |a.x - a.x(0)| over the trial's accepted steps (a.x's units). Only a row that
   // moved past its room is refit from: a held row that stayed inside did not fail the
   // trial, and what it moved may have nothing to do with the drive (a released ball
   // rolling on).
@@ -69,7 +69,9 @@ class InputResponseFit {
   Vector threshold_;  // |u_j| at least this to measure G_j
   Matrix pinv_b_;
   std::vector<int> held_;  // rows a.x the model holds constant
-  std::vector<double> start_;
+  std::vector<double> start_;   // a.x at the first step
+  std::vector<double> y_;       // a.x - a.x(0), summed over accepted steps
+  std::vector<double> toward_;  // y where |y| was largest (its sign: the side moved toward)
   bool started_ = false;
   Vector gain_;
   Matrix vv_;               // sum v v'

@@ -178,7 +178,8 @@ const IterationRecord& Run::Iterate() {
       give_up(SubtaskOutcome::kModelUnreachable);
       break;
     }
-    // What any subtask in this location refit of the drive holds for every one there.
+    // What any subtask in this location refit of the drive holds for every one there
+    // (TrainSubtask refits from its greedy rollouts, the last of which the execution repeats).
     double& location_scale = input_scales_[e.location];
     value.SetInputScale(std::min(value.InputScale(), location_scale));
     int trial_index = 0;
@@ -198,14 +199,6 @@ const IterationRecord& Run::Iterate() {
     const TrialResult run = RunTrial(plant, value, decision.goal, entry, config_, execute);
     sub.input_scale = value.InputScale();
     sub.refits = training.refits;
-    if (config_.model_refit && run.end != sim::RolloutEnd::kReached) {
-      // The next iteration starts from what this execution measured.
-      const double scale = RefitInputScale(run.response, automaton_->InputLimits(), value.InputScale());
-      if (scale < value.InputScale()) {
-        value.SetInputScale(scale);
-        ++sub.refits;
-      }
-    }
     location_scale = std::min(location_scale, value.InputScale());
     subgoals_->Observe(e.location, training.rollout.constant_drift);
     subgoals_->Observe(e.location, run.constant_drift);

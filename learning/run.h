@@ -44,7 +44,7 @@ struct SubtaskRecord {
   long samples = 0;                  // TD samples of training
   bool restored = false;             // keep_best put back earlier weights
   double input_scale = 1;            // model_refit: Eq. 7's bound scale the execution ran with
-  int refits = 0;                    // model_refit: trials and rollouts of this subtask that cut it
+  int refits = 0;                    // model_refit: greedy rollouts and the execution of this subtask that cut it
 };
 
 struct IterationRecord {

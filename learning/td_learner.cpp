@@ -188,6 +188,18 @@ double DistanceInTolerances(const SubtaskGoal& goal, const Vector& x) {
   return std::isfinite(d) ? d : INFINITY;  // a diverged end is the worst, not incomparable
 }
 
+// After a cut bound, whether the rerun `after` of the failed rollout `before` got on:
+// it lasted at least a fifth longer, or a held row that had moved past its room moved
+// at least a tenth less.
+bool Progressed(const TrialResult& before, const TrialResult& after) {
+  if (after.steps >= 1.2 * before.steps + 1) return true;
+  const InputResponse& a = before.response;
+  const InputResponse& b = after.response;
+  for (std::size_t k = 0; k < a.moved.size() && k < b.moved.size() && k < a.room.size(); ++k)
+    if (a.moved[k] > a.room[k] && b.moved[k] < 0.9 * a.moved[k]) return true;
+  return false;
+}
+
 // a is better than b: reaching beats missing, then the smaller distance.
 bool Better(const LearningPoint& a, const LearningPoint& b) {
   if (a.reached != b.reached) return a.reached;
@@ -261,7 +273,10 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     out.input_scale = value.InputScale();
     return out;
   };
-  // model_refit: a trial that failed refits the bound; true if it cut it.
+  // model_refit: a greedy rollout that failed refits the bound; true if it cut it.
+  // Learning trials do not: from random starts and with weights in flux, their failures
+  // are as often TD's as the drive's (refit from them too, forced training on the
+  // paper's 2-DOF task needed 41% more steps for the same 20/20).
   const auto refit = [&](const TrialResult& r) {
     if (!config.model_refit || r.end == sim::RolloutEnd::kReached) return false;
     const double scale = RefitInputScale(r.response, value.automaton().InputLimits(), value.InputScale());
@@ -270,10 +285,22 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
     ++out.refits;
     return true;
   };
-  // A greedy rollout, and again at once while its failure cuts the bound.
+  // A greedy rollout, and again at once while its failure cuts the bound. A cut that
+  // did not help (the rerun fails as early, with what failed moved as far) is undone:
+  // what moved was not the drive's doing (a released ball rolling on).
   const auto validate_refitting = [&]() {
     validate();
-    for (int k = 0; k < kRefitRollouts && !out.reached && seconds_left > 0 && refit(out.rollout); ++k) validate();
+    for (int k = 0; k < kRefitRollouts && !out.reached && seconds_left > 0; ++k) {
+      const double before = value.InputScale();
+      const TrialResult failed = out.rollout;
+      if (!refit(failed)) break;
+      validate();
+      if (!out.reached && !Progressed(failed, out.rollout)) {
+        value.SetInputScale(before);
+        --out.refits;
+        break;
+      }
+    }
   };
   if (!config.td_learning) {  // the ablation: no TD, V as it stands (refit where switched on)
     validate_refitting();
@@ -311,7 +338,6 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
           out.samples += r.steps;
           if (on_trial) recorded = std::move(records[j]);
           account(r);
-          refit(r);  // in trial order: the same bound for any thread count
           if (batch[j].own_plant) {
             out.other_plant_steps += r.steps;
             out.other_plant_physics_steps += batch[j].physics_steps;
@@ -328,7 +354,6 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
         batch_steps += r.steps;
         out.samples += r.steps;
         account(r);
-        refit(r);
       }
     }
     validate_refitting();

@@ -73,7 +73,7 @@ struct TrainingResult {
   std::vector<LearningPoint> curve;  // one point per greedy rollout, in order
   bool restored = false;  // config.keep_best put back weights of an earlier, better rollout
   double input_scale = 1;  // config.model_refit: the input-bound scale V ended with (ValueFunction::InputScale)
-  int refits = 0;         // trials and rollouts whose refit cut the bound
+  int refits = 0;         // greedy rollouts whose refit cut the bound
   // Of `steps`, those taken on plants of their own (config.parallel_batches), which the
   // caller's plant does not count; and their fixed physics steps (0 without physics).
   long other_plant_steps = 0;
@@ -87,10 +87,12 @@ struct TrainingResult {
 // run's trial-start stream). Stops early once `seconds_left`
 // (simulated seconds of budget, decremented) runs out.
 // Without config.td_learning only the greedy rollout runs.
-// With config.model_refit every trial and rollout that fails (leaves the invariant or
+// With config.model_refit every greedy rollout that fails (leaves the invariant or
 // times out) refits the
 // input bound (RefitInputScale, V.SetInputScale); a greedy rollout whose refit cut the
-// bound is run again at once with the new one (up to kRefitRollouts times in a row).
+// bound is run again at once with the new one (up to kRefitRollouts times in a row);
+// a cut after which the rerun got no further (no longer, and what failed moved as
+// far) is undone.
 // With config.keep_best every greedy rollout (one before training too) validates the
 // weights it ran with; where the last one misses and an earlier one reached, training
 // ends with the weights of the best rollout that reached (the nearest end): training never turns

@@ -65,7 +65,7 @@ void ValueFunction::SetTarget(const Vector& target) {
   if (!config_.model_prior || !config_.moving_targets) return;
   const sim::Location& z = automaton_.locations[location_];
   feedforward_ = HoldingInput(z, target, limits_);
-  for (int i = 0; i < m; ++i) drive_offset_[i] = std::tan(0.5 * std::numbers::pi * feedforward_[i] / limits_[i]);
+  UpdateDriveOffset();
   const auto flow = [&](const Vector& y) { return Vector(z.A * y + z.B * feedforward_ + z.c); };
   const double scale = 1.0 + target.lpNorm<Eigen::Infinity>();
   if (flow(target).lpNorm<Eigen::Infinity>() <= 1e-12 * scale) return;  // held at rest: no motion to track
@@ -163,6 +163,18 @@ Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {
 void ValueFunction::SetInputScale(double scale) {
   if (!(scale > 0 && scale <= 1)) throw std::invalid_argument("ValueFunction: input scale must be in (0, 1]");
   input_scale_ = scale;
+  UpdateDriveOffset();
+}
+
+void ValueFunction::UpdateDriveOffset() {
+  // Eq. 7 gives u_ff where dV/dx = 0 at the scaled bound too (as near it as 0.99 of
+  // that bound allows, where u_ff no longer fits under it).
+  if (drive_offset_.size() != feedforward_.size()) return;  // no target yet
+  for (int i = 0; i < feedforward_.size(); ++i) {
+    const double bound = input_scale_ * limits_[i];
+    const double u = std::clamp(feedforward_[i], -0.99 * bound, 0.99 * bound);
+    drive_offset_[i] = std::tan(0.5 * std::numbers::pi * u / bound);
+  }
 }
 
 double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& limits, double nu) {

@@ -56,8 +56,10 @@ class ValueFunction {
   bool MovingTarget() const { return !orbit_.empty(); }
   const Vector& feedforward() const { return feedforward_; }  // u_ff, input units
   Vector ControlFromGradient(const Vector& gradient) const;  // Eq. 7 given dV/dx
-  // config.model_refit: Eq. 7's input times `scale` in (0, 1], the bound the refit
-  // model leaves the location (learning/model_refit.h); 1 until a refit cuts it.
+  // config.model_refit: Eq. 7's bound times `scale` in (0, 1], the bound the refit
+  // model leaves the location (learning/model_refit.h); 1 until a refit cuts it. The
+  // holding input u_ff stays Eq. 7's output where dV/dx = 0 (clamped to 0.99 of the
+  // cut bound); the reward keeps the scene's bounds, so V's meaning does not change.
   void SetInputScale(double scale);
   double InputScale() const { return input_scale_; }
   double Reward(const Vector& x, const Vector& u) const;  // r(x, u) (needs a target)
@@ -77,6 +79,7 @@ class ValueFunction {
   Matrix stuck_;        // projector onto the directions the location cannot move
   Vector limits_;
   double input_scale_ = 1.0;
+  void UpdateDriveOffset();  // drive_offset_ from feedforward_ at the scaled bound
   Vector target_;
   bool has_target_ = false;
   Vector feedforward_;          // u_ff: zero unless config.moving_targets

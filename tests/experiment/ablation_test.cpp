@@ -96,7 +96,7 @@ TEST(Ablation, PairsRunsByInstanceAndSeedAndCountsGainsAndLosses) {
   EXPECT_DOUBLE_EQ(row["modes"]["both"]["samples_median"].get<double>(), 2000);
   const std::string md = AblationMarkdown(rows);
   EXPECT_NE(md.find("| fam | test | analytic | default | value_iteration x=1 | 2/4 = 50% | - | - | 1/4 = 25% | "
-                    "3/4 = 75% | +2 -1 of 4 | +2 -0 of 4 |"),
+                    "3/4 = 75% | +2 -1 of 4 | - | - | +2 -0 of 4 |"),
             std::string::npos)
       << md;
 }
@@ -122,7 +122,8 @@ TEST(Ablation, EachKindOfLearningHasAColumnAndAPairingWithBoth) {
   EXPECT_EQ(row["paired"]["model only"]["gained"], 2);
   EXPECT_EQ(row["paired"]["learning only"]["pairs"], 0);
   const std::string md = AblationMarkdown(rows);
-  EXPECT_NE(md.find("| 1/3 = 33% | 2/3 = 67% | 2/3 = 67% | - | 3/3 = 100% | +2 -0 of 3 | - |"), std::string::npos)
+  EXPECT_NE(md.find("| 1/3 = 33% | 2/3 = 67% | 2/3 = 67% | - | 3/3 = 100% | +2 -0 of 3 | +1 -0 of 3 | +1 -0 of 3 | - |"),
+            std::string::npos)
       << md;
   std::ostringstream text;
   anticipate::experiment::PrintAblation(text, rows);

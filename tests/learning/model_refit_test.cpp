@@ -73,7 +73,8 @@ TEST(ModelRefit, FitsTheRealisedGainAndHowFarTheCarriedObjectTrails) {
 TEST(ModelRefit, ACoordinateTheLocationCannotMoveHasTheGoalsToleranceAsItsRoom) {
   // A turning arm (phi' = u) whose reach l the model holds; the plant flings l outward
   // by 2 cm per rad/s of turning. With a goal, l is a row of its own: its room is the
-  // tolerance (5 mm) less the start's distance to the target (1 mm).
+  // way to the goal window's face it moved toward, target + tolerance - start =
+  // 0.801 + 0.005 - 0.8 = 6 mm (the other face is 4 mm away).
   sim::HybridAutomaton ha;
   ha.name = "turn";
   ha.variables = {{"phi", "rad"}, {"l", "m"}};
@@ -99,10 +100,42 @@ TEST(ModelRefit, ACoordinateTheLocationCannotMoveHasTheGoalsToleranceAsItsRoom) 
   EXPECT_EQ(r.sensitivity[0].size(), 0);  // phi moves: not held
   ASSERT_EQ(r.sensitivity[1].size(), 1);
   EXPECT_NEAR(r.sensitivity[1][0], 0.02, 1e-9);
-  EXPECT_NEAR(r.room[1], 0.004, 1e-12);
+  EXPECT_NEAR(r.room[1], 0.006, 1e-12);
   EXPECT_NEAR(r.moved[1], 0.02, 1e-12);  // past its room: refit from
-  EXPECT_NEAR(RefitInputScale(r, ha.InputLimits(), 1.0), 0.5 * 0.004 / (0.02 * r.gain[0]), 1e-9);
+  EXPECT_NEAR(RefitInputScale(r, ha.InputLimits(), 1.0), 0.5 * 0.006 / (0.02 * r.gain[0]), 1e-9);
   EXPECT_TRUE(without.Result().sensitivity.empty());  // no goal, no coordinate rows
+}
+
+TEST(ModelRefit, AnAngleWrappingRoundIsNoDataAndLeavesNoOffset) {
+  // The carried object's angle wraps from +pi to -pi mid-trial: that step is left out,
+  // and the row goes on from where it was, so the fit is that of the steady motion.
+  sim::HybridAutomaton ha;
+  ha.name = "wrap";
+  ha.variables = {{"phi", "rad"}, {"phi_B", "rad"}};
+  ha.inputs = {{"u", "rad/s", 1.0}};
+  const double pi = 3.141592653589793;
+  ha.locations = {{"turn", Matrix::Zero(2, 2), (Matrix(2, 1) << 1, 1).finished(), Vector::Zero(2),
+                   {Vector::Constant(2, -pi), Vector::Constant(2, pi)}, {{(Vector(2) << 1, -1).finished(), -0.01, 0.01}}}};
+  ha.task = {0, (Vector(2) << 3.0, 3.0).finished(), 0, {Vector::Constant(2, -pi), Vector::Constant(2, pi)}};
+  sim::Validate(ha);
+  InputResponseFit fit(ha.locations[0], ha.InputLimits(), 1.0);
+  const double dt = 0.01, lag = 0.004;
+  Vector x = (Vector(2) << 3.0, 3.0).finished();
+  for (int k = 1; k <= 30; ++k) {
+    const double w = 0.05 * k;
+    Vector next(2);
+    next << x[0] + w * dt, x[0] + w * dt - lag * w;
+    if (next[0] > pi) next[0] -= 2 * pi;  // the hand's angle wraps (observed in [-pi, pi])
+    if (next[1] > pi) next[1] -= 2 * pi;
+    fit.Add(x, Vector::Constant(1, w), next, dt);
+    x = next;
+  }
+  const InputResponse r = fit.Result();
+  ASSERT_EQ(r.sensitivity.size(), 1u);
+  ASSERT_EQ(r.sensitivity[0].size(), 1);
+  EXPECT_NEAR(r.sensitivity[0][0], lag, 0.001);
+  EXPECT_LT(r.moved[0], 0.01);  // the trail, not 2 pi
+  EXPECT_LT(r.gain[0], 2.0);
 }
 
 TEST(ModelRefit, NeverRaisesTheBoundNorCutsItWithoutAMeasurement) {
@@ -164,6 +197,37 @@ TEST(ModelRefit, TheRefitBoundCarriesWhereTheModelsBoundLosesTheObject) {
     EXPECT_FALSE(r.curve.front().reached);
     EXPECT_TRUE(r.curve.back().reached);
   }
+}
+
+TEST(ModelRefit, ACutThatDoesNotHelpIsUndone) {
+  // What the model holds (y) drifts at 5 cm/s whatever the input does (a released
+  // ball rolling on): the rollout times out with y out of its window, the refit cuts
+  // the bound, the rerun times out the same way, and the cut is undone.
+  sim::HybridAutomaton model;
+  model.name = "roll";
+  model.variables = {{"x", "m"}, {"y", "m"}};
+  model.inputs = {{"u", "m/s", 0.5}};
+  model.locations = {{"a", Matrix::Zero(2, 2), (Matrix(2, 1) << 1, 0).finished(), Vector::Zero(2),
+                      {Vector::Zero(2), Vector::Ones(2)}, {}}};
+  model.task = {0, (Vector(2) << 0.1, 0.5).finished(), 0, {(Vector(2) << 0.79, 0).finished(), (Vector(2) << 0.81, 1).finished()}};
+  sim::Validate(model);
+  auto truth = model;
+  truth.locations[0].c = (Vector(2) << 0, 0.05).finished();
+  LearnerConfig config = DefaultConfig();
+  config.td_learning = false;
+  config.trial_seconds = 3.0;
+  ValueFunction v(model, 0, config);
+  v.SetTarget((Vector(2) << 0.8, 0.5).finished());
+  const SubtaskGoal goal{(Vector(2) << 0.8, 0.5).finished(), model.locations[0].InvariantSet(), Vector::Constant(2, 0.01)};
+  sim::AnalyticPlant plant(truth);
+  sim::Rng rng(1);
+  double budget = 1e6;
+  const TrainingResult r = TrainSubtask(plant, v, goal, model.task.initial_state, config, rng, budget);
+  EXPECT_FALSE(r.reached);
+  ASSERT_EQ(r.curve.size(), 2u);  // the rollout, and the rerun at the cut bound
+  EXPECT_EQ(r.refits, 0);
+  EXPECT_EQ(r.input_scale, 1.0);
+  EXPECT_EQ(v.InputScale(), 1.0);
 }
 
 TEST(ModelRefit, ScalesEq7AndRefusesAScaleOutsideZeroToOne) {
