@@ -162,7 +162,9 @@ TEST(Physics2dof, TheDrivesGainIsDrawnOrFixedByTheOptionAndNothingElseChanges) {
   ASSERT_EQ(plain.drawn.size(), fast.drawn.size());
   for (std::size_t k = 0; k < plain.drawn.size(); ++k) {
     EXPECT_EQ(plain.drawn[k].first, fast.drawn[k].first);
-    if (plain.drawn[k].first != "motor_gain") EXPECT_EQ(plain.drawn[k].second, fast.drawn[k].second) << k;
+    if (plain.drawn[k].first != "motor_gain") {
+      EXPECT_EQ(plain.drawn[k].second, fast.drawn[k].second) << k;
+    }
   }
   // Over the test split the draw spans its range: some drives slower, some faster.
   int slower = 0, faster = 0;
