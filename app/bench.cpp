@@ -90,19 +90,20 @@ std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::str
     const char* td_learning;
     const char* model_refit;
   };
-  static constexpr const char* kModeList = "model-only, model+refit, model+td, learning-only, both";
   static const Mode kModes[] = {{"model-only", "true", "false", "false"},
                                 {"model+refit", "true", "false", "true"},
                                 {"model+td", "true", "true", "false"},
                                 {"learning-only", "false", "true", "false"},
                                 {"both", "true", "true", "true"}};
+  std::string mode_list;  // "model-only, ..., both", for the errors
+  for (const auto& m : kModes) mode_list += (mode_list.empty() ? "" : ", ") + std::string(m.label);
   std::vector<Mode> modes;
   for (const auto& m : kModes)
     if (std::ranges::find(wanted, m.label) != wanted.end()) modes.push_back(m);
   for (const auto& w : wanted)
     if (std::ranges::none_of(kModes, [&](const Mode& m) { return w == m.label; }))
-      throw po::error("--ablation: unknown mode '" + w + "' (" + kModeList + ")");
-  if (modes.size() < 2) throw po::error(std::string("--ablation needs at least two modes of ") + kModeList);
+      throw po::error("--ablation: unknown mode '" + w + "' (" + mode_list + ")");
+  if (modes.size() < 2) throw po::error(std::string("--ablation needs at least two modes of ") + mode_list);
   std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> out;
   for (const auto& [overrides, label] : grid)
     for (const auto& m : modes) {

@@ -26,6 +26,10 @@ Matrix ReachableBasis(const sim::Location& z) {
   return basis;
 }
 
+bool HeldConstant(const Matrix& reachable_basis, const Vector& a) {
+  return (reachable_basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm());
+}
+
 std::vector<int> MovableCoordinates(const sim::Location& z) {
   const Matrix basis = ReachableBasis(z);
   std::vector<int> dims;

@@ -15,6 +15,10 @@ using sim::Vector;
 // in which a trajectory of the location can leave its entry state.
 Matrix ReachableBasis(const sim::Location& location);
 
+// a.x is constant along every trajectory of the location: a orthogonal to
+// `reachable_basis` (ReachableBasis of the location).
+bool HeldConstant(const Matrix& reachable_basis, const Vector& a);
+
 // Coordinates d with a non-zero row in that span (they can change in the location).
 std::vector<int> MovableCoordinates(const sim::Location& location);
 

@@ -30,10 +30,8 @@ InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& 
       hi_.push_back(target[d] + tolerance[d]);
     }
   const Matrix basis = ReachableBasis(location);
-  for (std::size_t k = 0; k < rows_.size(); ++k) {
-    const Vector& a = rows_[k];
-    if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) held_.push_back(static_cast<int>(k));
-  }
+  for (std::size_t k = 0; k < rows_.size(); ++k)
+    if (HeldConstant(basis, rows_[k])) held_.push_back(static_cast<int>(k));
   y_.assign(rows_.size(), 0.0);
   moved_.assign(rows_.size(), 0.0);
   toward_.assign(rows_.size(), 0.0);

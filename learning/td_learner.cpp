@@ -70,10 +70,8 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   const Matrix basis = ReachableBasis(value.automaton().locations[z]);
   std::vector<int> constant;
   std::vector<double> start(constraints.size(), 0.0), drift(constraints.size(), 0.0);
-  for (std::size_t k = 0; k < constraints.size(); ++k) {
-    const Vector& a = constraints[k].a;
-    if ((basis.transpose() * a).norm() <= 1e-9 * (1.0 + a.norm())) constant.push_back(static_cast<int>(k));
-  }
+  for (std::size_t k = 0; k < constraints.size(); ++k)
+    if (HeldConstant(basis, constraints[k].a)) constant.push_back(static_cast<int>(k));
   bool started = false;  // measured from the first state the law sees (a plant may settle x0)
   std::optional<InputResponseFit> fit;
   if (config.model_refit)
@@ -304,17 +302,13 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
   };
   if (!config.td_learning) {  // the ablation: no TD, V as it stands (refit where switched on)
     validate_refitting();
-    out.input_scale = value.InputScale();
-    return out;
+    return finish();
   }
   if (config.early_stopping || config.keep_best) {
     // Early stopping: where the value function already reaches (its model part, or
     // what an earlier iteration learned), training could only make it worse.
     validate_refitting();
-    if (out.reached && config.early_stopping) {
-      out.input_scale = value.InputScale();
-      return out;
-    }
+    if (out.reached && config.early_stopping) return finish();
   }
   for (;;) {
     if (config.parallel_batches) {

@@ -202,18 +202,16 @@ TEST(Family, AblationRunsTheSameRunsThreeWaysAndTabulatesThem) {
 TEST(Family, AblationModesAreCheckedBeforeAnyRun) {
   const std::string base = "bench --family carriage1dof --instances 1 --seeds 1 --backends analytic --configs default "
                            "--planners value_iteration --ablation ";
-  const CommandRun bogus = Anticipate(base + "model-only,bogus");
-  EXPECT_EQ(bogus.code, 2) << bogus.output;
-  EXPECT_NE(bogus.output.find("unknown mode 'bogus'"), std::string::npos) << bogus.output;
-  const CommandRun one = Anticipate(base + "both");
-  EXPECT_EQ(one.code, 2) << one.output;
-  EXPECT_NE(one.output.find("at least two modes"), std::string::npos) << one.output;
-  const CommandRun clash = Anticipate(base + "--grid td_learning=true,false");
-  EXPECT_EQ(clash.code, 2) << clash.output;
-  EXPECT_NE(clash.output.find("drop --grid td_learning=true,false"), std::string::npos) << clash.output;
-  const CommandRun refit = Anticipate(base + "model-only,both --set model_refit=false");
-  EXPECT_EQ(refit.code, 2) << refit.output;
-  EXPECT_NE(refit.output.find("drop --set model_refit=false"), std::string::npos) << refit.output;
+  // Exit 2, naming what is wrong.
+  const auto refused = [&](const std::string& args, const std::string& message) {
+    const CommandRun run = Anticipate(base + args);
+    EXPECT_EQ(run.code, 2) << args << "\n" << run.output;
+    EXPECT_NE(run.output.find(message), std::string::npos) << args << "\n" << run.output;
+  };
+  refused("model-only,bogus", "unknown mode 'bogus'");
+  refused("both", "at least two modes");
+  refused("--grid td_learning=true,false", "drop --grid td_learning=true,false");
+  refused("model-only,both --set model_refit=false", "drop --set model_refit=false");
   // Two modes: a row of their own, the others left out.
   const CommandRun two = Anticipate(base + "model-only,both");
   ASSERT_EQ(two.code, 0) << two.output;
