@@ -13,7 +13,7 @@ option(ANTICIPATE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANTICIPATE_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(ANTICIPATE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
-# The Python module (python/, README "Python"): on where pybind11 and Debian's
+# The Python module (python/, docs/python.md): on where pybind11 and Debian's
 # interpreter are found. Not in the sanitizer build: an extension loaded into an
 # uninstrumented interpreter would need the ASan runtime preloaded.
 if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)

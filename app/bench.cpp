@@ -22,7 +22,9 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/progress.h"
 #include "app/run_folder.h"
+#include "app/stop.h"
 #include "experiment/ablation.h"
 #include "experiment/aggregate.h"
 #include "experiment/atomic_file.h"
@@ -33,7 +35,9 @@
 #include "experiment/mpi_executor.h"
 #endif
 #include "scenes/families.h"
+#include "sim/names.h"
 #include "sim/plants.h"
+#include "sim/simulator.h"
 
 namespace po = boost::program_options;
 using nlohmann::json;
@@ -57,6 +61,13 @@ std::vector<int> SplitInts(const std::string& option, const std::string& list, i
 std::string Shortest(double v) {
   std::ostringstream o;
   o << std::setprecision(17) << v;
+  return o.str();
+}
+
+// `v` with `digits` significant digits, leaving std::cout's precision alone.
+std::string FormatG(double v, int digits) {
+  std::ostringstream o;
+  o << std::setprecision(digits) << v;
   return o.str();
 }
 
@@ -188,9 +199,12 @@ class Bench {
 
   // Runs every selected spec without a record, batch by batch; appends each record
   // to `writer` (when given) as it reaches the sink, in spec order within a batch.
-  // With `print`, each group's rows follow its batch.
-  void Execute(const BatchRunner& runner, experiment::LineWriter* writer, bool print) {
-    const bool tty = print && isatty(STDERR_FILENO);
+  // With `print`, each group's rows follow its batch. `progress` shows each run done,
+  // with an estimate of the time left from the mean wall time per run so far.
+  void Execute(const BatchRunner& runner, experiment::LineWriter* writer, bool print, ProgressLine& progress) {
+    std::size_t total = 0, finished = 0;
+    for (std::size_t k = 0; k < specs_.size(); ++k) total += selected_[k] && !present_[k];
+    const double started = experiment::SteadySeconds();
     for (std::size_t g = 0; g < groups_.size();) {
       std::size_t end = g + 1;
       while (end < groups_.size() && !groups_[g].alone && !groups_[end].alone && groups_[end].threads == groups_[g].threads)
@@ -202,17 +216,32 @@ class Bench {
           todo.push_back(specs_[k]);
           where.push_back(k);
         }
-      int done = 0;
+      std::size_t done = 0;
       const std::string label = groups_[g].label + (end > g + 1 ? " ..." : "");
+      const auto show = [&](bool force) {
+        const double elapsed = experiment::SteadySeconds() - started;
+        std::ostringstream line;
+        line << finished << "/" << total << " runs (" << label << " " << done << "/" << todo.size() << "), "
+             << DurationText(elapsed);
+        if (finished > 0 && finished < total)
+          line << ", about " << DurationText(elapsed / static_cast<double>(finished) * static_cast<double>(total - finished))
+               << " left";
+        progress.Show(line.str(), force);
+      };
       const auto sink = [&](const experiment::RunRecord& r) {
         experiment::RunRecord record = r;
         record.index = static_cast<int>(where.at(static_cast<std::size_t>(r.index)));
         if (writer) writer->Append(experiment::ToJson(record).dump());
         Keep(static_cast<std::size_t>(record.index), std::move(record));
-        if (tty) std::cerr << "\r" << label << " " << ++done << "/" << todo.size() << "   " << std::flush;
+        ++done;
+        ++finished;
+        show(false);
       };
-      if (!todo.empty()) runner(todo, groups_[g].threads, [&](const experiment::RunSpec& s) { return RunOne(s); }, sink);
-      if (tty) std::cerr << "\r" << std::string(80, ' ') << "\r";
+      if (!todo.empty()) {
+        show(true);
+        runner(todo, groups_[g].threads, [&](const experiment::RunSpec& s) { return RunOne(s); }, sink);
+      }
+      progress.Clear();  // the rows go to stdout, maybe the same terminal
       if (print)
         for (; g < end; ++g) {
           std::vector<experiment::RunRecord> group;
@@ -239,6 +268,7 @@ class Bench {
     const experiment::SceneEntry& entry = scenes_.Get(spec.scene);
     experiment::ExecuteOptions options;
     options.routes = entry.routes;  // one route check per scene, not per run
+    options.stop = StopFlag();      // every run ends within a control step of a signal
     experiment::RunOutput out = experiment::Execute(entry.scene, spec, options);
     experiment::Tag(out.record, entry);
     return out.record;
@@ -283,6 +313,7 @@ std::vector<experiment::RunSpec> Seeds(experiment::RunSpec base, int seeds) {
 }  // namespace
 
 int RunBench(const std::vector<std::string>& args) {
+  InstallStopHandlers();
   po::options_description options("options");
   options.add_options()("help,h", "show this help")(
       "scenes", po::value<std::string>()->default_value("scenes/paper_arm2dof.yaml,scenes/paper_arm1dof.yaml"),
@@ -293,9 +324,9 @@ int RunBench(const std::vector<std::string>& args) {
       "backends", po::value<std::string>()->default_value("bullet,analytic"), ("of: " + sim::PlantNameList()).c_str())(
       "configs", po::value<std::string>()->default_value("default,paper"), "named configurations")(
       "planners", po::value<std::string>()->default_value("value_iteration,random,dirl"), "upper-layer planners")(
-      "set", po::value<std::vector<std::string>>()->composing(), "learner setting NAME=VALUE for every run (repeatable)")(
+      "set", po::value<std::vector<std::string>>()->composing(), "learner setting NAME=VALUE for every run (repeatable, each NAME once)")(
       "grid", po::value<std::vector<std::string>>()->composing(),
-      "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable)")(
+      "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable, each NAME once)")(
       "variant", po::value<std::string>(), "a label for this sweep's groups in the tables (e.g. what --set changed)")(
       "ablation", po::value<std::string>()->implicit_value("model-only,learning-only,both"),
       "every group three ways on the same instances and seeds: model only (td_learning=false, model_refit=false), "
@@ -310,7 +341,8 @@ int RunBench(const std::vector<std::string>& args) {
       "no-scaling", "skip the scaling runs")("quick", "a smoke run in well under a minute (what CI runs)")(
       "out", po::value<std::string>(), "write runs.jsonl, bench.json and bench.csv into this folder")(
       "shard", po::value<std::string>(), "I/N: run only the specs whose index k in the sweep has k % N == I")(
-      "resume", "with --out: keep the records already in DIR/runs.jsonl and run only the rest");
+      "resume", "with --out: keep the records already in DIR/runs.jsonl and run only the rest")(
+      "quiet,q", "no progress line on stderr (there is none unless stderr is a terminal)");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(options).run(), vm);
   po::notify(vm);
@@ -348,10 +380,11 @@ int RunBench(const std::vector<std::string>& args) {
   const auto backends = SplitList(vm["backends"].as<std::string>());
   for (const auto& b : backends)
     if (std::ranges::find(sim::PlantNames(), b) == sim::PlantNames().end())
-      throw po::error("--backends: unknown backend '" + b + "' (available: " + sim::PlantNameList() + ")");
+      throw po::error("--backends: unknown backend '" + b + "'" + sim::DidYouMean(b, sim::PlantNames()) +
+                      " (available: " + sim::PlantNameList() + ")");
   for (const auto& p : planners)
     if (std::ranges::find(learning::PlannerNames(), p) == learning::PlannerNames().end())
-      throw po::error("--planners: unknown planner '" + p + "'");
+      throw po::error("--planners: unknown planner '" + p + "'" + sim::DidYouMean(p, learning::PlannerNames()));
   auto centres = SplitInts("--rbf-centres", vm["rbf-centres"].as<std::string>(), 2, 64);
   auto chains = SplitInts("--chains", vm["chains"].as<std::string>(), 2, 1000);
   auto rates = SplitInts("--time-steps", vm["time-steps"].as<std::string>(), 10, 10000);
@@ -402,8 +435,10 @@ int RunBench(const std::vector<std::string>& args) {
   if (!out_dir.empty() && lead) lock.emplace(out_dir);  // under MPI, rank 0 writes and holds it
 
   Bench bench;
+  bench.scenes().SetStopFlag(StopFlag());  // a family's route checks take seconds each
   // Load (and check) every scene first: a bad file or setting fails before any run.
   for (const auto& ref : scene_refs) {
+    ThrowIfStopped();  // loading a family instance checks its routes: a stop must not wait for all
     const auto& scene = *bench.scenes().Get(ref).scene;
     for (const auto& c : configs) {
       experiment::RunSpec probe;
@@ -531,6 +566,8 @@ int RunBench(const std::vector<std::string>& args) {
       try {
         executor->Serve([&](const experiment::RunSpec& s) { return bench.RunOne(s); });
       } catch (const std::exception& e) {
+        // A stop signal (mpirun forwards it to every rank) ends the job with its code.
+        if (const int signal = StopSignal()) mpi->Abort(128 + signal);
         std::cerr << "anticipate bench (rank " << mpi->rank() << "): error: " << e.what() << "\n";
         mpi->Abort(1);
       }
@@ -550,7 +587,17 @@ int RunBench(const std::vector<std::string>& args) {
   int code = 0;
   try {
     experiment::PrintHeader(std::cout);
-    bench.Execute(runner, writer.get(), true);
+    ProgressLine progress(!vm.count("quiet"));
+    try {
+      bench.Execute(runner, writer.get(), true, progress);
+    } catch (const sim::Stopped&) {
+      progress.Clear();
+      // What finished is kept: each record was written (and flushed) as it came.
+      if (writer)
+        std::cerr << "anticipate bench: the runs finished before the stop are in " << (out_dir / "runs.jsonl").string()
+                  << "; --resume runs the rest\n";
+      throw;
+    }
 #ifdef ANTICIPATE_HAVE_MPI
     if (executor) executor->Finish();
 #endif
@@ -558,7 +605,7 @@ int RunBench(const std::vector<std::string>& args) {
     if (thread_scaling) {
       const json scaling = experiment::AggregateJson(records)["scaling"];
       if (scaling.contains("threads"))
-        std::cout << "thread scaling: " << std::setprecision(3) << scaling["threads"]["speedup"].get<double>() << "x with "
+        std::cout << "thread scaling: " << FormatG(scaling["threads"]["speedup"].get<double>(), 3) << "x with "
                   << threads << " threads (" << std::thread::hardware_concurrency() << " hardware threads)\n";
     }
     std::vector<json> family_rows;
@@ -594,6 +641,7 @@ int RunBench(const std::vector<std::string>& args) {
   } catch (const std::exception& e) {
 #ifdef ANTICIPATE_HAVE_MPI
     if (mpi && mpi->size() > 1) {  // the other ranks wait for rank 0: end the job
+      if (const int signal = StopSignal()) mpi->Abort(128 + signal);
       std::cerr << "anticipate bench: error: " << e.what() << "\n";
       mpi->Abort(1);
     }
@@ -607,7 +655,8 @@ int RunAggregate(const std::vector<std::string>& args) {
   po::options_description options("options");
   options.add_options()("help,h", "show this help")(
       "records", po::value<std::vector<std::string>>(), "JSON-lines files of run records (runs.jsonl, shards)")(
-      "out", po::value<std::string>(), "write bench.json and bench.csv (and families.md) into this folder");
+      "out", po::value<std::string>(), "write bench.json and bench.csv (and families.md) into this folder")(
+      "quiet,q", "no progress line on stderr (there is none unless stderr is a terminal)");
   po::positional_options_description positional;
   positional.add("records", -1);
   po::variables_map vm;
@@ -628,10 +677,25 @@ int RunAggregate(const std::vector<std::string>& args) {
   // two different records for it mean files of different sweeps or builds.
   std::map<std::pair<int, std::string>, std::pair<std::string, std::string>> seen;  // -> file, layout-free text
   int duplicates = 0;
-  for (const auto& path : vm["records"].as<std::vector<std::string>>()) {
+  const auto& files = vm["records"].as<std::vector<std::string>>();
+  ProgressLine progress(!vm.count("quiet"));
+  const double started = experiment::SteadySeconds();
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const std::string& path = files[f];
+    if (progress.enabled() && f > 0) {
+      const double elapsed = experiment::SteadySeconds() - started;
+      progress.Show("reading " + std::to_string(f + 1) + "/" + std::to_string(files.size()) + " files, " +
+                    std::to_string(records.size()) + " records, about " +
+                    DurationText(elapsed / static_cast<double>(f) * static_cast<double>(files.size() - f)) + " left");
+    }
     int torn = 0;
     auto part = experiment::ReadRecords(path, &torn);
-    if (torn) std::cerr << path << ": skipped a torn last line (a run that was cut off)\n";
+    if (torn) {
+      progress.Clear();
+      std::cerr << path << ": skipped a torn last line (a run that was cut off)\n";
+    }
+    // Empty tables from an empty file would look like a sweep with no runs.
+    if (part.empty() && !torn) throw po::error(path + ": holds no run records (it is empty or blank)");
     for (auto& r : part) {
       const auto [it, fresh] = seen.try_emplace({r.index, experiment::SpecKey(r.spec)}, path, experiment::LayoutFreeText(r));
       if (!fresh) {
@@ -645,6 +709,7 @@ int RunAggregate(const std::vector<std::string>& args) {
       records.push_back(std::move(r));
     }
   }
+  progress.Clear();
   if (duplicates) std::cerr << "aggregate: left out " << duplicates << " duplicate records (the same run in two files)\n";
   experiment::PrintHeader(std::cout);
   const json all = experiment::AggregateJson(records);

@@ -9,6 +9,7 @@
 #include "learning/subgoal_automaton.h"
 #include "learning/value_iteration.h"
 #include "scenes/chain.h"
+#include "scenes/feasibility.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_ref.h"
 
@@ -18,7 +19,9 @@ namespace anticipate::app {
 
 bool ParseScene(const std::string& name, const std::string& summary, const std::vector<std::string>& args,
                        po::options_description& options, po::variables_map& vm) {
-  options.add_options()("help,h", "show this help")("scene", po::value<std::string>(), "scene file (YAML)");
+  options.add_options()("help,h", "show this help")("scene", po::value<std::string>(),
+                                                         "a scene file (YAML), a shipped scene (paper_arm2dof), a family "
+                                                         "instance NAME:SPLIT:K or chainN");
   po::positional_options_description positional;
   positional.add("scene", 1);
   po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
@@ -34,13 +37,17 @@ bool ParseScene(const std::string& name, const std::string& summary, const std::
 int RunCheck(const std::vector<std::string>& args) {
   po::options_description options("options");
   po::variables_map vm;
-  if (!ParseScene("check", "Validates a scene file and prints its hybrid automaton and subgoal automaton.",
+  if (!ParseScene("check", "Validates a scene and prints its hybrid automaton, its subgoal automaton and whether its task is feasible in the model.",
                          args, options, vm))
     return 0;
   const auto loaded = scenes::LoadSceneRef(vm["scene"].as<std::string>());
   const scenes::Scene& scene = *loaded;
   PrintAutomaton(std::cout, scene.automaton);
   PrintSubgoalAutomaton(std::cout, learning::BuildSubgoalAutomaton(scene.automaton));
+  // Valid is not solvable: the same line `family generate` writes, from the model
+  // alone (the default configuration's trial_seconds), so that a task `solve` ends
+  // as infeasible at once is not reported as merely ok.
+  std::cout << "model: " << scenes::CheckFeasibility(scene, scene.Config("default")).summary << "\n";
   std::cout << "ok: " << scene.path << "\n";
   return 0;
 }
@@ -63,7 +70,17 @@ int RunPlan(const std::vector<std::string>& args) {
             << ", every reward " << config.initial_reward << "\n";
   PrintValueTable(std::cout, sga, {result.values}, {result.sequence}, {"W^0"});
   std::cout << "sequence: " << SequenceText(sga, result.sequence) << "\n";
-  return result.sequence.empty() ? 1 : 0;
+  if (result.sequence.empty()) {
+    // Exit 1 alone said nothing of why.
+    const auto& ha = scene.automaton;
+    std::cerr << "anticipate plan: no sequence of the subgoal automaton reaches sF: no chain of transitions leads from "
+                 "the initial location '"
+              << ha.locations[ha.task.initial_location].name << "' to the final location '"
+              << ha.locations[ha.task.final_location].name << "' (" << sga.edges.size()
+              << " subgoal-automaton edges)\n";
+    return 1;
+  }
+  return 0;
 }
 
 int RunChain(const std::vector<std::string>& args) {

@@ -20,6 +20,9 @@ std::vector<std::pair<std::string, std::string>> ParseSettingList(const boost::p
 // "a,b,,c" -> {a, b, c}.
 std::vector<std::string> SplitList(const std::string& list);
 
+// `anticipate --version`: version, commit and build options (app/version.cpp.in).
+std::string VersionText();
+
 int RunCheck(const std::vector<std::string>& args);
 int RunPlan(const std::vector<std::string>& args);
 int RunSolve(const std::vector<std::string>& args);

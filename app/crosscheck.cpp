@@ -52,10 +52,14 @@ int RunCrosscheck(const std::vector<std::string>& args) {
   std::cout << "location  seconds  max divergence  variable\n";
   for (const auto& d : sim::Crosscheck(ha, *a, *b, static_cast<std::uint64_t>(seed), o)) {
     ok = ok && d.max_divergence <= tolerance;
+    const std::ios::fmtflags flags = std::cout.flags();
+    const std::streamsize precision = std::cout.precision();
     std::cout << std::left << std::setw(10) << ha.locations[d.location].name << std::right << std::setw(7)
               << std::fixed << std::setprecision(2) << d.seconds << std::setw(16) << std::scientific
               << std::setprecision(2) << d.max_divergence << "  "
               << (d.worst_variable >= 0 ? ha.variables[d.worst_variable].name : "-") << "\n";
+    std::cout.flags(flags);  // the tolerance line and later output in the default format
+    std::cout.precision(precision);
   }
   std::cout << (ok ? "within" : "OUTSIDE") << " tolerance " << tolerance << "\n";
   return ok ? 0 : 3;

@@ -67,7 +67,7 @@ int RunFamily(const std::vector<std::string>& args) {
   options.add_options()("help,h", "show this help")("name", po::value<std::string>(), "family name")(
       "instance", po::value<int>(), "instance index K >= 0")(
       "split", po::value<std::string>()->default_value("train"), "train | test")(
-      "option", po::value<std::vector<std::string>>()->composing(), "family option key=value (repeatable)")(
+      "option", po::value<std::vector<std::string>>()->composing(), "family option key=value (repeatable, each key once)")(
       "out", po::value<std::string>(), "write the scene file here (default: standard output)");
   po::positional_options_description positional;
   positional.add("name", 1);

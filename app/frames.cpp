@@ -29,7 +29,7 @@ int RenderTrajectory(const scenes::Scene& scene, const std::vector<sim::Trajecto
   const sim::KinematicTree tree(scene.automaton, scene.world);
   render::Renderer renderer(options.width, options.height);
   render::PngWriterThread writer;
-  const bool tty = isatty(STDERR_FILENO);
+  const bool tty = options.progress && isatty(STDERR_FILENO);
   const double end = trajectory.back().t;
   // In double first: a huge time or rate must not overflow the int.
   const double count = std::floor(end * options.fps + 1e-9) + 1;

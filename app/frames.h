@@ -17,13 +17,14 @@ struct FrameOptions {
   int width = 640;
   int height = 480;
   bool video = false;     // also DIR/video.mp4 where ffmpeg is installed
+  bool progress = true;   // a "frame k/N" line on stderr when it is a terminal (off with -q)
 };
 
 // At most this many frames a run (a bad time or --fps must not fill the disk).
 inline constexpr int kMaxFrames = 100000;
 
 // Renders `trajectory` into frames_dir/000000.png ...; returns the number of frames.
-// Prints progress to stderr on a terminal. Throws on a scene without a world or
+// Prints progress to stderr on a terminal (options.progress). Throws on a scene without a world or
 // more than kMaxFrames frames; throws Interrupted (app/stop.h) between frames on a
 // stop signal.
 int RenderTrajectory(const scenes::Scene& scene, const std::vector<sim::TrajectoryPoint>& trajectory,

@@ -2,6 +2,7 @@
 // aggregate, family, chain, settings.
 #include <boost/program_options.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -12,6 +13,8 @@
 #include "app/commands.h"
 #include "app/run_folder.h"
 #include "app/stop.h"
+#include "sim/names.h"
+#include "sim/simulator.h"
 
 namespace po = boost::program_options;
 
@@ -30,12 +33,12 @@ void PrintUsage() {
                "  family ...    task families: list, show NAME, generate NAME --instance K [--split S]\n"
                "  chain N       print a generated scene: a chain of N locations\n"
                "  settings      print the learner settings (paper and default values) as a table\n\n"
-               "Run 'anticipate COMMAND --help' for a command's options.\n";
+               "Run 'anticipate COMMAND --help' for a command's options, 'anticipate --version' for the build.\n";
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int Main(int argc, char** argv) {
   if (argc < 2) {
     PrintUsage();
     return 2;
@@ -43,6 +46,10 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "--help" || command == "-h" || command == "help") {
     PrintUsage();
+    return 0;
+  }
+  if (command == "--version" || command == "-V" || command == "version") {
+    std::cout << anticipate::app::VersionText();
     return 0;
   }
   std::vector<std::string> args(argv + 2, argv + argc);
@@ -57,12 +64,21 @@ int main(int argc, char** argv) {
     if (command == "settings") return anticipate::app::RunSettings(args);
     if (command == "family") return anticipate::app::RunFamily(args);
     if (command == "aggregate") return anticipate::app::RunAggregate(args);
-    std::cerr << "anticipate: unknown command '" << command << "'\n";
+    static const std::vector<std::string> kCommands = {"check", "plan", "solve", "crosscheck", "render", "bench",
+                                                       "aggregate", "family", "chain", "settings", "help", "--version"};
+    std::cerr << "anticipate: unknown command '" << command << "'" << anticipate::sim::DidYouMean(command, kCommands)
+              << "\n";
     PrintUsage();
     return 2;
   } catch (const anticipate::app::Interrupted& e) {
     std::cerr << "anticipate " << command << ": " << e.what() << "; outputs are left as they were\n";
     return 128 + e.signal();
+  } catch (const anticipate::sim::Stopped&) {
+    // The learner saw StopFlag() mid-trial; by now every destructor has run.
+    const int signal = anticipate::app::StopSignal();
+    std::cerr << "anticipate " << command << ": " << anticipate::app::Interrupted(signal).what()
+              << "; outputs are left as they were\n";
+    return 128 + (signal ? signal : SIGINT);
   } catch (const anticipate::app::FolderBusy& e) {
     std::cerr << "anticipate " << command << ": " << e.what() << "\n";
     return 5;
@@ -72,11 +88,17 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // A failure after a stop request (a write cut short, a killed child) is the stop.
     if (const int signal = anticipate::app::StopSignal()) {
-      std::cerr << "anticipate " << command << ": stopped by signal " << signal << " (" << e.what()
+      std::cerr << "anticipate " << command << ": stopped by signal " << signal << " (" << anticipate::app::InFinalFolder(e.what())
                 << "); outputs are left as they were\n";
       return 128 + signal;
     }
-    std::cerr << "anticipate " << command << ": error: " << e.what() << "\n";
+    std::cerr << "anticipate " << command << ": error: " << anticipate::app::InFinalFolder(e.what()) << "\n";
     return 1;
   }
+}
+
+int main(int argc, char** argv) {
+  const int code = Main(argc, argv);
+  anticipate::app::HoldStopSignals();  // done and cleaned up: a late signal waits (stop.h)
+  return code;
 }

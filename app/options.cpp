@@ -14,6 +14,12 @@ std::vector<std::pair<std::string, std::string>> ParseSettingList(const po::vari
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
       throw po::error("--" + option + " '" + item + "': expected NAME=VALUE");
+    // A second value for one name would silently win over the first (a repeated
+    // --seed is refused too): refuse it, naming both.
+    for (const auto& [name, value] : out)
+      if (name == item.substr(0, eq))
+        throw po::error("--" + option + " '" + item + "': " + name + " is already given (--" + option + " '" + name + "=" +
+                        value + "'); give each setting once");
     out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
   }
   return out;

@@ -127,7 +127,8 @@ int WriteLearningCurves(const scenes::Scene& scene, const learning::SubgoalAutom
       std::ostringstream title;
       title << scene.name << ": iteration " << it.iteration << ", subtask " << from << " -> " << to << " in "
             << scene.automaton.locations[e.location].name << ": " << sub.trials << " learning trials, " << sub.samples
-            << " TD samples, " << learning::ToString(sub.outcome)
+            << " TD samples, " << sub.steps - sub.samples - sub.execution_steps << " validation and "
+            << sub.execution_steps << " executed steps, " << learning::ToString(sub.outcome)
             << (sub.restored ? " (keep_best restored an earlier rollout's weights)" : "");
       script << "reset\nset output " << Quoted(stem + ".png") << "\n"
              << "set multiplot layout 2,2 title " << Quoted(title.str()) << "\n"
@@ -244,7 +245,10 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
     states << "\n";
   }
   experiment::WriteFileAtomically(fs::path(plots_dir) / "states.dat", states.str());
-  script << "reset\nset output 'states.png'\nset title 'Fig. 6(f): state over time (dashed: location switches)'\n"
+  std::ostringstream states_title;
+  states_title << "Fig. 6(f): state over time in the last execution (" << result.last_execution_steps << " steps, "
+               << result.last_execution_seconds << " s; dashed: location switches)";
+  script << "reset\nset output 'states.png'\nset title " << Quoted(states_title.str()) << "\n"
          << "set xlabel 't [s]'\nset ylabel 'state'\nset key outside right\n";
   for (double t : switches) script << "set arrow from " << t << ", graph 0 to " << t << ", graph 1 nohead dt 2 lc rgb 'gray40'\n";
   script << "plot ";
@@ -267,6 +271,10 @@ std::string WritePlots(const scenes::Scene& scene, const learning::SubgoalAutoma
                                                         [] { return StopSignal() != 0; });
   if (gnuplot.stopped) ThrowIfStopped();
   if (!gnuplot.Succeeded()) return "plots: gnuplot failed, see " + shown_dir + "/gnuplot.log";
+  // A log is kept only when gnuplot had something to say.
+  std::error_code ignored;
+  const fs::path log = fs::path(plots_dir) / "gnuplot.log";
+  if (fs::is_regular_file(log, ignored) && fs::file_size(log, ignored) == 0) fs::remove(log, ignored);
   return "plots: " + std::to_string(panel) + " value-function slices, states.png and " + learning_note + " in " +
          shown_dir;
 }

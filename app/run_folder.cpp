@@ -8,7 +8,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -26,10 +31,23 @@ fs::path Beside(const fs::path& dir, const std::string& suffix) {
   return dir.parent_path() / (dir.filename().string() + suffix);
 }
 
-// "DIR.staging-123" -> true for prefix "DIR.staging-": what a run (live or dead) left.
-bool IsLeftover(const std::string& name, const std::string& prefix) {
+// The file inside a staging folder that says which run made it (its token).
+const char kMarker[] = ".anticipate-staging";
+
+// 16 hex digits, new for every run: a user's folder cannot be mistaken for ours.
+std::string NewToken() {
+  std::random_device device;
+  const std::uint64_t value = (static_cast<std::uint64_t>(device()) << 32) ^ device();
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
+
+// A name a record may give: an entry beside DIR of our own pattern, never a path
+// elsewhere (a damaged lock file cannot point the removal outside).
+bool IsOwnName(const std::string& name, const std::string& prefix) {
   return name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0 &&
-         name.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+         name.find('/') == std::string::npos && name != "." && name != "..";
 }
 
 // Mirrors `from` into `to` (which exists) as hard links, skipping temporaries and,
@@ -61,12 +79,30 @@ void CarryOver(const fs::path& from, const fs::path& to, dev_t device, const std
   }
 }
 
+// Staging folders of this process and the folders they stand for, for messages.
+std::vector<std::pair<std::string, std::string>>& StagedFolders() {
+  static std::vector<std::pair<std::string, std::string>> folders;
+  return folders;
+}
+
 void RemoveQuietly(const fs::path& path) {
   std::error_code ignored;
   fs::remove_all(path, ignored);
 }
 
 }  // namespace
+
+std::string InFinalFolder(const std::string& message) {
+  std::string out = message;
+  std::string folder;
+  for (const auto& [staging, dir] : StagedFolders())
+    for (std::size_t at = out.find(staging); at != std::string::npos; at = out.find(staging, at + dir.size())) {
+      out.replace(at, staging.size(), dir);
+      folder = dir;
+    }
+  if (!folder.empty()) out += " (" + folder + " is left as it was)";
+  return out;
+}
 
 bool IsTemporaryName(const std::string& name) {
   const auto ends = [&](const std::string& suffix) {
@@ -79,6 +115,17 @@ fs::path CheckOutFolder(const std::string& text, bool replaces_run, const std::s
   namespace po = boost::program_options;
   if (text.empty()) throw po::error(option + " must name a folder");
   std::error_code error;
+  // A folder below a file cannot be made: say so, rather than the library's
+  // "filesystem error: cannot create directories: Not a directory".
+  for (fs::path up = fs::absolute(text).lexically_normal().parent_path(); !up.empty(); up = up.parent_path()) {
+    struct stat st;
+    if (::stat(up.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode))
+        throw po::error(option + " '" + text + "': " + up.string() + " is a file, not a folder, so no folder can be made below it");
+      break;
+    }
+    if (up == up.root_path()) break;
+  }
   fs::path dir = fs::weakly_canonical(fs::absolute(text), error);
   if (error) throw po::error(option + " '" + text + "': " + error.message());
   if (!dir.has_filename()) dir = dir.parent_path();  // "a/b/" -> "a/b"
@@ -111,7 +158,8 @@ OutputLock::OutputLock(const fs::path& dir) : dir_(fs::weakly_canonical(fs::abso
       fd_ = -1;
       if (error != EWOULDBLOCK) Fail("lock", file_, error);
       std::string pid = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : "";
-      while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
+      pid = pid.substr(0, pid.find('\n'));  // the first line; records of its folders follow
+      while (!pid.empty() && pid.back() == ' ') pid.pop_back();
       throw FolderBusy(dir_.string() + " is in use by another run (" + (pid.empty() ? "pid unknown" : "pid " + pid) +
                        ", lock " + file_.string() + "); wait for it to end or choose another folder");
     }
@@ -123,13 +171,25 @@ OutputLock::OutputLock(const fs::path& dir) : dir_(fs::weakly_canonical(fs::abso
       break;
     ::close(fd_);
   }
+  // What the previous holder wrote, if it died holding the lock: which folders beside
+  // DIR are its own (StagedRun clears them).
+  char buffer[4096];
+  const ssize_t got = ::pread(fd_, buffer, sizeof buffer, 0);
+  if (got > 0) previous_.assign(buffer, static_cast<std::size_t>(got));
   const std::string pid = std::to_string(::getpid()) + "\n";
+  end_ = static_cast<off_t>(pid.size());
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
     const int error = errno;
     ::unlink(file_.c_str());
     ::close(fd_);
     Fail("write", file_, error);
   }
+}
+
+void OutputLock::Note(const std::string& line) const {
+  const std::string text = line + "\n";
+  if (::pwrite(fd_, text.data(), text.size(), end_) != static_cast<ssize_t>(text.size())) Fail("write", file_);
+  end_ += static_cast<off_t>(text.size());
 }
 
 OutputLock::~OutputLock() {
@@ -139,23 +199,53 @@ OutputLock::~OutputLock() {
 }
 
 StagedRun::StagedRun(const OutputLock& lock, std::set<std::string> replaced)
-    : dir_(lock.dir()), staging_(Beside(lock.dir(), ".staging-" + std::to_string(::getpid()))),
-      replaced_(std::move(replaced)) {
+    : lock_(lock), dir_(lock.dir()), token_(NewToken()), replaced_(std::move(replaced)) {
   const std::string name = dir_.filename().string();
   const std::string staging_prefix = name + ".staging-", old_prefix = name + ".old-";
-  // A run stopped inside the fallback swap (no RENAME_EXCHANGE) left DIR renamed to
-  // DIR.old-<pid>: that is the last complete run, so it goes back first.
-  std::vector<fs::path> leftovers;  // listed first: renaming while reading a folder may skip entries
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir_.parent_path())) {
-    const std::string other = entry.path().filename().string();
-    if (IsLeftover(other, staging_prefix) || IsLeftover(other, old_prefix)) leftovers.push_back(entry.path());
+  const fs::path parent = dir_.parent_path();
+  // Only what the lock's previous holder recorded is its own: a staging folder of the
+  // recorded name (with its token inside, or none yet or any more), and DIR moved aside
+  // by the fallback swap (the very inode it recorded). Names alone prove nothing: a
+  // user's `DIR.old-1` or `DIR.staging-2024` stays.
+  std::vector<fs::path> stale;
+  std::istringstream records(lock.previous());
+  std::string line;
+  std::getline(records, line);  // its pid
+  while (std::getline(records, line)) {
+    std::istringstream fields(line);
+    std::string kind, entry;
+    fields >> kind >> entry;
+    if (kind == "staging" && IsOwnName(entry, staging_prefix)) {
+      std::string token, inside;
+      fields >> token;
+      const fs::path path = parent / entry;
+      struct stat st;
+      if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) continue;
+      std::ifstream marker(path / kMarker);
+      if (!marker || (std::getline(marker, inside) && inside == token)) stale.push_back(path);
+    } else if (kind == "aside" && IsOwnName(entry, old_prefix)) {
+      unsigned long long device = 0, inode = 0;
+      fields >> device >> inode;
+      const fs::path path = parent / entry;
+      struct stat st;
+      if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_dev != device || st.st_ino != inode) continue;
+      // Stopped between the two renames: the aside is the last complete run, it goes back.
+      if (!fs::exists(dir_)) {
+        if (std::rename(path.c_str(), dir_.c_str()) != 0) Fail("restore the earlier run from", path);
+      } else {
+        stale.push_back(path);  // the new run was in place: the aside was being removed
+      }
+    }
   }
-  for (const fs::path& path : leftovers)
-    if (IsLeftover(path.filename().string(), old_prefix) && !fs::exists(dir_) &&
-        std::rename(path.c_str(), dir_.c_str()) != 0)
-      Fail("restore the earlier run from", path);
-  for (const fs::path& path : leftovers) RemoveQuietly(path);
+  for (const fs::path& path : stale) RemoveQuietly(path);
+  staging_ = Beside(dir_, ".staging-" + std::to_string(::getpid()) + "-" + token_);
+  // Recorded before it exists, so that no moment leaves a folder nobody can claim.
+  lock_.Note("staging " + staging_.filename().string() + " " + token_);
+  StagedFolders().emplace_back(staging_.string(), dir_.string());
   if (::mkdir(staging_.c_str(), 0755) != 0) Fail("create the staging folder", staging_);
+  std::ofstream marker(staging_ / kMarker);
+  marker << token_ << "\n";
+  if (!marker.flush()) Fail("write", staging_ / kMarker);
 }
 
 StagedRun::~StagedRun() {
@@ -163,6 +253,8 @@ StagedRun::~StagedRun() {
 }
 
 void StagedRun::Commit() {
+  // The marker is not part of the run; the lock's record alone names the folder now.
+  if (::unlink((staging_ / kMarker).c_str()) != 0 && errno != ENOENT) Fail("remove", staging_ / kMarker);
   struct stat old;
   if (::lstat(dir_.c_str(), &old) != 0) {
     if (errno != ENOENT) Fail("read", dir_);
@@ -180,7 +272,8 @@ void StagedRun::Commit() {
   if (errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP) Fail("move the new run into", dir_);
   // No atomic exchange on this file system: two renames; between them DIR is
   // missing, and a run stopped there is restored by the next StagedRun.
-  const fs::path aside = Beside(dir_, ".old-" + std::to_string(::getpid()));
+  const fs::path aside = Beside(dir_, ".old-" + std::to_string(::getpid()) + "-" + token_);
+  lock_.Note("aside " + aside.filename().string() + " " + std::to_string(old.st_dev) + " " + std::to_string(old.st_ino));
   if (std::rename(dir_.c_str(), aside.c_str()) != 0) Fail("move the old run aside to", aside);
   if (std::rename(staging_.c_str(), dir_.c_str()) != 0) {
     const int error = errno;

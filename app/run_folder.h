@@ -1,11 +1,13 @@
 #pragma once
 // A run's output folder (`solve --out DIR`, `render DIR`) changes as a whole: one
 // process at a time holds DIR.lock; the new run is written into a staging folder
-// beside DIR (DIR.staging-<pid>, same file system) and swapped with DIR in one
+// beside DIR (DIR.staging-<pid>-<token>, same file system) and swapped with DIR in one
 // rename(2) call (renameat2 RENAME_EXCHANGE), so that DIR holds the old complete run
 // or the new complete run, never a mixture. Files of DIR that the command does not
-// write are carried into the new run as hard links first. README "Outputs, locks and
-// signals" states the guarantee and its limits.
+// write are carried into the new run as hard links first. docs/outputs.md ("Run
+// folders and locks") states the guarantee and its limits.
+#include <sys/types.h>
+
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -30,7 +32,9 @@ std::filesystem::path CheckOutFolder(const std::string& text, bool replaces_run,
                                      const std::string& option = "--out");
 
 // An exclusive flock(2) on DIR.lock beside `dir` (created with its parent folders),
-// holding the owner's pid for the message a refused run prints. The kernel releases
+// holding the owner's pid (first line, for the message a refused run prints) and one
+// line per folder it makes beside DIR (Note), so that the next holder can tell a dead
+// run's leftovers from a user's folders of similar names. The kernel releases
 // the lock when the process dies, however it dies: a lock file left by a dead process
 // is not held, and the next run takes it. The file is removed on release.
 class OutputLock {
@@ -43,17 +47,25 @@ class OutputLock {
   OutputLock& operator=(const OutputLock&) = delete;
   const std::filesystem::path& dir() const { return dir_; }
   const std::filesystem::path& file() const { return file_; }
+  // What the lock file held when this process took it: a dead holder's records.
+  const std::string& previous() const { return previous_; }
+  // Appends one record line. Throws std::runtime_error with errno's text.
+  void Note(const std::string& line) const;
 
  private:
   std::filesystem::path dir_, file_;
+  std::string previous_;
+  mutable off_t end_ = 0;
   int fd_ = -1;
 };
 
 // The staging folder of one run into `lock.dir()`.
 class StagedRun {
  public:
-  // Removes what earlier runs into the folder left beside it (staging folders; the
-  // lock proves that no live run owns them), then creates an empty staging folder.
+  // Removes what the lock's previous (dead) holder recorded beside the folder and is
+  // still its own (a staging folder with its token; DIR moved aside, restored when DIR
+  // is missing), never an entry by its name alone; then records and creates an empty
+  // staging folder (holding only a marker file with the token until Commit).
   // `replaced`: the top-level names this command writes (or drops as belonging to the
   // old run); every other entry of DIR is carried over at Commit(). Throws
   // std::runtime_error naming the path.
@@ -71,10 +83,17 @@ class StagedRun {
   void Commit();
 
  private:
+  const OutputLock& lock_;
   std::filesystem::path dir_, staging_;
+  std::string token_;
   std::set<std::string> replaced_;
   bool committed_ = false;
 };
+
+// `message` with every staging folder of this process replaced by the folder it
+// stands for (the staging one is gone by the time the message is printed), and a note
+// that the folder was left as it was.
+std::string InFinalFolder(const std::string& message);
 
 // True for names of temporaries (`*.tmp`, `*.tmp.mp4` of older versions): they are
 // never carried into a new run.

@@ -1,5 +1,5 @@
-// `anticipate settings`: the learner settings as the README's table, generated from
-// LearnerConfig::Serialize (a test keeps README.md equal to this output).
+// `anticipate settings`: the learner settings as docs/deviations.md's table, generated
+// from LearnerConfig::Serialize (a test keeps that table equal to this output).
 #include <iostream>
 
 #include "app/commands.h"
@@ -11,7 +11,7 @@ int RunSettings(const std::vector<std::string>& args) {
   for (const auto& a : args) {
     if (a == "--help" || a == "-h") {
       std::cout << "usage: anticipate settings\nPrints every learner setting with its paper and default value "
-                   "(a markdown table, as in README.md).\n";
+                   "(a markdown table, as in docs/deviations.md).\n";
       return 0;
     }
     throw boost::program_options::error("unexpected argument '" + a + "' (see --help)");

@@ -18,12 +18,14 @@
 #include "app/commands.h"
 #include "app/frames.h"
 #include "app/plots.h"
+#include "app/progress.h"
 #include "app/report.h"
 #include "app/run_folder.h"
 #include "app/stop.h"
 #include "experiment/atomic_file.h"
 #include "experiment/execute.h"
 #include "scenes/scene_ref.h"
+#include "sim/names.h"
 #include "sim/plants.h"
 
 namespace po = boost::program_options;
@@ -31,6 +33,15 @@ using nlohmann::json;
 
 namespace anticipate::app {
 namespace {
+
+// A subtask's steps by kind (the accounting of learning::SolveResult): "412 TD samples,
+// 84 validation, 250 executed steps", the samples as the plot titles count them.
+std::string StepsText(const learning::SubtaskRecord& sub) {
+  std::ostringstream out;
+  out << sub.samples << " TD samples, " << sub.steps - sub.samples - sub.execution_steps << " validation, "
+      << sub.execution_steps << " executed steps";
+  return out.str();
+}
 
 std::string FormatScale(double scale) {
   std::ostringstream out;
@@ -49,9 +60,9 @@ int RunSolve(const std::vector<std::string>& args) {
       "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | default")(
       "planner", po::value<std::string>(), "upper layer: value_iteration (the paper's) | random | dirl")(
       "set", po::value<std::vector<std::string>>()->composing(),
-      "learner setting NAME=VALUE over the configuration (repeatable; `anticipate settings` lists them)")(
+      "learner setting NAME=VALUE over the configuration (repeatable, each NAME once; `anticipate settings` lists them)")(
       "out", po::value<std::string>(), "write summary.json, trace.jsonl and trajectory.csv into this folder")(
-      "quiet,q", "print only the summary line")(
+      "quiet,q", "print only the summary line (and no progress line on stderr)")(
       "frames", "with --out: render the final execution to DIR/frames/000000.png ...")(
       "frames-all", "with --out: also every trial of every iteration, DIR/frames_all/<iteration>_<from>-<to>_<trial>/")(
       "fps", po::value<double>()->default_value(30), "frames per second of simulated time")(
@@ -62,7 +73,8 @@ int RunSolve(const std::vector<std::string>& args) {
       "threads", po::value<int>()->default_value(1),
       "learning trials of a batch run at once with parallel_batches=true (same result for any number)");
   po::variables_map vm;
-  if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene file or a family instance (NAME:SPLIT:K).",
+  if (!ParseScene("solve", "Runs the hierarchical learner (Alg. 3) on a scene: a file, a shipped scene (paper_arm2dof), a family "
+                  "instance (NAME:SPLIT:K) or chainN (no world: the analytic backend unless --backend says otherwise).",
                   args, options, vm))
     return 0;
   experiment::RunSpec spec;
@@ -72,14 +84,16 @@ int RunSolve(const std::vector<std::string>& args) {
   spec.seed = static_cast<std::uint64_t>(seed);
   spec.backend = vm["backend"].as<std::string>();
   if (std::ranges::find(sim::PlantNames(), spec.backend) == sim::PlantNames().end())
-    throw po::error("unknown --backend '" + spec.backend + "' (available: " + sim::PlantNameList() + ")");
+    throw po::error("unknown --backend '" + spec.backend + "'" + sim::DidYouMean(spec.backend, sim::PlantNames()) +
+                    " (available: " + sim::PlantNameList() + ")");
   spec.config = vm["config"].as<std::string>();
   spec.overrides = ParseSettingList(vm, "set");
   if (vm.count("planner")) spec.overrides.emplace_back("planner", vm["planner"].as<std::string>());
   const int threads = vm["threads"].as<int>();
   if (threads < 1 || threads > 256) throw po::error("--threads must be in 1..256, got " + std::to_string(threads));
   const bool quiet = vm.count("quiet") > 0;
-  const FrameOptions frame_options = ParseFrameOptions(vm);
+  FrameOptions frame_options = ParseFrameOptions(vm);
+  frame_options.progress = !quiet;
   if ((vm.count("frames") || vm.count("frames-all") || vm.count("video") || vm.count("plots")) && !vm.count("out"))
     throw po::error("--frames, --frames-all, --video and --plots need --out DIR");
   std::filesystem::path out_dir, shown_dir;  // absolute; as given, for messages
@@ -89,6 +103,12 @@ int RunSolve(const std::vector<std::string>& args) {
   }
 
   const auto scene = scenes::LoadSceneRef(spec.scene);
+  if (vm["backend"].defaulted() && !scene->world.present && sim::PlantNeedsWorld(spec.backend)) {
+    // A scene without a world (chainN, flows only) has one backend that can run it:
+    // the default is for scenes with bodies, not a requirement.
+    spec.backend = "analytic";
+    if (!quiet) std::cerr << "solve: " << spec.scene << " has no world: section; using --backend analytic\n";
+  }
   try {
     // Bad --config / --set: exit 2 before any work.
     const bool parallel_batches = experiment::ResolveConfig(*scene, spec).parallel_batches;
@@ -132,38 +152,57 @@ int RunSolve(const std::vector<std::string>& args) {
       ++trials_rendered;
     };
   }
-  const bool tty = isatty(STDERR_FILENO);
-  int max_iterations = 0;
+  // Every control step polls the stop flag: a signal ends the run within one step.
+  run_options.stop = StopFlag();
+  ProgressLine progress(!quiet);
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall_so_far = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (progress.enabled())
+    run_options.on_progress = [&](const learning::RunProgress& p) {
+      std::ostringstream line;
+      line << "iteration " << p.iteration << "/" << p.max_iterations << ", subtask " << p.subtask + 1 << "/"
+           << p.subtasks << " " << sga.states[sga.edges[p.edge].from].name << " -> "
+           << sga.states[sga.edges[p.edge].to].name << ": " << p.trials << (p.trials == 1 ? " trial, " : " trials, ")
+           << p.steps << " steps, " << std::fixed << std::setprecision(1) << p.sim_seconds << " s simulated, "
+           << DurationText(wall_so_far());
+      progress.Show(line.str(), p.trials == 0);
+    };
   run_options.on_iteration = [&](const learning::IterationRecord& it) {
     ThrowIfStopped();  // between iterations: a stop signal ends the run here
+    progress.Clear();  // stdout may be the same terminal
     if (!quiet) {
       std::cout << "iteration " << it.iteration << ": sequence " << SequenceText(sga, it.sequence) << "\n";
       PrintValueTable(std::cout, sga, {it.values}, {it.sequence}, {"W^" + std::to_string(it.iteration - 1)});
       for (const auto& sub : it.subtasks)
         std::cout << "  " << sga.states[sga.edges[sub.edge].from].name << " -> "
                   << sga.states[sga.edges[sub.edge].to].name << ": " << learning::ToString(sub.outcome) << " ("
-                  << sub.trials << " trials, " << sub.steps << " steps"
+                  << sub.trials << (sub.trials == 1 ? " trial, " : " trials, ") << StepsText(sub)
                   << (sub.input_scale < 1 ? ", input bound x" + FormatScale(sub.input_scale) : std::string())
                   << "), target "
                   << (sub.target.size() ? VectorText(sub.target) : "-") << ", end " << VectorText(sub.end) << "\n";
-    } else if (tty) {
-      std::cerr << "\riteration " << it.iteration << "/" << max_iterations << std::flush;
     }
   };
-  max_iterations = experiment::ResolveConfig(*scene, spec).max_iterations;
-  const auto start = std::chrono::steady_clock::now();
   const experiment::RunOutput output = experiment::Execute(scene, spec, run_options);
-  if (quiet && tty) std::cerr << "\r" << std::string(30, ' ') << "\r";
+  progress.Clear();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const learning::SolveResult& result = output.result();
 
-  std::cout << std::setprecision(4) << (result.solved ? "SOLVED" : "NOT SOLVED") << ": " << ToString(result.status)
+  // Formatted apart: std::fixed and the precision must not stay set on std::cout (a
+  // later "--fps 0.5" printed as "0 fps").
+  std::ostringstream line;
+  line << std::setprecision(4) << (result.solved ? "SOLVED" : "NOT SOLVED") << ": " << ToString(result.status)
             << (result.infeasible_reason.empty() ? "" : " (" + result.infeasible_reason + ")") << "; seed " << spec.seed << ", config " << output.config.name << ", backend " << spec.backend << ", "
-            << result.iterations << " iterations, sequence " << SequenceText(sga, result.sequence) << ", final state "
-            << VectorText(result.final_state) << " (error " << result.final_error << "), " << result.sim_steps
-            << " steps, " << result.sim_seconds << " s simulated, " << wall << " s wall, " << std::fixed
+            << result.iterations << (result.iterations == 1 ? " iteration" : " iterations") << ", sequence "
+            << SequenceText(sga, result.sequence) << ", final state " << VectorText(result.final_state) << " (error "
+            << result.final_error << "), " << result.sim_steps << " steps, " << result.sim_seconds
+            << " s simulated (" << result.td_samples << " learning, " << result.validation_steps << " validation, "
+            << result.execution_steps << " executed; the last execution " << result.last_execution_steps
+            << " steps, " << result.last_execution_seconds << " s), " << wall << " s wall, " << std::fixed
             << std::setprecision(0) << (wall > 0 ? result.sim_steps / wall : 0.0) << " steps/s, trace "
             << output.trace_hash << "\n";
+  std::cout << line.str();
 
   if (!out_dir.empty()) {
     experiment::WriteFileAtomically(stage / "trace.jsonl", output.trace_text);

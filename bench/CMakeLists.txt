@@ -1,5 +1,5 @@
 # Google Benchmark micro-benchmarks. They report figures (and ratios against the
-# limits in README.md); no test asserts a time.
+# limits in docs/results.md); no test asserts a time.
 find_package(benchmark REQUIRED)
 add_executable(anticipate_microbench microbench.cpp)
 target_link_libraries(anticipate_microbench PRIVATE anticipate_scenes anticipate_learning anticipate_bullet

@@ -3,7 +3,7 @@
 # Each family's test split runs on the same instances and seeds in the modes of
 # `bench --ablation` (model only, learning only, both; on physics2dof also the model
 # with each kind of learning alone) with the default configuration and the
-# value-iteration planner; then one aggregate (ablation.md is the README's table).
+# value-iteration planner; then one aggregate (ablation.md is docs/results.md's table).
 # About 40 minutes on a 2-core machine with THREADS=1.
 #   bench/ablation.sh [FAMILY ...]   (default: every family but the chain)
 #   SEEDS=1 THREADS=2 bench/ablation.sh

@@ -3,7 +3,7 @@
 # the default configuration and its three planners; the default without the
 # whole-sequence switches ("anticipation-off") and the paper configuration on fewer
 # instances (their failing runs spend whole budgets); then one aggregate over all
-# records (families.md is the README's table).
+# records (families.md is docs/families.md's table).
 #   bench/families.sh [FAMILY ...]      (default: every family but the chain)
 #   INSTANCES=50 SEEDS=2 ABLATION_INSTANCES=20 PAPER_INSTANCES=10 bench/families.sh
 set -euo pipefail

@@ -9,6 +9,7 @@
 #include "scenes/families.h"
 #include "scenes/feasibility.h"
 #include "scenes/scene_ref.h"
+#include "scenes/validate.h"
 #include "sim/plants.h"
 
 using nlohmann::json;
@@ -108,7 +109,16 @@ std::string Hash(const std::string& text) {
 
 learning::LearnerConfig ResolveConfig(const scenes::Scene& scene, const RunSpec& spec) {
   learning::LearnerConfig config = scene.Config(spec.config);
-  for (const auto& [name, value] : spec.overrides) learning::SetSetting(config, name, value);
+  std::vector<std::string> named;
+  for (const auto& [name, value] : spec.overrides) {
+    learning::SetSetting(config, name, value);
+    named.push_back(name);
+  }
+  learning::ApplyDependencies(config, named);
+  // `--set time_step=...` may ask more physics steps per control step than a run can
+  // take; a scene's own settings were checked by Validate.
+  const std::string budget = scenes::PhysicsBudgetIssue(scene.spec.world, config);
+  if (!budget.empty()) throw std::invalid_argument("learner setting 'time_step': " + budget);
   return config;
 }
 
@@ -130,11 +140,21 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   // Aliasing pointers: the run keeps the whole scene alive through its automaton.
   const std::shared_ptr<const sim::HybridAutomaton> automaton(scene, &scene->automaton);
   const std::shared_ptr<const learning::SubgoalAutomaton> sga(scene, &scene->sga);
+  // The route check (model_routes) here rather than in Run's constructor, where it
+  // would be: the same report, but its LPs (seconds on a 6-D task) see the stop flag.
+  std::shared_ptr<const learning::FeasibilityReport> routes = options.routes;
+  if (out.config.model_routes && (!routes || routes->horizon != out.config.trial_seconds)) {
+    learning::SequenceLpOptions lp;
+    lp.horizon = out.config.trial_seconds;
+    lp.stop = options.stop;
+    routes = std::make_shared<const learning::FeasibilityReport>(learning::CheckRoutes(scene->automaton, scene->sga, lp));
+  }
   out.run = std::make_unique<learning::Run>(automaton, sga, out.config, spec.seed,
-                                            sim::MakePlant(spec.backend, scene->automaton, scene->world),
-                                            options.routes);
+                                            sim::MakePlant(spec.backend, scene->automaton, scene->world), routes);
   if (options.on_trial) out.run->SetTrialCallback(options.on_trial);
   out.run->SetTrialThreads(options.trial_threads);
+  out.run->SetStopFlag(options.stop);
+  if (options.on_progress) out.run->SetProgressCallback(options.on_progress);
   const auto start = std::chrono::steady_clock::now();
   const learning::SolveResult& result = out.run->Solve(options.on_iteration);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -201,6 +221,17 @@ json SummaryJson(const RunOutput& o, double wall) {
   summary["final_error"] = r.final_error;
   summary["sim_steps"] = r.sim_steps;
   summary["sim_seconds"] = r.sim_seconds;
+  // sim_steps and sim_seconds by kind (learning::SolveResult): they add up to the totals.
+  summary["steps_by_kind"] = {{"learning", r.td_samples},
+                              {"validation", r.validation_steps},
+                              {"execution", r.execution_steps},
+                              {"last_execution", r.last_execution_steps}};
+  summary["sim_seconds_by_kind"] = {{"learning", r.td_seconds},
+                                    {"validation", r.validation_seconds},
+                                    {"execution", r.execution_seconds},
+                                    {"last_execution", r.last_execution_seconds}};
+  summary["td_samples"] = r.td_samples;
+  summary["trajectory_rows"] = r.trajectory.size();
   summary["wall_seconds"] = wall;
   summary["steps_per_second"] = wall > 0 ? r.sim_steps / wall : 0.0;
   summary["trace_hash"] = o.trace_hash;
@@ -220,7 +251,7 @@ json SummaryJson(const RunOutput& o, double wall) {
   return summary;
 }
 
-SceneEntry LoadEntry(const std::string& ref) {
+SceneEntry LoadEntry(const std::string& ref, const std::atomic<bool>* stop) {
   SceneEntry entry;
   if (scenes::IsFamilyRef(ref)) {
     const scenes::FamilyInstance instance = scenes::Generate(scenes::ParseFamilyRef(ref));
@@ -229,13 +260,13 @@ SceneEntry LoadEntry(const std::string& ref) {
     entry.split = scenes::ToString(instance.split);
     entry.route_class = instance.route_class;
     entry.instance = instance.index;
-    const scenes::ModelFeasibility check = scenes::CheckFeasibility(*entry.scene, entry.scene->Config("default"));
+    const scenes::ModelFeasibility check = scenes::CheckFeasibility(*entry.scene, entry.scene->Config("default"), stop);
     entry.feasible = check.feasible;
     entry.feasibility = check.summary;
     entry.routes = check.report;
   } else {
     entry.scene = scenes::LoadSceneRef(ref);
-    entry.routes = scenes::CheckFeasibility(*entry.scene, entry.scene->Config("default")).report;
+    entry.routes = scenes::CheckFeasibility(*entry.scene, entry.scene->Config("default"), stop).report;
   }
   return entry;
 }
@@ -255,7 +286,7 @@ const SceneEntry& SceneCache::Get(const std::string& ref) {
     const auto it = entries_.find(ref);
     if (it != entries_.end()) return *it->second;
   }
-  auto entry = std::make_unique<SceneEntry>(LoadEntry(ref));  // outside the lock: loads run in parallel
+  auto entry = std::make_unique<SceneEntry>(LoadEntry(ref, stop_));  // outside the lock: loads run in parallel
   std::lock_guard<std::mutex> lock(mutex_);
   return *entries_.emplace(ref, std::move(entry)).first->second;
 }

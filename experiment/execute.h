@@ -3,6 +3,7 @@
 // configuration, a fresh plant from the registry, a learning::Run, and what comes
 // out of it as text and as a record. `solve` and every sweep (bench, later MPI and
 // Python) go through Execute, so a run's trace hash is the same whichever started it.
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -30,6 +31,10 @@ struct ExecuteOptions {
   std::shared_ptr<const learning::FeasibilityReport> routes;
   // Learning trials of a batch run at once (config.parallel_batches; Run::SetTrialThreads).
   int trial_threads = 1;
+  // Not owned: once true, Execute throws sim::Stopped within one control step
+  // (Run::SetStopFlag). Neither this nor on_progress changes the run's result.
+  const std::atomic<bool>* stop = nullptr;
+  learning::Run::ProgressCallback on_progress;
 };
 
 struct RunOutput {
@@ -64,8 +69,9 @@ struct SceneEntry {
 };
 
 // Loads a scene file or generates a family instance (then also checks its
-// feasibility in the model, with the scene's default configuration).
-SceneEntry LoadEntry(const std::string& ref);
+// feasibility in the model, with the scene's default configuration). `stop`: as
+// ExecuteOptions::stop, for the route check (sim::Stopped).
+SceneEntry LoadEntry(const std::string& ref, const std::atomic<bool>* stop = nullptr);
 
 // Copies an entry's family fields into a record.
 void Tag(RunRecord& record, const SceneEntry& entry);
@@ -75,8 +81,11 @@ void Tag(RunRecord& record, const SceneEntry& entry);
 class SceneCache {
  public:
   const SceneEntry& Get(const std::string& ref);
+  // Passed to LoadEntry (not owned).
+  void SetStopFlag(const std::atomic<bool>* stop) { stop_ = stop; }
 
  private:
+  const std::atomic<bool>* stop_ = nullptr;
   std::mutex mutex_;
   std::map<std::string, std::unique_ptr<SceneEntry>> entries_;
 };

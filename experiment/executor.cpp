@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sim/simulator.h"
+
 namespace anticipate::experiment {
 
 double SteadySeconds() {
@@ -50,6 +52,8 @@ RunRecord RunGuarded(const RunFunction& run, const RunSpec& spec, int index, int
   RunRecord record;
   try {
     record = run(spec);
+  } catch (const sim::Stopped&) {
+    throw;  // a stop request is the sweep's, not this run's failure
   } catch (const std::exception& e) {
     record = RunRecord{};
     record.status = "error";
@@ -89,10 +93,20 @@ SweepResult ThreadExecutor::Run(const std::vector<RunSpec>& specs, const RunFunc
   std::mutex mutex;
   std::vector<bool> done(specs.size(), false);
   int emitted = 0;  // records before this index have reached the sink
-  std::exception_ptr sink_error;
+  std::exception_ptr sink_error, stopped;
   auto work = [&](int worker) {
     for (int i; (i = next++) < n;) {
-      RunRecord record = RunGuarded(run, specs[i], i, worker, sweep_start);
+      RunRecord record;
+      try {
+        record = RunGuarded(run, specs[i], i, worker, sweep_start);
+      } catch (const sim::Stopped&) {
+        // No new runs; the ones in flight see the same request within a step. The
+        // records before this one still reach the sink.
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!stopped) stopped = std::current_exception();
+        next = n;
+        return;
+      }
       std::lock_guard<std::mutex> lock(mutex);
       result.records[i] = std::move(record);
       done[i] = true;
@@ -115,6 +129,7 @@ SweepResult ThreadExecutor::Run(const std::vector<RunSpec>& specs, const RunFunc
   work(0);
   for (auto& t : pool) t.join();
   if (sink_error) std::rethrow_exception(sink_error);
+  if (stopped) std::rethrow_exception(stopped);
   result.wall_seconds = SteadySeconds() - sweep_start;
   for (const auto& r : result.records) result.failed += r.failed() ? 1 : 0;
   return result;

@@ -1,8 +1,10 @@
 #pragma once
 // Runs a sweep's specs and collects their records. Every run is wrapped: one that
 // throws becomes a record with status "error" and its message, and the sweep goes
-// on. Records reach the sink in spec order whatever finished first, so the JSON
-// lines of a sweep do not depend on the thread count.
+// on, except for sim::Stopped (a stop request): no further run starts, the records
+// before the stopped one reach the sink, and Run rethrows it. Records reach the sink
+// in spec order whatever finished first, so the JSON lines of a sweep do not depend
+// on the thread count.
 #include <functional>
 #include <string>
 #include <vector>
@@ -40,7 +42,7 @@ class ThreadExecutor final : public Executor {
   int threads_;
 };
 
-// Calls `run` and never throws: an exception becomes an error record. Fills the
+// Calls `run` and throws only sim::Stopped: any other exception becomes an error record. Fills the
 // index, the spec and the layout fields (times relative to `sweep_start_seconds`,
 // a steady-clock reading in seconds; peak memory; `worker`; the host). `rank` is
 // left 0 for the MPI executor to set.

@@ -21,7 +21,7 @@ WilsonInterval Wilson95(int successes, int trials);
 
 std::vector<nlohmann::json> FamilyRows(const std::vector<RunRecord>& records);
 void PrintFamilyReport(std::ostream& out, const std::vector<nlohmann::json>& rows);
-// The rows as a markdown table (README and bench/results/families/).
+// The rows as a markdown table (docs/families.md and bench/results/families/).
 std::string FamilyMarkdown(const std::vector<nlohmann::json>& rows);
 
 }  // namespace anticipate::experiment

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/simulator.h"
+
 namespace anticipate::experiment {
 namespace {
 
@@ -106,7 +108,17 @@ SweepResult MpiExecutor::Run(const std::vector<RunSpec>& specs, const RunFunctio
         i = take();
       }
       if (i < 0) return;
-      RunRecord record = RunGuarded(run, specs[i], i, worker, sweep_start);
+      RunRecord record;
+      try {
+        record = RunGuarded(run, specs[i], i, worker, sweep_start);
+      } catch (const sim::Stopped&) {
+        // A stop request: no more runs here; the caller ends the job (the other ranks
+        // see the request too).
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+        return;
+      }
       std::lock_guard<std::mutex> lock(mutex);
       store(std::move(record));
     }
@@ -162,6 +174,7 @@ void MpiExecutor::Serve(const RunFunction& run) {
     for (const auto& s : json::parse(text)) specs.push_back(RunSpecFromJson(s));
     const double sweep_start = SteadySeconds();
     std::mutex mpi;  // MPI_THREAD_SERIALIZED: one thread in MPI at a time
+    std::exception_ptr stopped;  // a stop request seen by a worker: rethrown once all are joined
     const auto work = [&](int worker) {
       std::string payload;  // the previous record, sent with the request for the next index
       for (;;) {
@@ -172,7 +185,14 @@ void MpiExecutor::Serve(const RunFunction& run) {
           MPI_Recv(&index, 1, MPI_INT, 0, kTagIndex, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         }
         if (index < 0 || index >= static_cast<int>(specs.size())) return;
-        RunRecord record = RunGuarded(run, specs[index], index, worker, sweep_start);
+        RunRecord record;
+        try {
+          record = RunGuarded(run, specs[index], index, worker, sweep_start);
+        } catch (const sim::Stopped&) {
+          std::lock_guard<std::mutex> lock(mpi);
+          if (!stopped) stopped = std::current_exception();
+          return;
+        }
         record.rank = session_.rank();
         payload = ToJson(record).dump();
       }
@@ -181,6 +201,7 @@ void MpiExecutor::Serve(const RunFunction& run) {
     for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
     work(0);
     for (auto& t : pool) t.join();
+    if (stopped) std::rethrow_exception(stopped);
   }
 }
 

@@ -1,6 +1,8 @@
 #include "experiment/record.h"
 
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <sstream>
 #include <stdexcept>
 
@@ -102,11 +104,21 @@ std::string LayoutFreeText(const RunRecord& r) {
 std::string SpecKey(const RunSpec& spec) { return ToJson(spec).dump(); }
 
 std::vector<RunRecord> ReadRecords(const std::string& path, int* torn, std::size_t* valid_bytes) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error) throw std::runtime_error(path + ": cannot read the records file: " + error.message());
+  if (std::filesystem::is_directory(status)) throw std::runtime_error(path + ": is a folder, not a records file");
+  if (!std::filesystem::is_regular_file(status)) throw std::runtime_error(path + ": not a regular file");
+  const auto size = std::filesystem::file_size(path, error);
+  if (error) throw std::runtime_error(path + ": cannot read the records file: " + error.message());
+  if (size > kRecordsFileBytes)
+    throw std::runtime_error(path + ": larger than the limit of " + std::to_string(kRecordsFileBytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open the records file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // At most the limit, should the file grow while it is read.
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   std::vector<RunRecord> out;
   if (torn) *torn = 0;
   if (valid_bytes) *valid_bytes = 0;

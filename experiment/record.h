@@ -72,6 +72,9 @@ std::string SpecKey(const RunSpec& spec);
 // std::runtime_error naming the file and the line.
 // `valid_bytes`, when given, is the length of the file up to the end of its last
 // whole line (where an append may continue after truncating a torn line).
+// Only a regular file of at most kRecordsFileBytes is read (a folder, /dev/zero or a
+// FIFO is refused by name, before any reading).
+inline constexpr std::size_t kRecordsFileBytes = std::size_t{1} << 30;  // 1 GiB: ~200,000 records
 std::vector<RunRecord> ReadRecords(const std::string& path, int* torn = nullptr, std::size_t* valid_bytes = nullptr);
 
 }  // namespace anticipate::experiment

@@ -8,6 +8,7 @@ add_library(anticipate_learning
   linear_model.cpp
   value_function.cpp
   td_learner.cpp
+  subtask_trainer.cpp
   model_refit.cpp
   subgoal_selection.cpp
   planners.cpp
@@ -16,6 +17,7 @@ add_library(anticipate_learning
   upper_layer.cpp
   subgoal_policy.cpp
   sequence_lp.cpp
+  receding_plan.cpp
   route_feasibility.cpp
   run.cpp)
 find_package(Threads REQUIRED)  # parallel_batches: a batch's trials on std::threads

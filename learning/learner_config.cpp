@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/names.h"
+
 namespace anticipate::learning {
 
 namespace {
@@ -20,34 +22,43 @@ void Require(bool ok, const char* field, double value, const char* rule) {
   if (ok) return;
   std::ostringstream out;
   out << "learner setting '" << field << "' = " << value << " is out of range (" << rule << ")";
-  throw std::invalid_argument(out.str());
+  throw SettingError(field, out.str());
 }
 }  // namespace
 
 void LearnerConfig::Validate() const {
-  auto finite = [](double v) { return std::isfinite(v); };
-  Require(finite(initial_reward) && initial_reward < 0, "initial_reward", initial_reward, "< 0");
+  // Every number has both ends, in physical terms: a value past them is no learner
+  // setting but a way to overflow a budget or a cost (trial_seconds 1e17 overflowed the
+  // step count to 0 steps, rbf_width 1e-300 made value iteration see NaN). The ends
+  // are listed in docs/limits.md.
+  auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
+  Require(in(initial_reward, -1e6, 0) && initial_reward < 0, "initial_reward", initial_reward, "-1e6 <= r < 0");
   Require(max_iterations >= 1 && max_iterations <= 100000, "max_iterations", max_iterations, "1..100000");
-  Require(finite(max_sim_seconds) && max_sim_seconds > 0, "max_sim_seconds", max_sim_seconds, "> 0");
-  Require(finite(failure_penalty) && failure_penalty >= 0, "failure_penalty", failure_penalty, ">= 0");
+  Require(in(max_sim_seconds, 0, 1e9) && max_sim_seconds > 0, "max_sim_seconds", max_sim_seconds, "0 < s <= 1e9");
+  Require(in(failure_penalty, 0, 1e6), "failure_penalty", failure_penalty, "0..1e6");
   Require(subgoal_samples >= 1 && subgoal_samples <= 10000000, "subgoal_samples", subgoal_samples, "1..1e7");
   Require(subgoal_refine_steps >= 0 && subgoal_refine_steps <= 60, "subgoal_refine_steps", subgoal_refine_steps, "0..60");
   Require(trials >= 1 && trials <= 1000000, "trials", trials, "1..1e6");
-  Require(finite(trial_seconds) && trial_seconds > 0, "trial_seconds", trial_seconds, "> 0");
-  Require(finite(time_step) && time_step > 0 && time_step <= trial_seconds, "time_step", time_step, "0 < dt <= trial_seconds");
-  Require(finite(tau) && tau > time_step, "tau", tau, "> time_step");
-  Require(finite(eta) && eta > 0 && eta <= 10, "eta", eta, "0 < eta <= 10");
-  Require(finite(nu) && nu > 0, "nu", nu, "> 0");
+  Require(in(trial_seconds, 1e-3, 1e5), "trial_seconds", trial_seconds, "1e-3..1e5 s");
+  Require(in(time_step, 1e-4, 1) && time_step <= trial_seconds, "time_step", time_step, "1e-4..1 s and <= trial_seconds");
+  // Control steps per trial: the rollout counts them in a long; past this a trial is
+  // hours of wall time, not a trial.
+  Require(trial_seconds / time_step <= kMaxStepsPerTrial, "trial_seconds", trial_seconds,
+          "at most 1e6 control steps of time_step per trial");
+  Require(in(tau, 0, 1e6) && tau > time_step, "tau", tau, "time_step < tau <= 1e6 s");
+  Require(in(eta, 0, 10) && eta > 0, "eta", eta, "0 < eta <= 10");
+  Require(in(nu, 0, 1e6) && nu > 0, "nu", nu, "0 < nu <= 1e6");
   Require(rbf_centres >= 2 && rbf_centres <= 64, "rbf_centres", rbf_centres, "2..64");
-  Require(finite(rbf_width) && rbf_width > 0, "rbf_width", rbf_width, "> 0");
-  Require(finite(rbf_cutoff) && rbf_cutoff >= 1, "rbf_cutoff", rbf_cutoff, ">= 1");
-  Require(finite(reach_tolerance) && reach_tolerance > 0, "reach_tolerance", reach_tolerance, "> 0");
-  Require(finite(unremovable_weight) && unremovable_weight > 0, "unremovable_weight", unremovable_weight, "> 0");
-  Require(max_trials >= trials, "max_trials", max_trials, ">= trials");
+  Require(in(rbf_width, 1e-3, 1e3), "rbf_width", rbf_width, "1e-3..1e3 centre spacings");
+  Require(in(rbf_cutoff, 1, 1e3), "rbf_cutoff", rbf_cutoff, "1..1e3 sigma");
+  Require(in(reach_tolerance, 1e-9, 1e6), "reach_tolerance", reach_tolerance, "1e-9..1e6 state units");
+  Require(in(unremovable_weight, 0, 1e6) && unremovable_weight > 0, "unremovable_weight", unremovable_weight,
+          "0 < w <= 1e6");
+  Require(max_trials >= trials && max_trials <= 1000000, "max_trials", max_trials, "trials..1e6");
   Require(subgoal_candidates >= 0 && subgoal_candidates <= 100000, "subgoal_candidates", subgoal_candidates, "0..1e5");
   const auto& planners = PlannerNames();
   if (std::find(planners.begin(), planners.end(), planner) == planners.end())
-    throw std::invalid_argument("learner setting 'planner' = '" + planner + "' is unknown (" + Join(planners) + ")");
+    throw SettingError("planner", "learner setting 'planner' = '" + planner + "' is unknown (" + Join(planners) + ")");
 }
 
 const std::vector<std::string>& PlannerNames() {
@@ -132,13 +143,40 @@ void SetSetting(LearnerConfig& config, const std::string& name, const std::strin
   if (!archive.found) {
     std::vector<std::string> names;
     for (const Setting& s : Settings(changed)) names.push_back(s.name);
-    throw std::invalid_argument("unknown learner setting '" + name + "' (in '" + name + "=" + value +
-                                "'; known: " + Join(names) + ")");
+    throw std::invalid_argument("unknown learner setting '" + name + "' (in '" + name + "=" + value + "'" +
+                                sim::DidYouMean(name, names) + "; known: " + Join(names) + ")");
   }
   // As in a scene file: raising `trials` alone keeps max_trials >= trials.
   if (name == "trials" && changed.max_trials < changed.trials) changed.max_trials = changed.trials;
   changed.Validate();  // its message names the setting and the value
   config = std::move(changed);
+}
+
+const std::vector<SettingDependency>& SettingDependencies() {
+  static const std::vector<SettingDependency> dependencies = {
+      {"moving_targets", "model_prior"},
+      {"measured_margins", "sequence_subgoals"},
+  };
+  return dependencies;
+}
+
+namespace {
+bool IsOn(const LearnerConfig& config, const std::string& name) {
+  for (const Setting& s : Settings(config))
+    if (s.name == name) return s.value == "true";
+  throw std::logic_error("no boolean setting '" + name + "'");
+}
+}  // namespace
+
+void ApplyDependencies(LearnerConfig& config, const std::vector<std::string>& explicitly_set) {
+  for (const SettingDependency& d : SettingDependencies()) {
+    if (!IsOn(config, d.setting) || IsOn(config, d.needs)) continue;
+    if (std::find(explicitly_set.begin(), explicitly_set.end(), d.setting) != explicitly_set.end())
+      throw SettingError(d.setting, std::string("learner setting '") + d.setting + "' = true needs '" + d.needs +
+                                        "' = true (it acts only under it); set " + d.needs + "=true, or leave " +
+                                        d.setting + " out");
+    SetSetting(config, d.setting, "false");
+  }
 }
 
 std::string SettingsMarkdownTable(const LearnerConfig& paper, const LearnerConfig& deflt) {
@@ -178,7 +216,7 @@ LearnerConfig DefaultConfig() {
   c.keep_best = true;
   c.model_refit = true;
   // parallel_batches stays off: it loses no success but needs 20-40% more TD samples
-  // (README "Deviations"), and samples to solve is what the tables report.
+  // (docs/deviations.md), and samples to solve is what the tables report.
   c.skip_unreachable = true;
   c.reach_tolerance = 0.002;
   return c;

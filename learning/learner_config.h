@@ -2,7 +2,8 @@
 // Every tunable of the hierarchical learner, with units and defaults. Two presets:
 // PaperConfig() follows the paper's text and numbers wherever it gives them;
 // DefaultConfig() is the configuration that solves reliably. Each deviation from
-// the paper is one named switch below, documented in README.md ("Deviations").
+// the paper is one named switch below, documented in docs/deviations.md.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,18 @@ namespace anticipate::learning {
 // The names of the upper layers (planners) a config may name, in one place; the
 // upper-layer registry uses the same names.
 const std::vector<std::string>& PlannerNames();
+
+// A setting out of range (LearnerConfig::Validate), naming it: a scene file's message
+// is then at the setting's own line and field.
+class SettingError : public std::invalid_argument {
+ public:
+  SettingError(std::string setting, const std::string& what)
+      : std::invalid_argument(what), setting_(std::move(setting)) {}
+  const std::string& setting() const { return setting_; }
+
+ private:
+  std::string setting_;
+};
 
 // The meaning and unit of each setting is its doc text in Serialize below.
 struct LearnerConfig {
@@ -38,7 +51,7 @@ struct LearnerConfig {
   bool rbf_normalised = true;
   double reach_tolerance = 0.01;
 
-  // --- Deviations from the paper (all false in PaperConfig; README "Deviations") ---
+  // --- Deviations from the paper (all off in PaperConfig; docs/deviations.md) ---
   bool model_prior = false;
   double unremovable_weight = 1.0;
   bool random_starts = false;
@@ -48,7 +61,7 @@ struct LearnerConfig {
   bool reachable_candidates = false;
   bool skip_unreachable = false;
   bool per_edge = false;
-  // Anticipation over the whole sequence (README "Deviations"):
+  // Anticipation over the whole sequence (docs/deviations.md):
   bool model_routes = false;       // plan only SGA routes the linear model can realise; none: infeasible
   bool sequence_subgoals = false;  // all subgoals of a sequence at once by the sequence LP, from the entry
   int subgoal_candidates = 16;     // Eq. 9 candidates the sequence policy ranks by V_next
@@ -61,7 +74,7 @@ struct LearnerConfig {
   bool td_learning = true;         // false: no TD trials, every subtask runs V's greedy law as it is (an ablation)
 
   // Every setting, named once with its doc text (and unit): the YAML reader, Settings(),
-  // SetSetting() and the README table all walk this list. `a.Visit(name, field, doc)`
+  // SetSetting() and the table in docs/deviations.md all walk this list. `a.Visit(name, field, doc)`
   // is called once per setting, in this order, with `field` a (const) reference to a
   // bool, int, double or std::string member.
   template <class Archive>
@@ -71,6 +84,8 @@ struct LearnerConfig {
 
   // Throws std::invalid_argument naming the field and value when out of range.
   void Validate() const;
+  // Control steps of one trial (trial_seconds / time_step) at most.
+  static constexpr double kMaxStepsPerTrial = 1e6;
 
  private:
   // One list for the const and the non-const visit.
@@ -136,7 +151,23 @@ std::vector<Setting> Settings(const LearnerConfig& config);
 // max_trials with it, as a scene file's `trials:` does.
 void SetSetting(LearnerConfig& config, const std::string& name, const std::string& value);
 
-// `| setting | paper | default | what |`, one row per setting, for README.md.
+// Switches that act only under another: `setting` does something only where `needs`
+// is on too (moving_targets shapes V_model, measured_margins the sequence LP's
+// margins). In the flat list of settings the pair can be written in any combination;
+// ApplyDependencies makes it mean one thing.
+struct SettingDependency {
+  const char* setting;
+  const char* needs;
+};
+const std::vector<SettingDependency>& SettingDependencies();
+
+// Turns off every dependent switch whose switch it needs is off, as if it were nested
+// inside it; throws SettingError (naming both settings) where such a switch is on and
+// its name is in `explicitly_set` (a --set, or a key of a scene's learning: section),
+// so that an invalid combination written down is refused, not silently changed.
+void ApplyDependencies(LearnerConfig& config, const std::vector<std::string>& explicitly_set);
+
+// `| setting | paper | default | what |`, one row per setting, for docs/deviations.md.
 std::string SettingsMarkdownTable(const LearnerConfig& paper, const LearnerConfig& deflt);
 
 LearnerConfig PaperConfig();

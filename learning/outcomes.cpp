@@ -11,6 +11,7 @@ const char* ToString(SubtaskOutcome outcome) {
     case SubtaskOutcome::kModelUnreachable: return "not reached: the model puts the subgoal out of reach";
     case SubtaskOutcome::kPlantRefused: return "not reached: the plant refused the transition";
     case SubtaskOutcome::kNoPlan: return "not reached: no plan of the model realises the rest of the sequence from here";
+    case SubtaskOutcome::kNonFinite: return "not reached: the state became non-finite";
   }
   return "?";
 }
@@ -20,6 +21,7 @@ SubtaskOutcome OutcomeOf(sim::RolloutEnd end) {
     case sim::RolloutEnd::kReached: return SubtaskOutcome::kReached;
     case sim::RolloutEnd::kLeftInvariant: return SubtaskOutcome::kLeftInvariant;
     case sim::RolloutEnd::kTimeOut: return SubtaskOutcome::kTimeOut;
+    case sim::RolloutEnd::kNonFinite: return SubtaskOutcome::kNonFinite;
   }
   return SubtaskOutcome::kTimeOut;
 }

@@ -12,6 +12,7 @@ enum class SubtaskOutcome {
   kModelUnreachable,  // the policy's model puts the subgoal out of reach from the entry
   kPlantRefused,      // reached, but the plant refused the transition
   kNoPlan,            // the sequence LP finds no way to realise the rest of the sequence from this entry
+  kNonFinite,         // the plant's state became non-finite (in training or the execution): the run ends
 };
 
 // "reached", "not reached: time out", "not reached: left invariant",

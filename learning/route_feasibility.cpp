@@ -21,16 +21,19 @@ FeasibilityReport CheckRoutes(const sim::HybridAutomaton& ha, const SubgoalAutom
   // deepening, so that a truncated enumeration keeps the shortest routes (a depth-first
   // walk spends its budget on long detours first; arm3dof has thousands).
   const int n = static_cast<int>(sga.states.size());
-  std::vector<int> to_final(n, n + 1);  // fewest edges from each state to sF
+  std::vector<int> to_final(n, n + 1);  // fewest edges from each state to sF: breadth first, backwards
+  std::vector<std::vector<int>> in_edges(n);
+  for (std::size_t e = 0; e < sga.edges.size(); ++e) in_edges[sga.edges[e].to].push_back(static_cast<int>(e));
+  std::vector<int> queue = {sga.final()};
   to_final[sga.final()] = 0;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (const auto& e : sga.edges)
-      if (to_final[e.to] + 1 < to_final[e.from]) {
-        to_final[e.from] = to_final[e.to] + 1;
-        changed = true;
+  for (std::size_t at = 0; at < queue.size(); ++at)
+    for (int e : in_edges[queue[at]]) {
+      const int from = sga.edges[e].from;
+      if (to_final[from] > to_final[queue[at]] + 1) {
+        to_final[from] = to_final[queue[at]] + 1;
+        queue.push_back(from);
       }
-  }
+    }
   std::vector<std::vector<int>> routes;
   std::vector<int> path = {sga.start()};
   std::vector<bool> on_path(n, false);
@@ -63,9 +66,11 @@ FeasibilityReport CheckRoutes(const sim::HybridAutomaton& ha, const SubgoalAutom
   report.horizon = options.horizon;
   report.truncated = truncated;
   int farthest = -1;
+  PrefixVerdicts prefixes;  // routes share prefixes: one blocked prefix rules out every route through it
   for (const auto& route : routes) {
     ++report.routes_checked;
-    RouteCheck check{route, PlanSequenceLp(ha, StepsOf(sga, route), ha.task.initial_state, options)};
+    RouteCheck check{route, PlanSequenceLp(ha, StepsOf(sga, route), ha.task.initial_state, options, std::nullopt,
+                                           std::nullopt, &prefixes)};
     if (check.plan.feasible) {
       report.feasible_routes.push_back(std::move(check));
     } else if (check.plan.blocking_step > farthest) {

@@ -1,6 +1,7 @@
 #include "learning/run.h"
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 #include "learning/route_feasibility.h"
@@ -15,6 +16,7 @@ const char* ToString(SolveStatus status) {
     case SolveStatus::kTimeBudget: return "not solved: simulated-time budget spent";
     case SolveStatus::kNoSequence: return "not solved: no SGA sequence reaches sF";
     case SolveStatus::kInfeasible: return "not solved: infeasible in the model";
+    case SolveStatus::kNonFinite: return "not solved: the state became non-finite";
   }
   return "?";
 }
@@ -52,6 +54,7 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
       planner_rng_(MakeStream(seed, RngPurpose::kPlanner)),
       subgoal_rng_(MakeStream(seed, RngPurpose::kSubgoals)),
       start_rng_(MakeStream(seed, RngPurpose::kTrialStarts)),
+      budget_(config_.max_sim_seconds),
       tried_(sga_->edges.size(), false),
       failed_(sga_->edges.size(), false),
       entries_(sga_->edges.size()) {
@@ -60,7 +63,6 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
   upper_ = MakeUpperLayer(config_.planner);
   subgoals_ = MakeSubgoalPolicy(SubgoalPolicyName(config_), *automaton_, *sga_, config_);
   steps_before_ = plant_->Steps();
-  seconds_left_ = config_.max_sim_seconds;
   done_ = config_.max_iterations <= 0;
   failures_.assign(sga_->edges.size(), 0);
   input_scales_.assign(automaton_->locations.size(), 1.0);
@@ -72,6 +74,7 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
       options.horizon = config_.trial_seconds;
       routes = std::make_shared<const FeasibilityReport>(CheckRoutes(*automaton_, *sga_, options));
     }
+    subgoals_->KnowRoutes(routes);
     const FeasibilityReport& report = *routes;
     for (const auto& r : report.feasible_routes) routes_.push_back(r.sequence);
     route_failures_.assign(routes_.size(), 0);
@@ -89,6 +92,7 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
 
 const IterationRecord& Run::Iterate() {
   if (done_) throw std::logic_error("Run::Iterate: the run is done");
+  if (stop_ && stop_->load()) throw sim::Stopped();
   const sim::HybridAutomaton& ha = *automaton_;
   const SubgoalAutomaton& sga = *sga_;
   sim::Plant& plant = *plant_;
@@ -150,6 +154,8 @@ const IterationRecord& Run::Iterate() {
   std::vector<sim::TrajectoryPoint> trajectory;
   double t = 0;
   bool solved = false;
+  std::string non_finite;  // where the state became non-finite, if it did
+  Vector end_state;        // then: the last finite state (the plant holds NaN)
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const int edge = edges[i];
     const SgaEdge& e = sga.edges[edge];
@@ -186,23 +192,68 @@ const IterationRecord& Run::Iterate() {
     TrialObserver observer;
     if (on_trial_)
       observer = [&](const std::vector<sim::TrajectoryPoint>& points) { on_trial_(iteration, edge, trial_index++, points); };
+    TrainingWatch watch;
+    watch.stop = stop_;
+    if (on_progress_) {
+      RunProgress progress;
+      progress.iteration = iteration;
+      progress.max_iterations = config_.max_iterations;
+      progress.subtask = static_cast<int>(i);
+      progress.subtasks = static_cast<int>(edges.size());
+      progress.edge = edge;
+      const long steps_at_start = plant.Steps() - steps_before_ + other_steps_;
+      watch.on_progress = [&, progress, steps_at_start](int trials, long steps) mutable {
+        progress.trials = trials;
+        progress.steps = steps_at_start + steps;
+        progress.sim_seconds = budget_.spent();
+        on_progress_(progress);
+      };
+      watch.on_progress(0, 0);
+    }
     const TrainingResult training =
-        TrainSubtask(plant, value, decision.goal, entry, config_, start_rng_, seconds_left_, observer, trial_threads_);
+        TrainSubtask(plant, value, decision.goal, entry, config_, start_rng_, budget_, observer, trial_threads_, watch);
     other_steps_ += training.other_plant_steps;
     other_physics_steps_ += training.other_plant_physics_steps;
+    const auto diverged = [&](const std::string& where, long step, const Vector& from) {
+      std::ostringstream reason;
+      reason << "at step " << step << " of " << where << " in location " << ha.locations[e.location].name
+             << ", iteration " << iteration << ", from the state (";
+      for (int d = 0; d < from.size(); ++d) reason << (d ? ", " : "") << from[d];
+      reason << ")";
+      non_finite = reason.str();
+      sub.trials = training.trials;
+      sub.samples = training.samples;
+      sub.steps = training.steps;
+      sub.seconds = training.seconds;
+      give_up(SubtaskOutcome::kNonFinite);
+      record.subtasks.back().end = from;
+      end_state = from;
+    };
+    if (training.non_finite) {
+      diverged("a trial or rollout of training", training.non_finite_step, training.non_finite_from);
+      break;
+    }
     // The execution: one greedy rollout from the entry, recorded.
     TrialOptions execute;
     execute.learn = false;
     execute.max_seconds = config_.trial_seconds;
     execute.time_offset = t;
     execute.record = &trajectory;
+    execute.stop = stop_;
     const TrialResult run = RunTrial(plant, value, decision.goal, entry, config_, execute);
+    if (run.end == sim::RolloutEnd::kNonFinite) {
+      budget_.Charge(run.seconds);
+      diverged("the execution", run.steps, run.state);
+      record.subtasks.back().steps += run.steps;
+      record.subtasks.back().seconds += run.seconds;
+      break;
+    }
     sub.input_scale = value.InputScale();
     sub.refits = training.refits;
     location_scale = std::min(location_scale, value.InputScale());
     subgoals_->Observe(e.location, training.rollout.constant_drift);
     subgoals_->Observe(e.location, run.constant_drift);
-    seconds_left_ -= run.seconds;
+    budget_.Charge(run.seconds);
     t += run.seconds;
     sub.trials = training.trials;
     sub.curve = training.curve;
@@ -210,6 +261,9 @@ const IterationRecord& Run::Iterate() {
     sub.restored = training.restored;
     sub.steps = training.steps + run.steps;
     sub.seconds = training.seconds + run.seconds;
+    sub.execution_steps = run.steps;
+    sub.execution_seconds = run.seconds;
+    sub.sample_seconds = training.sample_seconds;
     sub.end = run.state;
     sub.outcome = OutcomeOf(run.end);
     record.subtasks.push_back(sub);
@@ -234,16 +288,20 @@ const IterationRecord& Run::Iterate() {
     ++route_failures_[route];
     failed_under_[route] = record.rewards;
   }
-  result_.final_state = plant.State();
+  result_.final_state = non_finite.empty() ? plant.State() : end_state;
   result_.final_location = plant.Location();
   result_.subgoals = record.subgoals;
   result_.trajectory = std::move(trajectory);
   result_.trace.push_back(std::move(record));
-  if (solved) {
+  if (!non_finite.empty()) {
+    result_.status = SolveStatus::kNonFinite;
+    result_.infeasible_reason = non_finite;
+    done_ = true;
+  } else if (solved) {
     result_.status = SolveStatus::kSolved;
     result_.solved = true;
     done_ = true;
-  } else if (seconds_left_ <= 0) {
+  } else if (budget_.Spent()) {
     result_.status = SolveStatus::kTimeBudget;
     done_ = true;
   } else if (iteration >= config_.max_iterations) {
@@ -262,9 +320,30 @@ void Run::UpdateTotals() {
                             : 0.0;
   result_.sim_steps = plant_->Steps() - steps_before_ + other_steps_;
   result_.td_samples = 0;
+  result_.execution_steps = 0;
+  result_.execution_seconds = 0;
+  result_.td_seconds = 0;
   for (const auto& it : result_.trace)
-    for (const auto& sub : it.subtasks) result_.td_samples += sub.samples;
-  result_.sim_seconds = config_.max_sim_seconds - seconds_left_;
+    for (const auto& sub : it.subtasks) {
+      result_.td_samples += sub.samples;
+      result_.td_seconds += sub.sample_seconds;
+      result_.execution_steps += sub.execution_steps;
+      result_.execution_seconds += sub.execution_seconds;
+    }
+  result_.validation_steps = result_.sim_steps - result_.td_samples - result_.execution_steps;
+  result_.last_execution_steps = 0;
+  result_.last_execution_seconds = 0;
+  // The iteration the trajectory is of: the last that planned a sequence.
+  for (auto it = result_.trace.rbegin(); it != result_.trace.rend(); ++it) {
+    if (it->sequence.empty()) continue;
+    for (const auto& sub : it->subtasks) {
+      result_.last_execution_steps += sub.execution_steps;
+      result_.last_execution_seconds += sub.execution_seconds;
+    }
+    break;
+  }
+  result_.sim_seconds = budget_.spent();
+  result_.validation_seconds = std::max(0.0, result_.sim_seconds - result_.td_seconds - result_.execution_seconds);
 }
 
 SolveResult Run::Solve(const std::function<void(const IterationRecord&)>& on_iteration) {

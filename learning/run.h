@@ -1,5 +1,5 @@
 #pragma once
-// One solve of a task (paper Alg. 3, corrected as DESIGN.md says): the upper layer
+// One solve of a task (paper Alg. 3, corrected as docs/design.md says): the upper layer
 // picks a sequence; per subtask, the subgoal policy (Eq. 9) picks the subgoal and
 // Alg. 2 learns to reach it; Eq. 8 feeds the learned values back as SGA rewards;
 // repeat until the final set is reached or a budget is spent.
@@ -8,6 +8,7 @@
 // the subgoal policy, the budget (iterations, simulated seconds) and the random
 // streams. It shares the automaton and the SGA (immutable) with its caller.
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -19,6 +20,8 @@
 #include "learning/outcomes.h"
 #include "learning/route_feasibility.h"
 #include "learning/subgoal_automaton.h"
+#include "learning/budget.h"
+#include "learning/subtask_trainer.h"
 #include "learning/td_learner.h"
 #include "learning/subgoal_policy.h"
 #include "learning/upper_layer.h"
@@ -28,7 +31,9 @@
 
 namespace anticipate::learning {
 
-enum class SolveStatus { kSolved, kIterationBudget, kTimeBudget, kNoSequence, kInfeasible };
+// kNonFinite: the plant's state became non-finite; the run ended there (the reason
+// names the step and the location; nothing non-finite is recorded).
+enum class SolveStatus { kSolved, kIterationBudget, kTimeBudget, kNoSequence, kInfeasible, kNonFinite };
 const char* ToString(SolveStatus status);
 
 struct SubtaskRecord {
@@ -37,6 +42,11 @@ struct SubtaskRecord {
   int trials = 0;
   long steps = 0;
   double seconds = 0;  // simulated, training and execution
+  // Of `steps`: `samples` (learning trials) + validation (greedy rollouts of training,
+  // the rest) + execution_steps (the recorded execution). Not in the trace.
+  long execution_steps = 0;
+  double execution_seconds = 0;
+  double sample_seconds = 0;         // simulated seconds of the learning trials
   Vector entry;
   Vector target;       // empty where no subgoal was found
   Vector end;
@@ -66,12 +76,38 @@ struct SolveResult {
   Vector final_state;                 // where the last execution ended
   int final_location = -1;
   double final_error = 0;             // |x - x_F|_inf against the final set's centre
-  std::string infeasible_reason;      // kInfeasible: which route got farthest and which guard blocks it
+  std::string infeasible_reason;      // kInfeasible: which route got farthest and which guard blocks it; kNonFinite: where
+  // One accounting (docs/outputs.md): every control step is one plant step of
+  // time_step s and is of one kind, learning (a TD trial: a sample), validation (a
+  // greedy rollout of training) or execution (the recorded rollout of a subtask);
+  // sim_steps = td_samples + validation_steps + execution_steps, and likewise for
+  // seconds. The trajectory is the last iteration's execution: last_execution_steps
+  // steps, one row each plus one end row per executed subtask that took a step.
   long sim_steps = 0;                 // plant steps, all trials and rollouts
   long td_samples = 0;                // TD samples: control steps of learning trials (no rollouts)
   double sim_seconds = 0;             // simulated seconds, all trials and rollouts
+  double td_seconds = 0;              // of the learning trials
+  long validation_steps = 0;          // greedy rollouts of training
+  double validation_seconds = 0;
+  long execution_steps = 0;           // executions, every iteration
+  double execution_seconds = 0;
+  long last_execution_steps = 0;      // the last iteration's execution (the trajectory)
+  double last_execution_seconds = 0;
   std::vector<IterationRecord> trace;
   std::vector<sim::TrajectoryPoint> trajectory;  // the last iteration's execution
+};
+
+// Where a run is, for a progress line: reported when a subtask starts and after each
+// of its trials and rollouts.
+struct RunProgress {
+  int iteration = 0;         // 1-based, the one running
+  int max_iterations = 0;    // config.max_iterations
+  int subtask = 0;           // 0-based index in the iteration's sequence
+  int subtasks = 0;          // subtasks of the sequence
+  int edge = -1;             // SGA edge of the subtask
+  int trials = 0;            // its learning trials so far
+  long steps = 0;            // plant steps of the run so far, all trials and rollouts
+  double sim_seconds = 0;    // simulated seconds of the run so far
 };
 
 // The random streams of a run, one per purpose, each derived from (seed, purpose), so
@@ -110,6 +146,15 @@ class Run {
   // How many learning trials of a batch run at once with config.parallel_batches (>= 1;
   // ignored without it). A resource, not a setting: the result is the same for any.
   void SetTrialThreads(int threads) { trial_threads_ = std::max(1, threads); }
+  // A stop request (not owned): once *stop is true, Iterate() throws sim::Stopped
+  // within one control step, and the run is not to be used further. Observing only:
+  // the result is the same with or without it.
+  void SetStopFlag(const std::atomic<bool>* stop) {
+    stop_ = stop;
+    subgoals_->SetStopFlag(stop);
+  }
+  using ProgressCallback = std::function<void(const RunProgress&)>;
+  void SetProgressCallback(ProgressCallback callback) { on_progress_ = std::move(callback); }
 
   // The value function learned for an SGA edge (null if none yet). For plots.
   const ValueFunction* ValueOf(int edge) const { return values_.ValueOf(edge); }
@@ -137,7 +182,7 @@ class Run {
   sim::Rng planner_rng_, subgoal_rng_, start_rng_;
   // Budget and progress.
   long steps_before_;
-  double seconds_left_;
+  SimBudget budget_;  // simulated seconds (config.max_sim_seconds)
   bool done_ = false;
   SolveResult result_;
   // Eq. 8's record per edge.
@@ -152,6 +197,8 @@ class Run {
   std::vector<int> route_failures_;
   std::vector<std::vector<double>> failed_under_;
   TrialCallback on_trial_;
+  const std::atomic<bool>* stop_ = nullptr;
+  ProgressCallback on_progress_;
   int trial_threads_ = 1;
   long other_steps_ = 0, other_physics_steps_ = 0;  // TrainingResult::other_plant_*, summed
 };

@@ -3,9 +3,13 @@
 #include <coin/ClpSimplex.hpp>
 #include <coin/CoinPackedMatrix.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include "sim/simulator.h"
 
 namespace anticipate::learning {
 
@@ -14,6 +18,8 @@ namespace {
 using sim::Matrix;
 
 const double kInf = COIN_DBL_MAX;
+// The largest |cost| handed to CLP (its own checks assert at 1e25).
+const double kLargestCost = 1e20;
 
 // A sparse LP under construction: min cost'x, row_lo <= Mx <= row_hi, col bounds.
 class Lp {
@@ -40,16 +46,50 @@ class Lp {
     row_lo_.push_back(lo);
     row_hi_.push_back(hi);
   }
-  bool Solve(std::vector<double>& solution) const {
+  // Optimal: `solution` is set. Otherwise `failure` says why: empty when CLP proved
+  // the LP infeasible, a sentence when the LP could not be solved at all.
+  bool Solve(std::vector<double>& solution, std::string* failure = nullptr) const {
+    if (failure) failure->clear();
+    auto fail = [&](const std::string& why) {
+      if (failure) *failure = why;
+      return false;
+    };
+    // CLP asserts (aborts the process) on costs of 1e25 and more, and NaN anywhere
+    // poisons it: refuse such an LP here rather than hand it over.
+    double largest = 0;
+    for (double c : cost_) {
+      if (!std::isfinite(c)) return fail("the model's LP has a non-finite cost");
+      largest = std::max(largest, std::abs(c));
+    }
+    for (double v : values_)
+      if (!std::isfinite(v)) return fail("the model's LP has a non-finite coefficient");
+    for (const auto* bounds : {&col_lo_, &col_hi_, &row_lo_, &row_hi_})
+      for (double v : *bounds)
+        if (std::isnan(v)) return fail("the model's LP has a bound that is not a number");
+    // Scaling the objective does not move its optimum; it is applied only past the
+    // point where CLP's checks would fire, so in-range LPs are solved exactly as before.
+    std::vector<double> scaled;
+    const double* cost = cost_.data();
+    if (largest > kLargestCost) {
+      scaled = cost_;
+      for (double& c : scaled) c *= kLargestCost / largest;
+      cost = scaled.data();
+    }
     CoinPackedMatrix matrix(true, rows_.data(), cols_.data(), values_.data(),
                             static_cast<CoinBigIndex>(values_.size()));
     matrix.setDimensions(static_cast<int>(row_lo_.size()), static_cast<int>(cost_.size()));
     ClpSimplex model;
     model.setLogLevel(0);
-    model.loadProblem(matrix, col_lo_.data(), col_hi_.data(), cost_.data(), row_lo_.data(), row_hi_.data());
+    model.loadProblem(matrix, col_lo_.data(), col_hi_.data(), cost, row_lo_.data(), row_hi_.data());
     model.dual();
-    if (!model.isProvenOptimal()) return false;
+    if (!model.isProvenOptimal()) {
+      // 1, 2: proven primal or dual infeasible (no plan); 3-5: the solver gave up.
+      if (model.status() == 1 || model.status() == 2) return fail("");
+      return fail("the model's LP could not be solved (CLP status " + std::to_string(model.status()) + ")");
+    }
     const double* x = model.getColSolution();
+    for (std::size_t i = 0; i < cost_.size(); ++i)
+      if (!std::isfinite(x[i])) return fail("the model's LP solution is not finite");
     solution.assign(x, x + cost_.size());
     return true;
   }
@@ -149,7 +189,7 @@ struct Built {
 };
 
 Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& steps, const Vector& entry,
-            const SequenceLpOptions& o, const std::optional<Vector>& first_end) {
+            const SequenceLpOptions& o, const std::optional<Vector>& first_end, const std::optional<Vector>& last_end) {
   Built b;
   Lp& lp = b.lp;
   const int n = ha.StateDimension();
@@ -235,9 +275,10 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
         lp.AddRow(down, -z.c[d], kInf);  // a >= -(A y + c)_d
       }
     }
-    const bool fixed = i == 0 && first_end.has_value();
+    const Vector* pin = i == 0 && first_end ? &*first_end : i + 1 == steps.size() && last_end ? &*last_end : nullptr;
+    const bool fixed = pin != nullptr;
     if (fixed)
-      for (int d = 0; d < n; ++d) lp.SetBounds(y[d], (*first_end)[d], (*first_end)[d]);
+      for (int d = 0; d < n; ++d) lp.SetBounds(y[d], (*pin)[d], (*pin)[d]);
     const MarginSpec& m = fixed ? none : margin;
     auto keep = [&](int column) {
       if (column >= 0) b.margins.back().push_back(column);
@@ -260,8 +301,8 @@ Built Build(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& ste
       if (static_cast<std::size_t>(t.to) < o.invariant_deviation.size() && k < o.invariant_deviation[t.to].size())
         keep_out = o.deviation_factor * o.invariant_deviation[t.to][k];
       if (fixed && keep_out > 0) {
-        // A fixed first end (an Eq. 9 candidate) still keeps the measured margin, as a
-        // hard bound: no margin is maximised for it, and it is not reported.
+        // A fixed end (an Eq. 9 candidate, a window's last) still keeps the measured
+        // margin, as a hard bound: no margin is maximised for it, and it is not reported.
         AddSlab(lp, c.a, next, c.lo, c.hi, MarginSpec{true, 0.0, std::max(1e-12, o.margin_cap), 0.0}, keep_out);
       } else {
         keep(AddSlab(lp, c.a, next, c.lo, c.hi, m, keep_out));
@@ -282,10 +323,14 @@ std::string Describe(const sim::HybridAutomaton& ha, const SequenceStep& step) {
 
 SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vector<SequenceStep>& steps,
                                 const Vector& entry, const SequenceLpOptions& options,
-                                const std::optional<Vector>& first_end) {
+                                const std::optional<Vector>& first_end, const std::optional<Vector>& last_end,
+                                PrefixVerdicts* prefixes) {
   const int n = ha.StateDimension();
   if (entry.size() != n) throw std::invalid_argument("sequence LP: entry has the wrong dimension");
   if (first_end && first_end->size() != n) throw std::invalid_argument("sequence LP: first_end has the wrong dimension");
+  if (last_end && last_end->size() != n) throw std::invalid_argument("sequence LP: last_end has the wrong dimension");
+  if (first_end && last_end && steps.size() == 1)
+    throw std::invalid_argument("sequence LP: first_end and last_end of a single step");
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const auto& s = steps[i];
     if (s.location < 0 || s.location >= static_cast<int>(ha.locations.size()))
@@ -296,33 +341,70 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vecto
     if (s.transition < 0 && i + 1 != steps.size())
       throw std::invalid_argument("sequence LP: only the last step may end in the final set");
   }
+  if (options.stop && options.stop->load()) throw sim::Stopped();
   SequenceLpResult result;
   if (steps.empty()) return result;
-  const Built built = Build(ha, steps, entry, options, first_end);
-  std::vector<double> x;
-  if (built.lp.Solve(x)) {
-    result.feasible = true;
-    result.margin = INFINITY;
-    for (std::size_t i = 0; i < built.ends.size(); ++i) {
-      Vector y(n);
-      for (int d = 0; d < n; ++d) y[d] = x[built.ends[i][d]];
-      result.subgoals.push_back(y);
-      for (int column : built.margins[i]) result.margin = std::min(result.margin, x[column]);
+  std::string failure;
+  PrefixVerdicts* const known = first_end || last_end ? nullptr : prefixes;
+  // A prefix known to have no plan: neither has the whole (its LP holds every
+  // constraint of the prefix's), so only the search below, answered from `known`.
+  bool blocked = false;
+  if (known && !known->feasible.empty()) {
+    std::vector<std::pair<int, int>> key;
+    for (std::size_t k = 0; k < steps.size() && !blocked; ++k) {
+      key.emplace_back(steps[k].location, steps[k].transition);
+      const auto it = known->feasible.find(key);
+      blocked = it != known->feasible.end() && !it->second;
     }
-    if (!std::isfinite(result.margin)) result.margin = 0;
+  }
+  if (!blocked) {
+    const Built built = Build(ha, steps, entry, options, first_end, last_end);
+    std::vector<double> x;
+    if (built.lp.Solve(x, &failure)) {
+      result.feasible = true;
+      result.margin = INFINITY;
+      for (std::size_t i = 0; i < built.ends.size(); ++i) {
+        Vector y(n);
+        for (int d = 0; d < n; ++d) y[d] = x[built.ends[i][d]];
+        result.subgoals.push_back(y);
+        double step_margin = INFINITY;
+        for (int column : built.margins[i]) step_margin = std::min(step_margin, x[column]);
+        result.step_margins.push_back(step_margin);
+        result.margin = std::min(result.margin, step_margin);
+      }
+      if (!std::isfinite(result.margin)) result.margin = 0;
+      return result;
+    }
+  }
+  if (!failure.empty()) {
+    result.solver_failed = true;
+    result.blocking_step = 0;
+    result.reason = failure;
     return result;
   }
   // Which step blocks: the shortest prefix without a plan (margins not demanded).
   SequenceLpOptions relaxed = options;
   relaxed.min_margin = 0;
+  std::vector<std::pair<int, int>> key;
   for (std::size_t k = 1; k <= steps.size(); ++k) {
-    std::vector<SequenceStep> prefix(steps.begin(), steps.begin() + k);
-    // A prefix ends in a guard, not the final set: its last step's transition stays.
-    const Built b = Build(ha, prefix, entry, relaxed, first_end);
-    std::vector<double> ignored;
-    if (!b.lp.Solve(ignored)) {
+    key.emplace_back(steps[k - 1].location, steps[k - 1].transition);
+    bool feasible;
+    const auto it = known ? known->feasible.find(key) : std::map<std::vector<std::pair<int, int>>, bool>::iterator{};
+    if (known && it != known->feasible.end()) {
+      feasible = it->second;
+    } else {
+      std::vector<SequenceStep> prefix(steps.begin(), steps.begin() + k);
+      // A prefix ends in a guard, not the final set: its last step's transition stays.
+      // A prefix short of the last step leaves last_end out: the step it pins is not in it.
+      const Built b = Build(ha, prefix, entry, relaxed, first_end, k == steps.size() ? last_end : std::nullopt);
+      std::vector<double> ignored;
+      feasible = b.lp.Solve(ignored, &failure);
+      if (known && failure.empty()) known->feasible.emplace(key, feasible);  // a solver failure proves nothing
+    }
+    if (!feasible) {
       result.blocking_step = static_cast<int>(k) - 1;
-      result.reason = "no plan of the model reaches " + Describe(ha, steps[k - 1]);
+      result.solver_failed = !failure.empty();
+      result.reason = result.solver_failed ? failure : "no plan of the model reaches " + Describe(ha, steps[k - 1]);
       return result;
     }
   }

@@ -19,7 +19,10 @@
 // for flows with A != 0 the drift A y + c at an end is kept small too (a double
 // integrator arrives nearly at rest rather than sweeping through its subgoal).
 // The solver is COIN-OR CLP.
+#include <atomic>
+#include <map>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -47,22 +50,41 @@ struct SequenceLpOptions {
   // this (up to margin_cap), before margins are maximised as usual.
   std::vector<std::vector<double>> invariant_deviation;
   double deviation_factor = 2.0;
+  // Not owned: read before each LP. Once true, PlanSequenceLp throws sim::Stopped, so
+  // that a route check of many LPs (seconds on a 6-D task) ends at a stop request.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SequenceLpResult {
   bool feasible = false;
   double margin = 0;              // the smallest s of the solution (fraction of half-widths)
+  std::vector<double> step_margins;  // the smallest s per step (+inf where a step has none)
   std::vector<Vector> subgoals;   // y_i per step (before the step's reset)
   int blocking_step = -1;         // infeasible: the first step whose end no plan meets
   std::string reason;             // infeasible: which guard (or final set) blocks, in words
+  bool solver_failed = false;     // not proven infeasible: the LP could not be solved (reason says why)
+};
+
+// Whether prefixes of the step lists planned so far have a plan (margins not
+// demanded), keyed by (location, transition) per step. For many plans from one entry
+// with one set of options (CheckRoutes): routes share prefixes, and a prefix's verdict
+// does not depend on what follows it.
+struct PrefixVerdicts {
+  std::map<std::vector<std::pair<int, int>>, bool> feasible;
 };
 
 // Plans `steps` from `entry` (a state of steps[0].location). With `first_end`, the
 // end of step 0 is fixed there (to test one Eq. 9 candidate: can the rest follow?).
-// Throws std::invalid_argument on a malformed step list.
+// With `last_end`, the end of the last step is fixed there, with no margin sought for
+// it (a window of a longer sequence that ends on a point of an earlier plan, from
+// which that plan's rest still holds). With `prefixes` (and neither end fixed), an
+// infeasible plan's blocking prefix is looked up there before it is solved, and found
+// verdicts are added. Throws std::invalid_argument on a malformed step list.
 SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& automaton, const std::vector<SequenceStep>& steps,
                                 const Vector& entry, const SequenceLpOptions& options,
-                                const std::optional<Vector>& first_end = std::nullopt);
+                                const std::optional<Vector>& first_end = std::nullopt,
+                                const std::optional<Vector>& last_end = std::nullopt,
+                                PrefixVerdicts* prefixes = nullptr);
 
 // A point of `set`, or none when it is empty (an LP: exact where rejection sampling
 // misses thin slabs such as "the ball is in the gripper" in many dimensions).

@@ -12,6 +12,13 @@ int SubgoalAutomaton::FindState(const std::string& name) const {
 }
 
 int SubgoalAutomaton::FindEdge(int from, int to) const {
+  // A state's own edges where out_edges is built: planning looks up every edge of a
+  // sequence, and a scan of all edges each time is quadratic in a chain's length.
+  if (out_edges.size() == states.size() && from >= 0 && from < static_cast<int>(states.size())) {
+    for (int e : out_edges[from])
+      if (edges[e].to == to) return e;
+    return -1;
+  }
   for (std::size_t i = 0; i < edges.size(); ++i)
     if (edges[i].from == from && edges[i].to == to) return static_cast<int>(i);
   return -1;

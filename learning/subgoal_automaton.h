@@ -32,7 +32,7 @@ struct SubgoalAutomaton {
   int start() const { return 0; }
   int final() const { return static_cast<int>(states.size()) - 1; }
   int FindState(const std::string& name) const;  // -1 if none
-  int FindEdge(int from, int to) const;          // -1 if none
+  int FindEdge(int from, int to) const;          // -1 if none; through out_edges where it is built
   // State names joined by spaces ("s0 s14 sF"); "" for an empty sequence.
   std::string SequenceNames(const std::vector<int>& sequence) const;
 };

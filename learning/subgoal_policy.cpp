@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 #include <cmath>
 
 #include "learning/linear_model.h"
+#include "learning/receding_plan.h"
 #include "learning/sequence_lp.h"
 #include "learning/subgoal_selection.h"
 
@@ -140,14 +142,24 @@ sim::Polytope Shrunk(sim::Polytope set, double fraction) {
 class SequencePolicy : public ReachablePolicy {
  public:
   SequencePolicy(const sim::HybridAutomaton& ha, const SubgoalAutomaton& sga, const LearnerConfig& config)
-      : ReachablePolicy(ha, sga, config) {
+      : ReachablePolicy(ha, sga, config),
+        plan_([this](const std::vector<SequenceStep>& steps, const Vector& entry, const std::optional<Vector>& first_end,
+                     const std::optional<Vector>& last_end) { return Plan(steps, entry, first_end, last_end); }) {
     options_.horizon = config.trial_seconds;
   }
+  // plan_ solves through this object: a copy would plan with the original's options.
+  SequencePolicy(const SequencePolicy&) = delete;
+  SequencePolicy& operator=(const SequencePolicy&) = delete;
+
+  void SetStopFlag(const std::atomic<bool>* stop) override { options_.stop = stop; }
 
   // The whole sequence's plan from the task's entry: every target set ahead, so that
   // Eq. 9's V_next below already aims at this sequence.
   void BeginSequence(const std::vector<int>& edges, const Vector& entry, ValueStore& values, sim::Rng& rng) override {
-    const SequenceLpResult plan = Plan(StepsFrom(edges, 0), entry);
+    edges_ = edges;
+    const SequenceLpResult* known = KnownPlan(edges, entry);
+    if (known) plan_.Adopt(StepsOf(edges), entry, *known);
+    const SequenceLpResult plan = known ? *known : plan_.Begin(StepsOf(edges), entry);
     if (!plan.feasible) return ReachablePolicy::BeginSequence(edges, entry, values, rng);
     for (std::size_t i = 0; i < edges.size(); ++i) values.ValueFor(edges[i]).SetTarget(plan.subgoals[i]);
   }
@@ -155,8 +167,11 @@ class SequencePolicy : public ReachablePolicy {
   SubgoalDecision Choose(const std::vector<int>& edges, int index, const Vector& entry, ValueStore& values,
                          sim::Rng& rng) override {
     SubgoalDecision d;
-    const std::vector<SequenceStep> steps = StepsFrom(edges, index);
-    const SequenceLpResult plan = Plan(steps, entry);  // from where we actually are
+    if (edges != edges_) {  // no BeginSequence for these edges: nothing planned yet
+      edges_ = edges;
+      plan_.Reset(StepsOf(edges));
+    }
+    const SequenceLpResult plan = plan_.Rest(index, entry);  // from where we actually are
     if (!plan.feasible) {
       if (config_.model_routes) {  // the route was feasible from the start: this entry lost it
         d.no_plan = true;
@@ -191,7 +206,7 @@ class SequencePolicy : public ReachablePolicy {
       for (const auto& [value, c] : ranked) {
         if (value <= at_plan) break;
         if (drift(candidates[c]) > plan_drift + 1e-3) continue;
-        if (Plan(steps, entry, candidates[c]).feasible) {
+        if (plan_.Rest(index, entry, candidates[c]).feasible) {
           best = candidates[c];
           break;
         }
@@ -210,35 +225,65 @@ class SequencePolicy : public ReachablePolicy {
     return d;
   }
 
+  void KnowRoutes(std::shared_ptr<const FeasibilityReport> routes) override {
+    routes_ = std::move(routes);
+    route_of_.clear();
+    if (!routes_) return;
+    for (std::size_t r = 0; r < routes_->feasible_routes.size(); ++r)
+      route_of_.emplace(routes_->feasible_routes[r].sequence, static_cast<int>(r));
+  }
+
   void Observe(int location, const std::vector<double>& constant_drift) override {
     if (!config_.measured_margins) return;
     auto& measured = options_.invariant_deviation;
     if (measured.size() < ha_.locations.size()) measured.resize(ha_.locations.size());
     auto& here = measured[location];
     if (here.size() < constant_drift.size()) here.resize(constant_drift.size(), 0.0);
-    for (std::size_t k = 0; k < constant_drift.size(); ++k) here[k] = std::max(here[k], constant_drift[k]);
+    for (std::size_t k = 0; k < constant_drift.size(); ++k)
+      if (constant_drift[k] > here[k]) {
+        here[k] = constant_drift[k];
+        plan_.OptionsChanged();
+      }
   }
 
  private:
   // The LP with the measured margins; where they leave no plan, without them (a margin
   // the guard cannot give is a preference, not a reason to give up the route).
   SequenceLpResult Plan(const std::vector<SequenceStep>& steps, const Vector& entry,
-                        const std::optional<Vector>& first_end = std::nullopt) const {
-    SequenceLpResult plan = PlanSequenceLp(ha_, steps, entry, options_, first_end);
+                        const std::optional<Vector>& first_end, const std::optional<Vector>& last_end) const {
+    SequenceLpResult plan = PlanSequenceLp(ha_, steps, entry, options_, first_end, last_end);
     if (plan.feasible || options_.invariant_deviation.empty()) return plan;
     SequenceLpOptions plain = options_;
     plain.invariant_deviation.clear();
-    return PlanSequenceLp(ha_, steps, entry, plain, first_end);
+    return PlanSequenceLp(ha_, steps, entry, plain, first_end, last_end);
   }
 
-  std::vector<SequenceStep> StepsFrom(const std::vector<int>& edges, int first) const {
+  // The route check's plan of `edges` from `entry` where it is the LP Begin would solve:
+  // the check's options (horizon) and entry (the task's), no measured deviation yet.
+  const SequenceLpResult* KnownPlan(const std::vector<int>& edges, const Vector& entry) const {
+    if (!routes_ || edges.empty() || routes_->horizon != options_.horizon) return nullptr;
+    const Vector& start = ha_.task.initial_state;
+    if (entry.size() != start.size() || !(entry.array() == start.array()).all()) return nullptr;
+    for (const auto& location : options_.invariant_deviation)
+      for (double d : location)
+        if (d != 0.0) return nullptr;
+    std::vector<int> states = {sga_.edges[edges[0]].from};
+    for (int edge : edges) states.push_back(sga_.edges[edge].to);
+    const auto found = route_of_.find(states);
+    return found == route_of_.end() ? nullptr : &routes_->feasible_routes[found->second].plan;
+  }
+
+  std::vector<SequenceStep> StepsOf(const std::vector<int>& edges) const {
     std::vector<SequenceStep> steps;
-    for (std::size_t i = first; i < edges.size(); ++i)
-      steps.push_back({sga_.edges[edges[i]].location, sga_.edges[edges[i]].transition});
+    for (int edge : edges) steps.push_back({sga_.edges[edge].location, sga_.edges[edge].transition});
     return steps;
   }
 
   SequenceLpOptions options_;
+  RecedingPlan plan_;       // the sequence LP of edges_, from each actual entry
+  std::vector<int> edges_;  // the sequence plan_ plans
+  std::shared_ptr<const FeasibilityReport> routes_;  // the run's route check, if any
+  std::map<std::vector<int>, int> route_of_;         // its feasible routes by SGA states
 };
 
 using Factory = std::function<std::unique_ptr<SubgoalPolicy>(const sim::HybridAutomaton&, const SubgoalAutomaton&,

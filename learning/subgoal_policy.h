@@ -18,11 +18,13 @@
 // A policy that plans all subgoals of a sequence at once does so in BeginSequence and
 // hands them out in Choose. To add one: implement SubgoalPolicy, add it to the registry
 // in subgoal_policy.cpp.
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "learning/learner_config.h"
+#include "learning/route_feasibility.h"
 #include "learning/subgoal_automaton.h"
 #include "learning/td_learner.h"
 #include "learning/value_store.h"
@@ -48,9 +50,16 @@ class SubgoalPolicy {
   // the target in `values` (the run does, also for a vetoed one).
   virtual SubgoalDecision Choose(const std::vector<int>& edges, int index, const Vector& entry, ValueStore& values,
                                  sim::Rng& rng) = 0;
+  // The routes the model can realise from the task's entry, with their plans, as the
+  // run's route check found them (config.model_routes). A policy may take a route's
+  // plan from there rather than solve the same LP again.
+  virtual void KnowRoutes(std::shared_ptr<const FeasibilityReport> /*routes*/) {}
   // What a subtask in `location` measured (TrialResult::constant_drift: how far the
   // plant moved what the model holds constant). A policy may size margins by it.
   virtual void Observe(int /*location*/, const std::vector<double>& /*constant_drift*/) {}
+  // A stop request (not owned; Run::SetStopFlag): a policy that solves LPs passes it to
+  // them (SequenceLpOptions::stop), so that a choice taking seconds ends at a stop.
+  virtual void SetStopFlag(const std::atomic<bool>* /*stop*/) {}
 };
 
 // Makes the policy `name` for `automaton` and `sga` (kept by reference; both must

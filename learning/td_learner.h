@@ -2,6 +2,7 @@
 // Continuous-time TD learning within one location (paper Sec. 3.2, Alg. 2, after
 // Doya 2000): Euler-discretised TD error (Eq. 5), residual-gradient weight update
 // (Eq. 6), value-gradient policy (Eq. 7). Runs on any sim::Plant.
+#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -45,6 +46,7 @@ struct TrialOptions {
   double max_seconds = 10;
   double time_offset = 0;                    // added to recorded times
   std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
+  const std::atomic<bool>* stop = nullptr;         // not owned; sim::RolloutOptions::stop
 };
 
 // One trial from x0 in V's location: a sim::Rollout with the control law of V until
@@ -69,6 +71,7 @@ struct TrainingResult {
   long steps = 0;         // plant steps, learning and rollouts
   long samples = 0;       // TD samples: control steps of learning trials
   double seconds = 0;     // simulated seconds, learning and rollouts
+  double sample_seconds = 0;  // of `seconds`, those of learning trials (the samples')
   TrialResult rollout;    // the final greedy rollout (no learning) from the entry (or the kept one)
   std::vector<LearningPoint> curve;  // one point per greedy rollout, in order
   bool restored = false;  // config.keep_best put back weights of an earlier, better rollout
@@ -78,37 +81,15 @@ struct TrainingResult {
   // caller's plant does not count; and their fixed physics steps (0 without physics).
   long other_plant_steps = 0;
   long other_plant_physics_steps = 0;
+  // A trial or rollout whose state became non-finite: training stopped there.
+  // non_finite_step: its step (1-based) within that trial; non_finite_from: the last finite state.
+  bool non_finite = false;
+  long non_finite_step = 0;
+  Vector non_finite_from;
 };
 
-// Alg. 2: config.trials trials of config.trial_seconds from `entry` (and, with
-// config.random_starts, from uniform states the location can reach from it), then a
-// greedy rollout. With config.train_until_reached, more batches follow until the
-// rollout reaches or config.max_trials is spent. `rng` draws the random starts (the
-// run's trial-start stream). Stops early once `seconds_left`
-// (simulated seconds of budget, decremented) runs out.
-// Without config.td_learning only the greedy rollout runs.
-// With config.model_refit every greedy rollout that fails (leaves the invariant or
-// times out) refits the
-// input bound (RefitInputScale, V.SetInputScale); a greedy rollout whose refit cut the
-// bound is run again at once with the new one (up to kRefitRollouts times in a row);
-// a cut after which the rerun got no further (no longer, and what failed moved as
-// far) is undone.
-// With config.keep_best every greedy rollout (one before training too) validates the
-// weights it ran with; where the last one misses and an earlier one reached, training
-// ends with the weights of the best rollout that reached (the nearest end): training never turns
-// a V that reaches into one that misses.
-// `on_trial`, where set, receives the trajectory of every trial and rollout.
-// With config.parallel_batches every learning trial of a batch starts from the weights
-// the batch started with, on its own copy of V and its own plant (plant.Fresh(); where
-// that is null, on `plant` itself, one after another), and the batch ends with those
-// weights plus each trial's change, added in trial order. The greedy rollouts run on
-// `plant`. `threads` (>= 1) trials run at once; the result is the same for any number.
-// Trials past the budget are run but dropped, as the sequential loop never starts them.
-inline constexpr int kRefitRollouts = 4;
-using TrialObserver = std::function<void(const std::vector<TrajectoryPoint>&)>;
-TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& entry,
-                            const LearnerConfig& config, sim::Rng& rng, double& seconds_left,
-                            const TrialObserver& on_trial = {}, int threads = 1);
+// Alg. 2's schedule around these trials (validation, refit, batches, restore) is
+// learning/subtask_trainer.h.
 
 // One batch of config.parallel_batches: trial j of `starts` learns from `value`'s
 // weights on a plant of its own (plant.Fresh(), or `plant` itself where that is null,

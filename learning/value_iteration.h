@@ -16,7 +16,7 @@ struct ValueIterationResult {
   std::vector<double> values;  // W(s) per SGA state; -inf where sF cannot be reached
   std::vector<int> policy;     // chosen edge per state; -1 for sF and dead ends
   std::vector<int> sequence;   // SGA states from s0 to sF under the greedy policy; empty if none
-  int sweeps = 0;
+  int sweeps = 0;              // the most sweeps a component of the SGA needed (all states': see below)
   bool converged = false;
 };
 
@@ -26,6 +26,10 @@ struct ValueIterationResult {
 // sweeps even where cheap cycles would make the paper's start from 0 crawl.
 // Ties (within 1e-12) go to the edge that comes first in sga.edges, that is, to the
 // successor state listed first (s0, guards in scene-file transition order, sF).
+// Cost: linear in the edges where the SGA has no cycles (its strongly connected
+// components are settled successors first); sweeps only within a component on a
+// cycle. With options.max_sweeps, or where a component does not settle, all states
+// are swept together as in Alg. 1 (the same fixed point where there is one).
 ValueIterationResult RunValueIteration(const SubgoalAutomaton& sga, const std::vector<double>& rewards,
                                        const ValueIterationOptions& options = {});
 

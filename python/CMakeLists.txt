@@ -2,18 +2,18 @@
 # Python package python/anticipate/. The build tree is importable as is
 # (PYTHONPATH=build/python); `cmake --install` puts the package into
 # ANTICIPATE_PYTHON_INSTALL_DIR under the install prefix.
-pybind11_add_module(_anticipate MODULE module.cpp env.cpp)
+pybind11_add_module(_anticipate MODULE module.cpp env.cpp vector_env.cpp)
 target_link_libraries(_anticipate PRIVATE anticipate_experiment anticipate_scene_snapshot anticipate_scenes anticipate_learning anticipate_plants
   anticipate_render anticipate_sim)
 set_target_properties(_anticipate PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/anticipate)
 
-set(ANTICIPATE_PYTHON_SOURCES __init__.py spaces.py env.py checker.py)
+set(ANTICIPATE_PYTHON_SOURCES __init__.py spaces.py env.py checker.py vector.py registry.py dataset.py)
 foreach(f ${ANTICIPATE_PYTHON_SOURCES})
   configure_file(anticipate/${f} ${CMAKE_CURRENT_BINARY_DIR}/anticipate/${f} COPYONLY)
 endforeach()
 
 # Debian's interpreter looks in /usr/local/lib/python3.X/dist-packages; other prefixes
-# need PYTHONPATH (README "Python").
+# need PYTHONPATH (docs/python.md).
 set(ANTICIPATE_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "where `cmake --install` puts the anticipate package, relative to the prefix")
 install(TARGETS _anticipate LIBRARY DESTINATION ${ANTICIPATE_PYTHON_INSTALL_DIR}/anticipate COMPONENT python)

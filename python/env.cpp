@@ -8,6 +8,7 @@
 #include "learning/run.h"
 #include "learning/subgoal_selection.h"
 #include "learning/value_function.h"
+#include "sim/analytic_plant.h"
 #include "sim/plants.h"
 #include "scenes/snapshot.h"
 
@@ -29,6 +30,9 @@ Env::Env(std::shared_ptr<const scenes::Scene> scene, const EnvOptions& options)
   if (!scene_) throw std::invalid_argument("Env: no scene");
   const sim::HybridAutomaton& ha = scene_->automaton;
   const learning::LearnerConfig& config = scene_->Config(options_.config);
+  if (options_.invariant_exit != "model" && options_.invariant_exit != "observed")
+    throw std::invalid_argument("Env: invariant_exit must be 'model' or 'observed', got '" + options_.invariant_exit + "'");
+  model_exit_ = options_.invariant_exit == "model";
   plant_ = sim::MakePlant(options_.backend, ha, scene_->world);
   limits_ = ha.InputLimits();
   nu_ = config.nu;
@@ -135,6 +139,19 @@ void Env::Reset(std::optional<std::uint64_t> seed, std::optional<int> location, 
     if (x.size() != ha.StateDimension() || !x.allFinite())
       throw std::invalid_argument("reset: state must be " + std::to_string(ha.StateDimension()) +
                                   " finite numbers, got " + VectorText(x));
+    const sim::Location& loc = ha.locations[z];
+    for (int i = 0; i < x.size(); ++i)
+      if (!(x[i] >= loc.invariant.lo[i] - kInvariantMargin && x[i] <= loc.invariant.hi[i] + kInvariantMargin))
+        throw std::invalid_argument("reset: state[" + std::to_string(i) + "] (" + ha.variables[i].name + ") = " +
+                                    std::to_string(x[i]) + " is outside location " + loc.name + "'s invariant [" +
+                                    std::to_string(loc.invariant.lo[i]) + ", " + std::to_string(loc.invariant.hi[i]) + "]");
+    for (std::size_t c = 0; c < loc.invariant_constraints.size(); ++c)
+      if (loc.invariant_constraints[c].Violation(x) > kInvariantMargin)
+        throw std::invalid_argument("reset: state " + VectorText(x) + " violates constraint " + std::to_string(c) +
+                                    " of location " + loc.name + "'s invariant (a.x = " +
+                                    std::to_string(loc.invariant_constraints[c].a.dot(x)) + ", bounds [" +
+                                    std::to_string(loc.invariant_constraints[c].lo) + ", " +
+                                    std::to_string(loc.invariant_constraints[c].hi) + "])");
   } else if (random_start_ || z != ha.task.initial_location) {
     const std::vector<Vector> drawn = sim::SampleUniform(ha.locations[z].InvariantSet(), 1, rng_);
     if (drawn.empty()) throw std::runtime_error("reset: no point found in the invariant of " + ha.locations[z].name);
@@ -176,13 +193,25 @@ StepResult Env::Step(const Vector& action) {
     if (t >= 0 && plant_->Take(t)) r.transition = t;  // Take refuses where the guard does not hold
   }
   const Vector x = plant_->State();
+  const int z = plant_->Location();
   r.reward = dt_ * learning::Reward(x, u, target_, limits_, nu_);  // the integral of r over the step
   plant_->Step(u, dt_);
   ++steps_;
   r.x = plant_->State();
   r.location = plant_->Location();
   r.success = Reached(r.location, r.x);
-  r.left_invariant = !r.success && !ha.locations[r.location].InvariantSet().Contains(r.x, kInvariantMargin);
+  if (!r.success) {
+    const sim::Location& loc = ha.locations[r.location];
+    const auto inside = [&](const Vector& y) {  // Polytope::Contains without copying the set
+      double worst = loc.invariant.Violation(y);
+      for (const auto& c : loc.invariant_constraints) worst = std::max(worst, c.Violation(y));
+      return worst <= kInvariantMargin;
+    };
+    const bool outside = !inside(r.x);
+    // The model's step from the observed start state (exactly the analytic plant's step).
+    r.held = !outside && model_exit_ && r.location == z && !inside(sim::Rk4Step(ha.locations[z], x, u, dt_));
+    r.left_invariant = outside || r.held;
+  }
   r.terminated = r.success || r.left_invariant;
   r.truncated = !r.terminated && steps_ >= max_steps_;
   ended_ = r.terminated || r.truncated;

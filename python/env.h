@@ -23,12 +23,19 @@ struct EnvOptions {
   // (an automaton transition out of it; -1: its first) is reached. -1: the whole task.
   int location = -1;
   int transition = -1;
-  std::optional<Vector> target;      // x_s of the reward; default: see README "Python"
+  std::optional<Vector> target;      // x_s of the reward; default: see docs/python.md
   double time_step = 0;              // s per step; 0: the configuration's time_step
-  double time_limit = 0;             // s per episode, then truncated; 0: see README
+  double time_limit = 0;             // s per episode, then truncated; 0: see docs/python.md
   std::optional<bool> random_start;  // default: false for the task, true for a subtask
   std::uint64_t seed = 0;            // the stream until the first reset(seed)
   int width = 640, height = 480;     // render() size, pixels
+  // When the state counts as having left the invariant (one episode definition on both
+  // backends, docs/python.md): "model" (default): the observed state is outside, or the
+  // location's flow (sim::Rk4Step) from the step's observed start state under the
+  // step's input leaves it (a joint limit or contact held the arm inside; on the
+  // analytic backend this is the plant's own step, so nothing changes there);
+  // "observed": only the observed state (Bullet's joint limits then keep arms in).
+  std::string invariant_exit = "model";
 };
 
 struct StepResult {
@@ -38,6 +45,7 @@ struct StepResult {
   bool terminated = false, truncated = false;
   bool success = false;         // the final set (task) or the guard (subtask) was reached
   bool left_invariant = false;  // the state left the location's invariant: terminated
+  bool held = false;            // left_invariant by the model's step only (the plant held the observed state inside)
   int transition = -1;          // the automaton transition taken at this step, -1 none
 };
 
@@ -48,7 +56,8 @@ class Env {
 
   // Starts an episode. `seed` reseeds the start stream (learning::MakeStream(seed,
   // kTrialStarts)); without one the stream goes on. `location`/`state` override the
-  // start (a state must have the state dimension and be finite).
+  // start (a state must have the state dimension, be finite and lie in the location's
+  // invariant: std::invalid_argument naming the coordinate, its value and the bounds).
   void Reset(std::optional<std::uint64_t> seed, std::optional<int> location, std::optional<Vector> state);
   // `action`: the inputs (input units), then for the task one more component choosing
   // a transition (0 stay, k: automaton transition k - 1). Throws std::invalid_argument
@@ -89,6 +98,7 @@ class Env {
   long max_steps_ = 0, steps_ = 0;
   int transition_ = -1;  // subtask: the guard to reach
   bool random_start_ = false;
+  bool model_exit_ = true;
   bool started_ = false, ended_ = false;
   sim::Rng rng_;
   std::unique_ptr<sim::KinematicTree> tree_;    // for render() without a physics world

@@ -7,18 +7,25 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstring>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <thread>
 
 #include "experiment/execute.h"
 #include "python/env.h"
+#include "python/vector_env.h"
 #include "render/png.h"
 #include "scenes/embedded_scenes.h"
 #include "scenes/families.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scene_ref.h"
 #include "sim/plants.h"
+#include "sim/simulator.h"
 
 namespace py = pybind11;
 
@@ -117,6 +124,78 @@ py::dict Observation(const sim::Vector& x, int location) {
   return py::dict(py::arg("x") = ArrayOf(x), py::arg("location") = location);
 }
 
+
+template <typename T, typename S>
+py::array_t<T> Array1(const std::vector<S>& v) {
+  py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
+  T* d = a.mutable_data();
+  for (std::size_t i = 0; i < v.size(); ++i) d[i] = static_cast<T>(v[i]);
+  return a;
+}
+
+py::array_t<double> Array2(const sim::Matrix& m) {
+  py::array_t<double> a({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
+  auto r = a.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index k = 0; k < m.cols(); ++k) r(i, k) = m(i, k);
+  return a;
+}
+
+// Gymnasium's vector infos: per key an array over the environments and "_key", the
+// mask of the environments that have it (all, for these keys).
+void PutInfo(py::dict& infos, const char* key, py::object value, const py::object& mask) {
+  infos[key] = std::move(value);
+  infos[(std::string("_") + key).c_str()] = mask;
+}
+
+py::tuple VectorResult(const VectorEnv& venv, const VectorStep& s, bool reset) {
+  py::dict obs(py::arg("x") = Array2(s.x), py::arg("location") = Array1<std::int64_t>(s.location));
+  py::array_t<bool> all(static_cast<py::ssize_t>(s.location.size()));
+  std::fill(all.mutable_data(), all.mutable_data() + all.size(), true);
+  py::dict infos;
+  PutInfo(infos, "time", Array1<double>(s.time), all);
+  if (reset) {
+    sim::Matrix targets(venv.count(), venv.env(0).target().size());
+    for (int i = 0; i < venv.count(); ++i) targets.row(i) = venv.env(i).target().transpose();
+    PutInfo(infos, "target", Array2(targets), all);
+    return py::make_tuple(obs, infos);
+  }
+  PutInfo(infos, "success", Array1<bool>(s.success), all);
+  PutInfo(infos, "left_invariant", Array1<bool>(s.left_invariant), all);
+  PutInfo(infos, "held", Array1<bool>(s.held), all);
+  PutInfo(infos, "transition", Array1<std::int64_t>(s.transition), all);
+  PutInfo(infos, "autoreset", Array1<bool>(s.autoreset), all);
+  if (venv.mode() == AutoresetMode::kSameStep) {
+    bool any = false;
+    for (auto f : s.final_mask) any = any || f;
+    if (any) {
+      py::dict final_obs(py::arg("x") = Array2(s.final_x), py::arg("location") = Array1<std::int64_t>(s.final_location));
+      PutInfo(infos, "final_obs", final_obs, Array1<bool>(s.final_mask));
+    }
+  }
+  return py::make_tuple(obs, Array1<double>(s.reward), Array1<bool>(s.terminated), Array1<bool>(s.truncated), infos);
+}
+
+// The options EnvCore and VectorEnvCore take, in the order of their Python signatures.
+EnvOptions MakeEnvOptions(const std::string& backend, int location, int transition, std::optional<sim::Vector> target,
+                          double time_step, double time_limit, std::optional<bool> random_start, std::uint64_t seed,
+                          int width, int height, const std::string& config, const std::string& invariant_exit) {
+  EnvOptions o;
+  o.invariant_exit = invariant_exit;
+  o.backend = backend;
+  o.config = config;
+  o.location = location;
+  o.transition = transition;
+  o.target = std::move(target);
+  o.time_step = time_step;
+  o.time_limit = time_limit;
+  o.random_start = random_start;
+  o.seed = seed;
+  o.width = width;
+  o.height = height;
+  return o;
+}
+
 }  // namespace
 }  // namespace anticipate::python
 
@@ -197,24 +276,15 @@ PYBIND11_MODULE(_anticipate, m) {
   py::class_<Env>(m, "EnvCore", "The C++ core of anticipate.Env (use that)")
       .def(py::init([](const SceneHandle& scene, const std::string& backend, int location, int transition,
                        std::optional<sim::Vector> target, double time_step, double time_limit,
-                       std::optional<bool> random_start, std::uint64_t seed, int width, int height, const std::string& config) {
-             EnvOptions o;
-             o.backend = backend;
-             o.config = config;
-             o.location = location;
-             o.transition = transition;
-             o.target = std::move(target);
-             o.time_step = time_step;
-             o.time_limit = time_limit;
-             o.random_start = random_start;
-             o.seed = seed;
-             o.width = width;
-             o.height = height;
+                       std::optional<bool> random_start, std::uint64_t seed, int width, int height, const std::string& config,
+                       const std::string& invariant_exit) {
+             const EnvOptions o = MakeEnvOptions(backend, location, transition, std::move(target), time_step, time_limit,
+                                                 random_start, seed, width, height, config, invariant_exit);
              return std::make_unique<Env>(scene.scene, o);
            }),
            py::arg("scene"), py::arg("backend"), py::arg("location"), py::arg("transition"), py::arg("target"),
            py::arg("time_step"), py::arg("time_limit"), py::arg("random_start"), py::arg("seed"), py::arg("width"),
-           py::arg("height"), py::arg("config"))
+           py::arg("height"), py::arg("config"), py::arg("invariant_exit") = "model")
       .def("reset", [](Env& env, std::optional<std::uint64_t> seed, std::optional<int> location,
                        std::optional<sim::Vector> state) {
              env.Reset(seed, location, std::move(state));
@@ -223,8 +293,13 @@ PYBIND11_MODULE(_anticipate, m) {
            },
            py::arg("seed"), py::arg("location"), py::arg("state"))
       .def("step", [](Env& env, const py::handle& action) {
-             const StepResult r = env.Step(ActionOf(action, env.ActionDimension()));
-             py::dict info(py::arg("success") = r.success, py::arg("left_invariant") = r.left_invariant,
+             const sim::Vector a = ActionOf(action, env.ActionDimension());
+             StepResult r;
+             {
+               py::gil_scoped_release release;  // other Python threads run during the C++ step
+               r = env.Step(a);
+             }
+             py::dict info(py::arg("success") = r.success, py::arg("left_invariant") = r.left_invariant, py::arg("held") = r.held,
                            py::arg("transition") = r.transition, py::arg("time") = env.episode_steps() * env.time_step());
              return py::make_tuple(Observation(r.x, r.location), r.reward, r.terminated, r.truncated, info);
            })
@@ -248,6 +323,78 @@ PYBIND11_MODULE(_anticipate, m) {
       .def_property_readonly("location_count", [](const Env& env) { return env.scene().automaton.locations.size(); })
       .def_property_readonly("scene", [](const Env& env) { return SceneHandle{env.scene_ptr()}; });
 
+  py::class_<VectorEnv>(m, "VectorEnvCore", "The C++ core of anticipate.VectorEnv (use that)")
+      .def(py::init([](const SceneHandle& scene, const std::string& backend, int location, int transition,
+                       std::optional<sim::Vector> target, double time_step, double time_limit,
+                       std::optional<bool> random_start, std::uint64_t seed, int width, int height, const std::string& config,
+                       int num_envs, int threads, const std::string& mode, const std::string& invariant_exit) {
+             const EnvOptions o = MakeEnvOptions(backend, location, transition, std::move(target), time_step, time_limit,
+                                                 random_start, seed, width, height, config, invariant_exit);
+             AutoresetMode am;
+             if (mode == "NextStep") am = AutoresetMode::kNextStep;
+             else if (mode == "SameStep") am = AutoresetMode::kSameStep;
+             else if (mode == "Disabled") am = AutoresetMode::kDisabled;
+             else throw std::invalid_argument("VectorEnv: autoreset_mode must be NextStep, SameStep or Disabled, got " + mode);
+             py::gil_scoped_release release;
+             return std::make_unique<VectorEnv>(scene.scene, o, num_envs, threads, am);
+           }),
+           py::arg("scene"), py::arg("backend"), py::arg("location"), py::arg("transition"), py::arg("target"),
+           py::arg("time_step"), py::arg("time_limit"), py::arg("random_start"), py::arg("seed"), py::arg("width"),
+           py::arg("height"), py::arg("config"), py::arg("num_envs"), py::arg("threads"), py::arg("mode"),
+           py::arg("invariant_exit") = "model")
+      .def("reset", [](VectorEnv& venv, std::optional<std::uint64_t> seed, std::optional<std::vector<bool>> mask) {
+             std::vector<std::uint8_t> m;
+             if (mask) m.assign(mask->begin(), mask->end());
+             VectorStep out;
+             {
+               py::gil_scoped_release release;
+               venv.Reset(seed, mask ? &m : nullptr, out);
+             }
+             return VectorResult(venv, out, true);
+           },
+           py::arg("seed"), py::arg("mask"))
+      .def("step", [](VectorEnv& venv, const py::handle& actions) {
+             const int dim = venv.env(0).ActionDimension();
+             py::array_t<double, py::array::c_style | py::array::forcecast> a;
+             try {
+               a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(actions);
+             } catch (const py::error_already_set&) {
+               a = {};
+             }
+             if (!a || a.ndim() != 2 || a.shape(0) != venv.count() || a.shape(1) != dim) {
+               std::string shape = "not an array";
+               if (a) {
+                 shape = "(";
+                 for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(a.shape(d));
+                 shape += a.ndim() == 1 ? ",)" : ")";
+               }
+               throw std::invalid_argument("step: actions must have shape (" + std::to_string(venv.count()) + ", " +
+                                           std::to_string(dim) + "), got " + shape);
+             }
+             VectorStep out;
+             {
+               py::gil_scoped_release release;  // the batch steps on the pool without the GIL
+               venv.Step(a.data(), out);
+             }
+             return VectorResult(venv, out, false);
+           })
+      .def_property_readonly("num_envs", &VectorEnv::count)
+      .def_property_readonly("threads", &VectorEnv::threads)
+      .def_property_readonly("action_low", [](const VectorEnv& v) { return ArrayOf(v.env(0).ActionLow()); })
+      .def_property_readonly("action_high", [](const VectorEnv& v) { return ArrayOf(v.env(0).ActionHigh()); })
+      .def_property_readonly("state_low", [](const VectorEnv& v) { return ArrayOf(v.env(0).StateLow()); })
+      .def_property_readonly("state_high", [](const VectorEnv& v) { return ArrayOf(v.env(0).StateHigh()); })
+      .def_property_readonly("target", [](const VectorEnv& v) { return ArrayOf(v.env(0).target()); })
+      .def_property_readonly("time_step", [](const VectorEnv& v) { return v.env(0).time_step(); })
+      .def_property_readonly("time_limit", [](const VectorEnv& v) { return v.env(0).time_limit(); })
+      .def_property_readonly("transition", [](const VectorEnv& v) { return v.env(0).transition(); })
+      .def_property_readonly("location_count", [](const VectorEnv& v) { return v.env(0).scene().automaton.locations.size(); })
+      .def_property_readonly("states", [](const VectorEnv& v) {
+        sim::Matrix x(v.count(), v.env(0).scene().automaton.StateDimension());
+        for (int i = 0; i < v.count(); ++i) x.row(i) = v.env(i).State().transpose();
+        return Array2(x);
+      });
+
   m.def("write_png", [](const std::string& path, py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast> image) {
           if (image.ndim() != 3 || image.shape(2) != 3)
             throw std::invalid_argument("write_png: image must have shape (height, width, 3)");
@@ -260,7 +407,8 @@ PYBIND11_MODULE(_anticipate, m) {
         }, py::arg("path"), py::arg("image"), "Writes an (H, W, 3) uint8 image as PNG (libpng, as the frames are)");
 
   m.def("_solve", [](const SceneHandle& scene, std::uint64_t seed, const std::string& backend, const std::string& config,
-                     const std::vector<std::pair<std::string, std::string>>& overrides, int threads) {
+                     const std::vector<std::pair<std::string, std::string>>& overrides, int threads,
+                     const py::object& progress) {
           experiment::RunSpec spec;
           spec.scene = scene.scene->path;
           spec.seed = seed;
@@ -270,18 +418,74 @@ PYBIND11_MODULE(_anticipate, m) {
           std::string summary;
           std::vector<sim::TrajectoryPoint> trajectory;
           std::string trace;
+          // Ctrl-C stops the run within a control step, in the route check as in learning:
+          // the solve runs on a thread of its own while this one (Python runs signal
+          // handlers on the main thread only) takes the GIL every 50 ms for
+          // PyErr_CheckSignals and sets the run's stop flag on a KeyboardInterrupt.
+          // `progress` is called after each trial; an exception from it stops the run too.
+          std::atomic<bool> stop{false};
+          std::exception_ptr failure, callback_error;
+          const auto& sga = scene.scene->sga;
           {
             py::gil_scoped_release release;  // other Python threads run while this one solves
-            experiment::ResolveConfig(*scene.scene, spec);  // a bad config or setting: ValueError before any work
-            const auto start = std::chrono::steady_clock::now();
-            experiment::ExecuteOptions options;
-            options.trial_threads = threads;  // a resource: the same result for any number
-            experiment::RunOutput output = experiment::Execute(scene.scene, spec, options);
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            summary = experiment::SummaryJson(output, wall).dump();
-            trajectory = output.result().trajectory;
-            trace = std::move(output.trace_text);
+            std::mutex mutex;
+            std::condition_variable finished_changed;
+            bool finished = false;
+            std::thread worker([&] {
+              try {
+                experiment::ResolveConfig(*scene.scene, spec);  // a bad config or setting: ValueError before any work
+                const auto start = std::chrono::steady_clock::now();
+                experiment::ExecuteOptions options;
+                options.trial_threads = threads;  // a resource: the same result for any number
+                options.stop = &stop;
+                if (!progress.is_none())
+                  options.on_progress = [&](const learning::RunProgress& p) {
+                    if (stop) return;
+                    py::gil_scoped_acquire acquire;
+                    try {
+                      progress(py::dict(py::arg("iteration") = p.iteration, py::arg("max_iterations") = p.max_iterations,
+                                        py::arg("subtask") = p.subtask, py::arg("subtasks") = p.subtasks,
+                                        py::arg("edge") = sga.states[sga.edges[p.edge].from].name + " -> " +
+                                                          sga.states[sga.edges[p.edge].to].name,
+                                        py::arg("trials") = p.trials, py::arg("steps") = p.steps,
+                                        py::arg("sim_seconds") = p.sim_seconds));
+                    } catch (py::error_already_set&) {
+                      callback_error = std::current_exception();
+                      stop = true;
+                    }
+                  };
+                experiment::RunOutput output = experiment::Execute(scene.scene, spec, options);
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                summary = experiment::SummaryJson(output, wall).dump();
+                trajectory = output.result().trajectory;
+                trace = std::move(output.trace_text);
+              } catch (...) {
+                failure = std::current_exception();
+              }
+              std::lock_guard<std::mutex> lock(mutex);
+              finished = true;
+              finished_changed.notify_all();
+            });
+            for (;;) {
+              std::unique_lock<std::mutex> lock(mutex);
+              if (finished_changed.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) break;
+              lock.unlock();
+              if (stop) continue;
+              py::gil_scoped_acquire acquire;
+              if (PyErr_CheckSignals() != 0) stop = true;  // the KeyboardInterrupt stays set on this thread
+            }
+            worker.join();
           }
+          if (failure) {
+            try {
+              std::rethrow_exception(failure);
+            } catch (const sim::Stopped&) {
+              if (callback_error) std::rethrow_exception(callback_error);
+              if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
+              throw py::error_already_set();
+            }
+          }
+          if (PyErr_Occurred()) throw py::error_already_set();  // a signal as the run finished
           const auto& ha = scene.scene->automaton;
           py::array_t<double> t(static_cast<py::ssize_t>(trajectory.size()));
           py::array_t<std::int64_t> location(static_cast<py::ssize_t>(trajectory.size()));
@@ -295,7 +499,7 @@ PYBIND11_MODULE(_anticipate, m) {
           return py::make_tuple(summary, traj, trace);
         },
         py::arg("scene"), py::arg("seed"), py::arg("backend"), py::arg("config"), py::arg("overrides"),
-        py::arg("threads") = 1);
+        py::arg("threads") = 1, py::arg("progress") = py::none());
 
   m.def("_plant_step_rate", [](const SceneHandle& scene, const std::string& backend, double time_step, long steps) {
           py::gil_scoped_release release;

@@ -2,26 +2,61 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <string>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 
 namespace anticipate::render {
 
+namespace {
+// Where a PNG is written: the file, and errno of the first failed write. libpng's
+// default handlers print "libpng error: Write Error" and lose the reason.
+struct PngSink {
+  FILE* file = nullptr;
+  int error = 0;
+  std::string message;
+};
+
+void WriteData(png_structp png, png_bytep data, png_size_t length) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  if (std::fwrite(data, 1, length, sink->file) != length) {
+    sink->error = errno ? errno : EIO;
+    png_error(png, "write failed");
+  }
+}
+
+void FlushData(png_structp png) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  if (std::fflush(sink->file) != 0 && !sink->error) sink->error = errno ? errno : EIO;
+}
+
+[[noreturn]] void OnError(png_structp png, png_const_charp message) {
+  static_cast<PngSink*>(png_get_error_ptr(png))->message = message ? message : "";
+  png_longjmp(png, 1);
+}
+
+void OnWarning(png_structp, png_const_charp) {}
+}  // namespace
+
 void WritePng(const std::string& path, const Image& image) {
   const std::string tmp = path + ".tmp";
-  FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (!file) throw std::runtime_error("cannot write " + tmp);
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  PngSink sink;
+  sink.file = std::fopen(tmp.c_str(), "wb");
+  if (!sink.file) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, OnError, OnWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(file);
+    std::fclose(sink.file);
     std::remove(tmp.c_str());
-    throw std::runtime_error("libpng failed writing " + path);
+    throw std::runtime_error("cannot write " + tmp + ": " +
+                             (sink.error ? std::strerror(sink.error) : "libpng: " + sink.message));
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, &sink, WriteData, FlushData);
   png_set_compression_level(png, 1);
   png_set_filter(png, 0, PNG_FILTER_SUB);
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
@@ -32,13 +67,18 @@ void WritePng(const std::string& path, const Image& image) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   // A full disk may show only here (buffered writes); no temporary survives a failure.
-  if (std::fclose(file) != 0) {
+  errno = 0;
+  const bool flushed = std::fflush(sink.file) == 0;
+  const int flush_error = errno;
+  if (std::fclose(sink.file) != 0 || !flushed || sink.error) {
+    const int error = sink.error ? sink.error : flush_error ? flush_error : errno ? errno : EIO;
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + tmp);
+    throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(error));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(error));
   }
 }
 

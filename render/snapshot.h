@@ -41,7 +41,7 @@ struct Image {
   const unsigned char* Pixel(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
 };
 
-// Colour of location i in the location bar (a fixed palette, listed in README.md).
+// Colour of location i in the location bar (a fixed palette, listed in docs/frames.md).
 Vector3 LocationColour(int location);
 
 }  // namespace anticipate::render

@@ -134,6 +134,7 @@ void ReadLocations(const Field& list, const sim::Box* common, sim::HybridAutomat
     item.Keys({"name", "description", "flow", "invariant", "constraints"});
     sim::Location z;
     z.name = item.Required("name").String();
+    if (item.Child("description").Present()) item.Child("description").String();  // text only: a map or list is refused
     z.A = sim::Matrix::Zero(n, n);
     z.B = sim::Matrix::Zero(n, m);
     z.c = Vector::Zero(n);

@@ -38,8 +38,28 @@ void ReadConfig(const Field& f, learning::LearnerConfig& c) {
   // Each section is checked as it is read, so the message names the section.
   try {
     c.Validate();
+  } catch (const learning::SettingError& e) {
+    // At the setting's own line where this section gives it.
+    const Field setting = f.Child(e.setting());
+    (setting.Present() ? setting : f).Fail(e.what());
   } catch (const std::invalid_argument& e) {
     f.Fail(e.what());
+  }
+}
+
+// After every section of a preset is read: the switches that act only under another
+// follow it, and one the file sets on under a switch it leaves off is refused at its
+// line (the preset's own section first).
+void ApplyDependencies(const Field& f, const char* preset, learning::LearnerConfig& c) {
+  const Field own = f.Child(preset);
+  std::vector<std::string> named;
+  for (const auto& d : learning::SettingDependencies())
+    if (f.Child(d.setting).Present() || (own.Present() && own.Child(d.setting).Present())) named.push_back(d.setting);
+  try {
+    learning::ApplyDependencies(c, named);
+  } catch (const learning::SettingError& e) {
+    const Field at = own.Present() && own.Child(e.setting()).Present() ? own.Child(e.setting()) : f.Child(e.setting());
+    at.Fail(std::string(preset) + " configuration: " + e.what());
   }
 }
 
@@ -52,6 +72,8 @@ void ReadLearning(const Field& f, SceneSpec& spec) {
   ReadConfig(f, deflt);
   if (f.Child("paper").Present()) ReadConfig(f.Child("paper"), paper);
   if (f.Child("default").Present()) ReadConfig(f.Child("default"), deflt);
+  ApplyDependencies(f, "paper", paper);
+  ApplyDependencies(f, "default", deflt);
 }
 
 }  // namespace anticipate::scenes

@@ -1,9 +1,11 @@
 #include "scenes/families.h"
 
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "scenes/family_generators.h"
+#include "sim/names.h"
 
 namespace anticipate::scenes {
 
@@ -33,11 +35,14 @@ const std::vector<std::unique_ptr<Family>>& Families() {
 
 const Family& FindFamily(const std::string& name) {
   std::string known;
+  std::vector<std::string> names;
   for (const auto& f : Families()) {
     if (f->name() == name) return *f;
     known += (known.empty() ? "" : ", ") + f->name();
+    names.push_back(f->name());
   }
-  throw std::invalid_argument("unknown family '" + name + "' (known: " + known + ")");
+  throw std::invalid_argument("unknown family '" + name + "'" + sim::DidYouMean(name, names) +
+                              " (known: " + known + ")");
 }
 
 bool IsFamilyRef(const std::string& text) {
@@ -75,6 +80,7 @@ FamilyRef ParseFamilyRef(const std::string& text) {
     const std::size_t close = rest.find(')');
     if (close == std::string::npos) throw std::invalid_argument("family instance '" + text + "': missing ')'");
     std::stringstream options(rest.substr(1, close - 1));
+    std::set<std::string> given;  // a second value for a key would silently win
     for (std::string item; std::getline(options, item, ',');) {
       const std::size_t eq = item.find('=');
       const std::string key = item.substr(0, eq);
@@ -90,6 +96,8 @@ FamilyRef ParseFamilyRef(const std::string& text) {
       if (used == 0 || used != item.size() - eq - 1)
         throw std::invalid_argument("family instance '" + text + "': option " + key + " = '" + item.substr(eq + 1) +
                                     "' is not a number");
+      if (!given.insert(key).second)
+        throw std::invalid_argument("family instance '" + text + "': option " + key + " is given twice");
       ref.options[key] = v;
     }
     rest = rest.substr(close + 1);

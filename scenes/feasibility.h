@@ -3,6 +3,7 @@
 // every simple SGA route from s0 to sF (up to a count) through the sequence LP
 // (learning/sequence_lp.h) from the task's initial state, with a subtask allowed
 // the configuration's trial_seconds. Decided from the model alone, before any run.
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,8 @@ struct ModelFeasibility {
   std::string summary;              // one line: "feasible: 2 of 13 routes, shortest s0 ..." / "infeasible: ..."
 };
 
-ModelFeasibility CheckFeasibility(const Scene& scene, const learning::LearnerConfig& config);
+// `stop` (not owned): once true, the check throws sim::Stopped between its LPs.
+ModelFeasibility CheckFeasibility(const Scene& scene, const learning::LearnerConfig& config,
+                                  const std::atomic<bool>* stop = nullptr);
 
 }  // namespace anticipate::scenes

@@ -1,5 +1,5 @@
 # The 2-DOF robot arm of Rungger, Ding, Stursberg (2009), Sec. 5, read as
-# ../DESIGN.md says: x = (l, phi, l_B, phi_B), the end effector and the ball in polar
+# docs/design.md says: x = (l, phi, l_B, phi_B), the end effector and the ball in polar
 # coordinates; z3 rotates *with* the ball, z4 without (the printed flows are swapped).
 name: paper_arm2dof
 description: >

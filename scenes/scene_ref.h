@@ -1,7 +1,8 @@
 #pragma once
 // What the command line accepts wherever a scene goes: a scene file, or a family
 // instance ("relocate2dof:test:3", scenes/families.h), or "chainN" (the generated chain
-// of N locations, scenes/chain.h) where no such file exists.
+// of N locations, scenes/chain.h) or a shipped scene's name ("paper_arm2dof", compiled in:
+// scenes/embedded_scenes.h) where no such file exists.
 #include <memory>
 #include <string>
 

@@ -36,6 +36,11 @@ bool SameGuard(const std::vector<sim::LinearConstraint>& a, const std::vector<si
 
 std::string At(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 bool Positive(double v) { return std::isfinite(v) && v > 0; }
+// lo <= v <= hi, false for NaN.
+bool Within(double v, double lo, double hi) { return v >= lo && v <= hi; }
+std::string Range(double lo, double hi) { return "in [" + Str(lo) + ", " + Str(hi) + "]"; }
+template <class M>
+bool AllWithin(const M& m, double limit) { return m.allFinite() && (m.array().abs() <= limit).all(); }
 bool Huge(double v) { return std::isfinite(v) && std::abs(v) > SceneLimits::kMagnitude; }
 template <class M>
 bool AnyHuge(const M& m) { return m.allFinite() && (m.array().abs() > SceneLimits::kMagnitude).any(); }
@@ -74,8 +79,9 @@ void CheckVariables(const sim::HybridAutomaton& ha, Issues& out) {
   for (std::size_t i = 0; i < ha.variables.size(); ++i) {
     const sim::StateVariable& v = ha.variables[i];
     // 0 means "the learner's reach_tolerance"; the YAML layer rejects an explicit 0.
-    if (!(std::isfinite(v.reach_tolerance) && v.reach_tolerance >= 0))
-      out.push_back({At("variables", i) + ".reach_tolerance", "must be > 0, got " + Str(v.reach_tolerance)});
+    if (!(v.reach_tolerance == 0 || Within(v.reach_tolerance, SceneLimits::kToleranceMin, SceneLimits::kMagnitude)))
+      out.push_back({At("variables", i) + ".reach_tolerance",
+                     "must be " + Range(SceneLimits::kToleranceMin, SceneLimits::kMagnitude) + ", got " + Str(v.reach_tolerance)});
     for (std::size_t j = 0; j < i; ++j)
       if (ha.variables[j].name == v.name) {
         out.push_back({At("variables", i) + ".name", "duplicate variable '" + v.name + "'"});
@@ -91,6 +97,9 @@ void CheckInputs(const sim::HybridAutomaton& ha, Issues& out) {
     const sim::Input& u = ha.inputs[i];
     if (!Positive(u.max)) out.push_back({At("inputs", i) + ".max", "input bound must be > 0, got " + Str(u.max)});
     else if (Huge(u.max)) out.push_back({At("inputs", i) + ".max", "input bound " + Str(u.max) + ": " + TooLarge()});
+    else if (u.max < SceneLimits::kInputMin)
+      out.push_back({At("inputs", i) + ".max", "input bound " + Str(u.max) + " is below the limit of " +
+                                                   Str(SceneLimits::kInputMin)});
     bool duplicate = ha.FindVariable(u.name) >= 0;
     for (std::size_t j = 0; j < i; ++j) duplicate = duplicate || ha.inputs[j].name == u.name;
     if (duplicate) out.push_back({At("inputs", i) + ".name", "duplicate name '" + u.name + "'"});
@@ -211,27 +220,43 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
   if (!w.present) return;
   if (TooMany(w.bodies.size(), SceneLimits::kBodies, "bodies", "world.bodies", out)) return;
   if (TooMany(w.joints.size(), SceneLimits::kJoints, "joints", "world.joints", out)) return;
-  if (!Positive(w.time_step)) out.push_back({"world.time_step", "must be > 0, got " + Str(w.time_step)});
-  else if (w.time_step > 0.1) out.push_back({"world.time_step", "must be <= 0.1 s, got " + Str(w.time_step)});
-  if (!w.table_size.allFinite() || (w.table_size.array() <= 0).any())
-    out.push_back({"world.table.size", "sizes must be > 0"});
-  if (!std::isfinite(w.table_top)) out.push_back({"world.table.top", "must be a finite number"});
+  if (!Within(w.time_step, SceneLimits::kWorldTimeStepMin, SceneLimits::kWorldTimeStepMax))
+    out.push_back({"world.time_step", "must be " + Range(SceneLimits::kWorldTimeStepMin, SceneLimits::kWorldTimeStepMax) +
+                                          " s, got " + Str(w.time_step)});
+  if (!AllWithin(w.gravity, SceneLimits::kGravityMax))
+    out.push_back({"world.gravity", "each component must be within +-" + Str(SceneLimits::kGravityMax) + " m/s^2, got " +
+                                        Str(sim::Vector(w.gravity))});
+  if (!w.table_size.allFinite() || (w.table_size.array() < SceneLimits::kSizeMin).any() ||
+      (w.table_size.array() > SceneLimits::kSizeMax).any())
+    out.push_back({"world.table.size", "sizes must be " + Range(SceneLimits::kSizeMin, SceneLimits::kSizeMax) + " m, got " +
+                                           Str(sim::Vector(w.table_size))});
+  if (!Within(w.table_top, -SceneLimits::kWorldExtent, SceneLimits::kWorldExtent))
+    out.push_back({"world.table.top", "must be " + Range(-SceneLimits::kWorldExtent, SceneLimits::kWorldExtent) +
+                                          " m, got " + Str(w.table_top)});
   CheckColour(w.table_colour, "world.table.colour", out);
-  if (!(std::isfinite(w.table_friction) && w.table_friction >= 0))
-    out.push_back({"world.table.friction", "must be >= 0, got " + Str(w.table_friction)});
+  if (!Within(w.table_friction, 0, SceneLimits::kFrictionMax))
+    out.push_back({"world.table.friction", "must be " + Range(0, SceneLimits::kFrictionMax) + ", got " + Str(w.table_friction)});
   for (std::size_t i = 0; i < w.bodies.size(); ++i) {
     const sim::BodySpec& b = w.bodies[i];
     const std::string path = At("world.bodies", i);
     if (w.FindBody(b.name) != static_cast<int>(i)) out.push_back({path + ".name", "duplicate body '" + b.name + "'"});
     const int want = b.shape == sim::BodySpec::Shape::kBox ? 3 : b.shape == sim::BodySpec::Shape::kCylinder ? 2 : 1;
     for (int k = 0; k < want; ++k)
-      if (!Positive(b.size[k])) out.push_back({At(path + ".size", k), "must be > 0, got " + Str(b.size[k])});
-    if (!(std::isfinite(b.mass) && b.mass >= 0))
-      out.push_back({path + ".mass", "mass must be >= 0 (0: static), got " + Str(b.mass)});
+      if (!Within(b.size[k], SceneLimits::kSizeMin, SceneLimits::kSizeMax))
+        out.push_back({At(path + ".size", k),
+                       "must be " + Range(SceneLimits::kSizeMin, SceneLimits::kSizeMax) + " m, got " + Str(b.size[k])});
+    if (!(b.mass == 0 || Within(b.mass, SceneLimits::kMassMin, SceneLimits::kMassMax)))
+      out.push_back({path + ".mass", "mass must be 0 (static) or " + Range(SceneLimits::kMassMin, SceneLimits::kMassMax) +
+                                         " kg, got " + Str(b.mass)});
     if (!b.position.allFinite() || !std::isfinite(b.yaw)) out.push_back({path, "position and yaw must be finite numbers"});
+    else if (!AllWithin(b.position, SceneLimits::kWorldExtent))
+      out.push_back({path + ".position", "each coordinate must be within +-" + Str(SceneLimits::kWorldExtent) + " m, got " +
+                                             Str(sim::Vector(b.position))});
+    else if (!Within(b.yaw, -SceneLimits::kYawMax, SceneLimits::kYawMax))
+      out.push_back({path + ".yaw", "must be " + Range(-SceneLimits::kYawMax, SceneLimits::kYawMax) + " rad, got " + Str(b.yaw)});
     CheckColour(b.colour, path + ".colour", out);
-    if (!(std::isfinite(b.friction) && b.friction >= 0))
-      out.push_back({path + ".friction", "must be >= 0, got " + Str(b.friction)});
+    if (!Within(b.friction, 0, SceneLimits::kFrictionMax))
+      out.push_back({path + ".friction", "must be " + Range(0, SceneLimits::kFrictionMax) + ", got " + Str(b.friction)});
     if (!(b.restitution >= 0 && b.restitution <= 1))
       out.push_back({path + ".restitution", "must be in [0, 1], got " + Str(b.restitution)});
   }
@@ -252,12 +277,21 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
       if (!(w.bodies[j.child].mass > 0)) out.push_back({path + ".child", "the child of a joint must have mass > 0"});
     }
     if (!j.anchor.allFinite()) out.push_back({path + ".anchor", "must be finite numbers"});
+    else if (!AllWithin(j.anchor, SceneLimits::kWorldExtent))
+      out.push_back({path + ".anchor", "each coordinate must be within +-" + Str(SceneLimits::kWorldExtent) + " m, got " +
+                                           Str(sim::Vector(j.anchor))});
     if (!j.axis.allFinite() || j.axis.norm() < 1e-12) out.push_back({path + ".axis", "the axis must not be zero"});
     if (std::isnan(j.lower) || std::isnan(j.upper) || j.lower >= j.upper)
       out.push_back({path + ".limits", "inverted or empty limits [" + Str(j.lower) + ", " + Str(j.upper) + "]"});
+    else if (!Within(j.lower, -SceneLimits::kJointLimitMax, SceneLimits::kJointLimitMax) ||
+             !Within(j.upper, -SceneLimits::kJointLimitMax, SceneLimits::kJointLimitMax))
+      out.push_back({path + ".limits", "limits [" + Str(j.lower) + ", " + Str(j.upper) + "] must be within +-" +
+                                           Str(SceneLimits::kJointLimitMax)});
     if (!InRange(j.motor.input, ha.inputs.size()))
       out.push_back({path + ".motor.input", UnknownIndex("input", j.motor.input, ha.inputs.size())});
-    if (!Positive(j.motor.max_force)) out.push_back({path + ".motor.max_force", "must be > 0, got " + Str(j.motor.max_force)});
+    if (!(j.motor.max_force > 0 && j.motor.max_force <= SceneLimits::kForceMax))
+      out.push_back({path + ".motor.max_force",
+                     "must be in (0, " + Str(SceneLimits::kForceMax) + "] N or N m, got " + Str(j.motor.max_force)});
     if (!(j.motor.gain > 0 && j.motor.gain <= 100))
       out.push_back({path + ".motor.gain", "must be in (0, 100], got " + Str(j.motor.gain)});
     else if (j.motor.gain != 1 && j.motor.mode != sim::MotorSpec::Mode::kVelocity)
@@ -284,6 +318,8 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
   }
   if (!w.camera_eye.allFinite() || !w.camera_target.allFinite())
     out.push_back({"world.camera", "eye and target must be finite numbers"});
+  else if (!AllWithin(w.camera_eye, SceneLimits::kWorldExtent) || !AllWithin(w.camera_target, SceneLimits::kWorldExtent))
+    out.push_back({"world.camera", "eye and target coordinates must be within +-" + Str(SceneLimits::kWorldExtent) + " m"});
   if (!Positive(w.camera_fov)) out.push_back({"world.camera.fov", "must be > 0, got " + Str(w.camera_fov)});
   else if (w.camera_fov >= 180) out.push_back({"world.camera.fov", "must be < 180 degrees"});
   // Bodies named by reset actions must exist.
@@ -301,13 +337,29 @@ void CheckLearning(const SceneSpec& spec, Issues& out) {
   for (const auto& [name, config] : spec.configs) {
     try {
       config.Validate();
+    } catch (const learning::SettingError& e) {
+      out.push_back({"learning." + name + "." + e.setting(), e.what()});  // as a file's per-configuration section
+      continue;
     } catch (const std::invalid_argument& e) {
       out.push_back({"learning." + name, e.what()});
+      continue;
     }
+    const std::string steps = PhysicsBudgetIssue(spec.world, config);
+    // At the section's time_step (a file sets it for both configurations there).
+    if (!steps.empty()) out.push_back({"learning.time_step", steps + " (configuration '" + name + "')"});
   }
 }
 
 }  // namespace
+
+std::string PhysicsBudgetIssue(const sim::WorldSpec& world, const learning::LearnerConfig& config) {
+  if (!world.present || !(world.time_step > 0)) return "";
+  const double ratio = config.time_step / world.time_step;
+  if (ratio <= SceneLimits::kPhysicsStepsPerControl) return "";
+  return "time_step = " + Str(config.time_step) + " s is " + Str(ratio) + " physics steps of world.time_step = " +
+         Str(world.time_step) + " s per control step, more than the " + Str(SceneLimits::kPhysicsStepsPerControl) +
+         " allowed";
+}
 
 std::vector<ValidationIssue> ValidateBox(const sim::Box& box, const std::vector<sim::StateVariable>& variables,
                                          const std::string& path) {

@@ -54,10 +54,28 @@ std::string YamlContext::VariableName(int index) const {
   return "?";
 }
 
+namespace {
+// An explicit tag: anything but "?" (plain or untagged) and "!" (quoted).
+bool IsTagged(const YAML::Node& node) {
+  if (!node) return false;
+  const std::string& tag = node.Tag();
+  return !tag.empty() && tag != "?" && tag != "!";
+}
+}  // namespace
+
 Field::Field(YAML::Node node, std::string path, YamlContext* context, int line)
     : node_(std::move(node)), path_(std::move(path)), context_(context), line_(line) {
   if (node_ && node_.Mark().line >= 0) line_ = node_.Mark().line + 1;
   context_->Record(path_, line_);
+  // "?" (plain or untagged) and "!" (quoted) are the only tags of the plain core
+  // schema; an explicit one (`!!null b`, `!!binary u`) would be read as its text and
+  // its meaning silently dropped.
+  if (IsTagged(node_)) {
+    const std::string& tag = node_.Tag();
+    const std::string core = "tag:yaml.org,2002:";
+    const std::string shown = tag.compare(0, core.size(), core) == 0 ? "!!" + tag.substr(core.size()) : tag;
+    Fail("YAML tag '" + shown + "' is not accepted; write the plain value");
+  }
 }
 
 Field Field::Child(const std::string& key) const {
@@ -88,6 +106,7 @@ std::vector<std::pair<YAML::Node, std::string>> Field::CheckedKeys() const {
           .Fail("a key must be a plain name, got " +
                 std::string(item.first.IsSequence() ? "a list" : item.first.IsMap() ? "a mapping" : "nothing"));
     const std::string& key = item.first.Scalar();
+    if (IsTagged(item.first)) Field(item.first, Join(key), context_, line_);  // refuses it (Field records no line first)
     // yaml-cpp keeps every entry but a lookup finds only the first: a repeated key
     // would silently lose its later values.
     if (!seen.insert(key).second) Field(item.first, Join(key), context_, line_).Fail("repeated key '" + key + "'");

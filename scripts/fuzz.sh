@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, in build-fuzz with clang) and runs each for a
 # bounded time on a copy of its seed corpus (fuzz/corpus/<target>/). Any crash, leak,
-# timeout (> 5 s for one input), out-of-memory (> 2 GiB) or sanitizer report fails,
+# timeout (> 5 s for one input, 20 s for fuzz_solve's bounded solve), out-of-memory (> 2 GiB) or sanitizer report fails,
 # and the input is kept in build-fuzz/findings/<target>/.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
 # Prints one line per target: executions, executions/s, seconds, corpus size.
@@ -16,7 +16,9 @@ if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
   echo "usage: scripts/fuzz.sh [SECONDS_PER_TARGET]  (a whole number >= 1, got '$seconds')" >&2
   exit 2
 fi
-read -r -a targets <<<"${FUZZ_TARGETS:-fuzz_scene fuzz_expression fuzz_run_files}"
+read -r -a targets <<<"${FUZZ_TARGETS:-fuzz_scene fuzz_solve fuzz_expression fuzz_run_files}"
+# fuzz_solve reads scene files too: fuzz_scene's seed corpus and dictionary.
+inputs_of() { if [ "$1" = fuzz_solve ]; then echo fuzz_scene; else echo "$1"; fi; }
 runs_option=()
 [ -n "${FUZZ_RUNS:-}" ] && runs_option=(-runs="$FUZZ_RUNS")
 [ -n "${FUZZ_MAX_LEN:-}" ] && runs_option+=(-max_len="$FUZZ_MAX_LEN")
@@ -32,14 +34,17 @@ status=0
 printf '%-16s %12s %9s %8s %8s\n' target executions exec/s seconds corpus
 for t in "${targets[@]}"; do
   mkdir -p "$work/$t/corpus" "$work/$t/artifacts"
-  cp fuzz/corpus/"$t"/* "$work/$t/corpus/"
+  cp fuzz/corpus/"$(inputs_of "$t")"/* "$work/$t/corpus/"
   dict=()
-  [ -f "fuzz/$t.dict" ] && dict=(-dict="fuzz/$t.dict")
+  [ -f "fuzz/$(inputs_of "$t").dict" ] && dict=(-dict="fuzz/$(inputs_of "$t").dict")
+  # fuzz_solve runs a (bounded) solve per input: a longer limit for one input.
+  limit=5
+  [ "$t" = fuzz_solve ] && limit=20
   start=$(date +%s)
   set +e
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0:quarantine_size_mb=64 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
-    "build-fuzz/fuzz/$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 "${runs_option[@]}" \
+    "build-fuzz/fuzz/$t" -max_total_time="$seconds" -timeout="$limit" -rss_limit_mb=2048 -print_final_stats=1 "${runs_option[@]}" \
     -artifact_prefix="$work/$t/artifacts/" "${dict[@]}" "$work/$t/corpus" >"$work/$t/log" 2>&1
   rc=$?
   set -e

@@ -8,7 +8,8 @@ add_library(anticipate_sim
   world.cpp
   observables.cpp
   kinematic_tree.cpp
-  crosscheck.cpp)
+  crosscheck.cpp
+  names.cpp)
 target_include_directories(anticipate_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(anticipate_sim PUBLIC Eigen3::Eigen)
 

@@ -4,6 +4,7 @@
 
 #include "sim/analytic_plant.h"
 #include "sim/bullet_plant.h"
+#include "sim/names.h"
 
 namespace anticipate::sim {
 namespace {
@@ -32,7 +33,8 @@ const std::vector<Backend>& Backends() {
 const Backend& Find(std::string_view name) {
   for (const Backend& b : Backends())
     if (b.name == name) return b;
-  throw std::invalid_argument("unknown backend '" + std::string(name) + "' (available: " + PlantNameList() + ")");
+  throw std::invalid_argument("unknown backend '" + std::string(name) + "'" + DidYouMean(std::string(name), PlantNames()) +
+                              " (available: " + PlantNameList() + ")");
 }
 
 }  // namespace
@@ -41,7 +43,7 @@ std::unique_ptr<Plant> MakePlant(std::string_view name, const HybridAutomaton& a
   const Backend& backend = Find(name);
   if (backend.needs_world && !world.present)
     throw std::invalid_argument("backend '" + backend.name + "' needs a physics world, and scene '" + automaton.name +
-                                "' has no world: section");
+                                "' has no world: section (--backend analytic simulates its flows alone)");
   return backend.make(automaton, world);
 }
 

@@ -7,6 +7,7 @@ const char* ToString(RolloutEnd end) {
     case RolloutEnd::kReached: return "reached";
     case RolloutEnd::kLeftInvariant: return "left invariant";
     case RolloutEnd::kTimeOut: return "time out";
+    case RolloutEnd::kNonFinite: return "non-finite state";
   }
   return "?";
 }

@@ -3,7 +3,9 @@
 // control law until a goal predicate holds, the invariant is left, or time runs out.
 // The learner's trials (learning/td_learner.cpp) are rollouts with a per-step hook
 // doing the TD update. A template, not std::function, because it is the hot loop.
+#include <atomic>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "sim/plant.h"
@@ -12,8 +14,10 @@
 namespace anticipate::sim {
 
 // How a rollout ended. The learner's trial outcomes are these too.
-enum class RolloutEnd { kReached, kLeftInvariant, kTimeOut };
-const char* ToString(RolloutEnd end);  // "reached", "left invariant", "time out"
+// kNonFinite: the plant's state after a step was not finite (a diverged physics
+// world); the rollout stops before that state and records nothing of it.
+enum class RolloutEnd { kReached, kLeftInvariant, kTimeOut, kNonFinite };
+const char* ToString(RolloutEnd end);  // "reached", "left invariant", "time out", "non-finite state"
 
 struct RolloutOptions {
   double time_step = 0.01;        // s, one plant Step each
@@ -21,13 +25,23 @@ struct RolloutOptions {
   double invariant_margin = 1e-9; // state units the state may be outside the invariant
   double time_offset = 0;         // s, added to recorded times
   std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
+  // Not owned; read before every step. A caller's stop request (a signal, Ctrl-C in
+  // Python) so that a long trial does not run to its end first.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// Thrown by Rollout when options.stop reads true: the rollout is abandoned and so is
+// whatever ran it (a trial, a solve, a sweep); nothing partial is to be used.
+class Stopped : public std::runtime_error {
+ public:
+  Stopped() : std::runtime_error("stopped on request") {}
 };
 
 struct RolloutResult {
   RolloutEnd end = RolloutEnd::kTimeOut;
   double seconds = 0;  // simulated
   long steps = 0;      // plant steps
-  Vector state;        // last state (before any reset)
+  Vector state;        // last state (before any reset); the last finite one after kNonFinite
 };
 
 // Starts `plant` in `location` at x0 (SetState) and steps it. `control(x)` returns the
@@ -36,6 +50,7 @@ struct RolloutResult {
 // called (left: not reached and outside the invariant). A start where `reached` holds
 // ends at once with zero steps and nothing recorded. With options.record, every
 // state before a step is recorded with its input, plus the last state with u = 0.
+// Throws Stopped before a step when *options.stop is true.
 template <class Control, class Reached, class OnStep>
 RolloutResult Rollout(Plant& plant, int location, const Vector& x0, const Polytope& invariant, int input_dimension,
                       Control&& control, Reached&& reached, OnStep&& on_step, const RolloutOptions& options) {
@@ -50,12 +65,17 @@ RolloutResult Rollout(Plant& plant, int location, const Vector& x0, const Polyto
   const double dt = options.time_step;
   const long max_steps = std::lround(std::ceil(options.max_seconds / dt - 1e-9));
   for (long k = 0; k < max_steps; ++k) {
+    if (options.stop && options.stop->load(std::memory_order_relaxed)) throw Stopped();
     const Vector u = control(x);
     if (options.record) options.record->push_back({options.time_offset + k * dt, location, x, u});
     plant.Step(u, dt);
     const Vector next = plant.State();
     ++result.steps;
     result.seconds += dt;
+    if (!next.allFinite()) {  // NaN would poison the learner and every output
+      result.end = RolloutEnd::kNonFinite;
+      break;
+    }
     const bool at_goal = reached(next);
     const bool left = !at_goal && !invariant.Contains(next, options.invariant_margin);
     on_step(x, u, next, at_goal, left);
@@ -65,6 +85,7 @@ RolloutResult Rollout(Plant& plant, int location, const Vector& x0, const Polyto
       break;
     }
   }
+  // (kNonFinite leaves x at the last finite state: that is what is recorded and returned.)
   if (options.record)
     options.record->push_back({options.time_offset + result.seconds, location, x, Vector::Zero(input_dimension)});
   result.state = x;

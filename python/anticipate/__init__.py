@@ -7,7 +7,7 @@
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
     summary, trajectory = anticipate.solve(scene, seed=1)
 
-See README.md, section "Python".
+See docs/python.md.
 """
 import json as _json
 
@@ -16,9 +16,12 @@ from ._anticipate import Scene, backends, family_names, load_scene, load_scene_t
 from ._anticipate import _plant_step_rate  # noqa: F401  (bench/python_throughput.py)
 from .checker import check_env
 from .env import Env, SubtaskEnv
+from .vector import AutoresetMode, VectorEnv
+from .registry import env_ids, make, make_vec
+from . import dataset
 from . import spaces
 
-__all__ = ["Scene", "Env", "SubtaskEnv", "load_scene", "load_scene_text", "family", "family_names", "solve", "backends", "check_env", "spaces",
+__all__ = ["Scene", "Env", "SubtaskEnv", "VectorEnv", "AutoresetMode", "make", "make_vec", "env_ids", "dataset", "load_scene", "load_scene_text", "family", "family_names", "solve", "backends", "check_env", "spaces",
            "write_png"]
 
 
@@ -40,14 +43,18 @@ def _setting_text(name, value):
     raise ValueError(f"solve: setting {name!r} must be a bool, number or string, got {type(value).__name__}")
 
 
-def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=False, threads=1):
+def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=False, threads=1, progress=None):
     """Runs the hierarchical learner (as `anticipate solve`) and returns (summary,
     trajectory): summary.json as a dict, and the final execution as numpy arrays
     {"t": (N,), "location": (N,), "x": (N, n), "u": (N, m)}. With trace=True a third
     item, trace.jsonl's text. Releases the GIL while it runs. `set`: learner settings
     over the configuration ({"trials": 20, "model_prior": False}); bad names or values
     raise ValueError. `threads`: learning trials of a batch run at once where the setting
-    parallel_batches is on (as `solve --threads`; the result is the same for any number)."""
+    parallel_batches is on (as `solve --threads`; the result is the same for any number).
+    `progress`: called after every trial and rollout with a dict (iteration, max_iterations,
+    subtask, subtasks, edge, trials, steps, sim_seconds); an exception it raises stops the
+    run and propagates. Ctrl-C raises KeyboardInterrupt within a control step (or one LP
+    of the route check)."""
     if isinstance(scene, str):
         scene = load_scene(scene)
     if int(seed) != seed or seed < 0:
@@ -55,6 +62,7 @@ def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=Fal
     if isinstance(threads, bool) or int(threads) != threads or not 1 <= threads <= 256:
         raise ValueError(f"solve: threads must be an integer in 1..256, got {threads!r}")
     overrides = [(str(k), _setting_text(k, v)) for k, v in (set or {}).items()]
-    summary, trajectory, trace_text = _anticipate._solve(scene, int(seed), backend, config, overrides, int(threads))
+    summary, trajectory, trace_text = _anticipate._solve(scene, int(seed), backend, config, overrides, int(threads),
+                                                       progress)
     summary = _json.loads(summary)
     return (summary, trajectory, trace_text) if trace else (summary, trajectory)

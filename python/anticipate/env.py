@@ -1,4 +1,4 @@
-"""Gymnasium-shaped environments on a scene's hybrid automaton (README "Python").
+"""Gymnasium-shaped environments on a scene's hybrid automaton (docs/python.md).
 
 Observation: {"x": float64 array (n,), the continuous state in state units,
               "location": int, the automaton location index}.
@@ -13,7 +13,14 @@ Reward: the paper's r(x, u) (learning::Reward) times the time step, at the state
     subtask's guard (SubtaskEnv; env.target).
 Episodes end: terminated when the final set (Env) or the guard (SubtaskEnv) is
     reached (info["success"]), or the state leaves the location's invariant
-    (info["left_invariant"]); truncated at time_limit seconds.
+    (info["left_invariant"]); truncated at time_limit seconds. "Leaves" is measured
+    the same way on both backends (invariant_exit="model", the default): the observed
+    state is outside, or the location's flow from the step's observed start state
+    under the step's input leaves it (info["held"]: a Bullet joint limit held the arm
+    at the boundary; on the analytic backend this is its own step). invariant_exit=
+    "observed" checks the observed state alone (docs/python.md).
+reset(options={"state": x}) checks x against the location's invariant (ValueError
+    naming the coordinate, its value and the bounds).
 """
 import numpy as np
 
@@ -40,7 +47,8 @@ class Env(_Base):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, scene, backend="bullet", location=None, render_mode=None, *, transition=None, target=None,
-                 time_step=0.0, time_limit=0.0, random_start=None, seed=0, width=640, height=480, config="default"):
+                 time_step=0.0, time_limit=0.0, random_start=None, seed=0, width=640, height=480, config="default",
+                 invariant_exit="model"):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         if location is None and transition is not None:
@@ -52,7 +60,7 @@ class Env(_Base):
         self.backend = backend
         self._core = _anticipate.EnvCore(
             self.scene, backend, -1 if location is None else int(location), -1 if transition is None else int(transition),
-            target, float(time_step), float(time_limit), random_start, int(seed), int(width), int(height), config)
+            target, float(time_step), float(time_limit), random_start, int(seed), int(width), int(height), config, invariant_exit)
         core = self._core
         self.action_space = make_box(core.action_low, core.action_high, np.float64, seed)
         self.observation_space = make_dict({
@@ -61,6 +69,8 @@ class Env(_Base):
         self.time_step = core.time_step
         self.time_limit = core.time_limit
         self.target = core.target
+        self.config = config
+        self.invariant_exit = invariant_exit
         self.location = None if location is None else int(location)
         self.transition = None if core.transition < 0 else core.transition
 

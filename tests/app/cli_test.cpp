@@ -48,6 +48,18 @@ TEST(Cli, BadInputGivesAClearErrorAndNonZeroExit) {
   EXPECT_NE(run.output.find("missing the SCENE argument"), std::string::npos) << run.output;
 }
 
+TEST(Cli, AnInvalidCombinationOfSettingsIsRefusedWithExit2) {
+  // measured_margins acts only under sequence_subgoals (off in the paper's preset).
+  const CommandRun run = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --config paper --set measured_margins=true -q");
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_NE(run.output.find("'measured_margins' = true needs 'sequence_subgoals' = true"), std::string::npos)
+      << run.output;
+  // Turning the switch off takes what is nested under it along (a solve, not a refusal).
+  const CommandRun off = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --backend analytic --set model_prior=false "
+                                    "--set max_iterations=1 --set trials=1 --set max_trials=1 -q");
+  EXPECT_TRUE(off.code == 0 || off.code == 3) << off.output;
+}
+
 TEST(Cli, EveryCommandHasHelp) {
   for (const char* command : {"check", "plan", "solve"}) {
     const CommandRun run = Anticipate(std::string(command) + " --help");
@@ -151,12 +163,18 @@ TEST(Cli, CrosscheckReportsEveryLocationWithinTolerance) {
 }
 
 TEST(Cli, SolveWithoutAWorldCannotUseBullet) {
-  const CommandRun run = Anticipate("solve " + std::string(ANTICIPATE_SOURCE_DIR) + "/tests/scenes/good_tiny.yaml");
+  const CommandRun run =
+      Anticipate("solve " + std::string(ANTICIPATE_SOURCE_DIR) + "/tests/scenes/good_tiny.yaml --backend bullet");
   EXPECT_EQ(run.code, 1);
-  EXPECT_NE(run.output.find("has no world: section"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("has no world: section (--backend analytic"), std::string::npos) << run.output;
   const CommandRun analytic =
       Anticipate("solve " + std::string(ANTICIPATE_SOURCE_DIR) + "/tests/scenes/good_tiny.yaml --backend analytic -q");
   EXPECT_NE(analytic.output.find("SOLVED"), std::string::npos) << analytic.output;
+  // Without --backend, a scene without a world runs on the one backend that can.
+  const CommandRun chosen = Anticipate("solve " + std::string(ANTICIPATE_SOURCE_DIR) + "/tests/scenes/good_tiny.yaml");
+  EXPECT_EQ(chosen.code, 0) << chosen.output;
+  EXPECT_NE(chosen.output.find("has no world: section; using --backend analytic"), std::string::npos) << chosen.output;
+  EXPECT_NE(chosen.output.find("backend analytic"), std::string::npos) << chosen.output;
 }
 
 }  // namespace

@@ -91,4 +91,50 @@ inline std::string ReadFile(const std::string& path) {
   return text;
 }
 
+// A run folder's name, unique to this test process and normalised (it marks the
+// processes: ffmpeg's command line names the run's staging folder beside it), with
+// whatever an earlier process of the same pid left under that name removed.
+inline std::string FreshRunFolder(const std::string& suite, const std::string& name) {
+  namespace fs = std::filesystem;
+  const std::string dir =
+      fs::path(::testing::TempDir() + "/anticipate_" + suite + "_" + name + "_" + std::to_string(getpid())).lexically_normal();
+  const std::string base = fs::path(dir).filename().string();
+  std::vector<fs::path> old;
+  for (const auto& entry : fs::directory_iterator(fs::path(dir).parent_path()))
+    if (entry.path().filename().string().rfind(base, 0) == 0) old.push_back(entry.path());
+  for (const auto& path : old) fs::remove_all(path);
+  return dir;
+}
+
+// Temporaries inside the run folder `dir`, and what runs leave beside it (names that
+// start with dir's name and a dot: lock, staging, set-aside folders).
+inline std::vector<std::string> Leftovers(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  if (fs::exists(dir))
+    for (const auto& entry : fs::recursive_directory_iterator(dir))
+      if (entry.path().filename().string().find(".tmp") != std::string::npos) out.push_back(entry.path().string());
+  const std::string base = fs::path(dir).filename().string();
+  for (const auto& entry : fs::directory_iterator(fs::path(dir).parent_path())) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(base + ".", 0) == 0) out.push_back(entry.path().string());
+  }
+  return out;
+}
+
+// Processes other than this one whose command line contains `marker` (ffmpeg and
+// gnuplot name the staging folder).
+inline std::vector<int> ProcessesWith(const std::string& marker) {
+  std::vector<int> out;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = ReadFile(entry.path().string() + "/cmdline");
+    for (char& c : cmdline)
+      if (c == '\0') c = ' ';
+    if (cmdline.find(marker) != std::string::npos && std::stoi(name) != getpid()) out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
 }  // namespace anticipate::testing

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using anticipate::testing::Anticipate;
 using anticipate::testing::CommandRun;
+using anticipate::testing::Leftovers;
+using anticipate::testing::ProcessesWith;
 using anticipate::testing::ReadFile;
 using anticipate::testing::Shell;
 using anticipate::testing::StartAnticipate;
@@ -32,19 +35,7 @@ const std::string kSource = ANTICIPATE_SOURCE_DIR;
 const std::string kScene = kSource + "/scenes/paper_arm2dof.yaml";
 const std::string kBinary = ANTICIPATE_BINARY;
 
-// A fresh folder name, unique to this test process: it also marks the processes
-// (ffmpeg's command line names the run's staging folder beside it).
-std::string Fresh(const std::string& name) {
-  // Normalised: the marker must match the paths the program prints and passes on.
-  const std::string dir =
-      fs::path(::testing::TempDir() + "/anticipate_outputs_" + name + "_" + std::to_string(getpid())).lexically_normal();
-  const std::string base = fs::path(dir).filename().string();
-  std::vector<fs::path> old;
-  for (const auto& entry : fs::directory_iterator(fs::path(dir).parent_path()))
-    if (entry.path().filename().string().rfind(base, 0) == 0) old.push_back(entry.path());
-  for (const auto& path : old) fs::remove_all(path);
-  return dir;
-}
+std::string Fresh(const std::string& name) { return anticipate::testing::FreshRunFolder("outputs", name); }
 
 // A short run with small frames and a video (0.4 s here, 1.4 s in the sanitizer
 // build); `slow`: without early stopping the learning takes most of a second (6 s
@@ -114,36 +105,6 @@ int CompleteRunSeed(const std::string& dir) {
   return seed;
 }
 
-// Temporaries inside the folder, and what runs leave beside it.
-std::vector<std::string> Leftovers(const std::string& dir) {
-  std::vector<std::string> out;
-  if (fs::exists(dir))
-    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name.find(".tmp") != std::string::npos) out.push_back(entry.path().string());
-    }
-  const std::string base = fs::path(dir).filename().string();
-  for (const auto& entry : fs::directory_iterator(fs::path(dir).parent_path())) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(base + ".", 0) == 0) out.push_back(entry.path().string());
-  }
-  return out;
-}
-
-// Processes (other than this one) whose command line contains `marker`.
-std::vector<int> ProcessesWith(const std::string& marker) {
-  std::vector<int> out;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline = ReadFile(entry.path().string() + "/cmdline");
-    for (char& c : cmdline)
-      if (c == '\0') c = ' ';
-    if (cmdline.find(marker) != std::string::npos && std::stoi(name) != getpid()) out.push_back(std::stoi(name));
-  }
-  return out;
-}
-
 // Polls `ready` every 10 ms for up to `seconds`.
 template <class F>
 bool WaitUntil(F ready, double seconds) {
@@ -198,7 +159,7 @@ TEST(Outputs, ASecondRunIntoTheSameFolderIsRefused) {
   ASSERT_EQ(WaitExit(StartAnticipate(RunArgs(dir, 1), dir + "-log")), 0) << ReadFile(dir + "-log");
   const pid_t first = StartAnticipate(RunArgs(dir, 2, true), dir + "-log");
   // Held still once it holds the lock, so that the second run surely overlaps it.
-  if (!WaitUntil([&] { return ReadFile(dir + ".lock") == std::to_string(first) + "\n"; }, 30)) {
+  if (!WaitUntil([&] { return ReadFile(dir + ".lock").rfind(std::to_string(first) + "\n", 0) == 0; }, 30)) {
     kill(first, SIGKILL);
     WaitExit(first);
     FAIL() << "the run never took the lock\n" << ReadFile(dir + "-log");
@@ -230,12 +191,20 @@ TEST(Outputs, WhatADeadRunLeftIsClearedAndOtherFilesAreKept) {
   const std::string dir = Fresh("stale");
   ASSERT_EQ(WaitExit(StartAnticipate(RunArgs(dir, 1), dir + "-log")), 0) << ReadFile(dir + "-log");
   std::ofstream(dir + "/notes.txt") << "mine\n";
-  // A run killed inside the fallback swap (DIR moved aside), its lock file and its
-  // staging folder with a temporary in it: all from pids that are gone.
-  fs::rename(dir, dir + ".old-999999998");
-  std::ofstream(dir + ".lock") << "999999999\n";
-  fs::create_directories(dir + ".staging-999999999/frames");
-  std::ofstream(dir + ".staging-999999999/frames/000000.png.tmp") << "torn";
+  // A run killed inside the fallback swap (DIR moved aside) with a staging folder
+  // holding a temporary, as it records them: its lock file names both (the staging
+  // folder with the token inside it, the aside by its inode). All from pids that are gone.
+  const std::string base = fs::path(dir).filename().string();
+  const std::string aside = dir + ".old-999999998-00000000000000ab", staging = dir + ".staging-999999999-00000000000000cd";
+  fs::rename(dir, aside);
+  struct stat st;
+  ASSERT_EQ(::stat(aside.c_str(), &st), 0);
+  std::ofstream(dir + ".lock") << "999999999\nstaging " << base << ".staging-999999999-00000000000000cd 00000000000000cd\n"
+                               << "aside " << base << ".old-999999998-00000000000000ab " << st.st_dev << " " << st.st_ino
+                               << "\n";
+  fs::create_directories(staging + "/frames");
+  std::ofstream(staging + "/.anticipate-staging") << "00000000000000cd\n";
+  std::ofstream(staging + "/frames/000000.png.tmp") << "torn";
   const CommandRun run = Anticipate(Joined(RunArgs(dir, 2)));
   ASSERT_EQ(run.code, 0) << run.output;
   EXPECT_EQ(CompleteRunSeed(dir), 2);
@@ -243,6 +212,47 @@ TEST(Outputs, WhatADeadRunLeftIsClearedAndOtherFilesAreKept) {
   EXPECT_EQ(Leftovers(dir), std::vector<std::string>{});
   fs::remove_all(dir);
   fs::remove(dir + "-log");
+}
+
+// Issue 26: a run into `--out out` deleted the user's `out.old-1` and `out.staging-2024`
+// beside it (every name of the pattern was taken for a dead run's leftover), and with
+// `out` absent renamed `out.old-1` to `out` and replaced its files.
+TEST(Outputs, FoldersOfSimilarNamesBesideTheRunAreTheUsersAndStay) {
+  const std::string dir = Fresh("similar");
+  const std::vector<std::string> users = {dir + ".old-1", dir + ".staging-2024", dir + ".staging-" + std::to_string(getpid())};
+  const auto make_users = [&] {
+    for (const auto& u : users) {
+      fs::create_directories(u);
+      std::ofstream(u + "/keep.txt") << u << "\n";
+    }
+  };
+  const auto users_intact = [&] {
+    for (const auto& u : users) EXPECT_EQ(ReadFile(u + "/keep.txt"), u + "\n") << u << " was touched";
+  };
+  // `out` absent: a new run, not out.old-1 restored and overwritten.
+  make_users();
+  std::ofstream(dir + ".lock") << "999999999\n";  // a stale lock of a run that recorded nothing
+  CommandRun run = Anticipate(Joined(RunArgs(dir, 1)));
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_EQ(CompleteRunSeed(dir), 1);
+  EXPECT_FALSE(fs::exists(dir + "/keep.txt")) << "a user's folder became the run";
+  users_intact();
+  // `out` present: replaced, the user's folders beside it untouched.
+  run = Anticipate(Joined(RunArgs(dir, 2)));
+  ASSERT_EQ(run.code, 0) << run.output;
+  EXPECT_EQ(CompleteRunSeed(dir), 2);
+  users_intact();
+  // Nothing of the runs' own is left beside it.
+  std::vector<std::string> beside;
+  for (const auto& entry : fs::directory_iterator(fs::path(dir).parent_path()))
+    if (entry.path().filename().string().rfind(fs::path(dir).filename().string() + ".", 0) == 0)
+      beside.push_back(entry.path().string());
+  std::sort(beside.begin(), beside.end());
+  std::vector<std::string> expected = users;
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(beside, expected);
+  for (const auto& u : users) fs::remove_all(u);
+  fs::remove_all(dir);
 }
 
 TEST(Outputs, AFileThatCannotBeWrittenWhollyKeepsTheEarlierRun) {

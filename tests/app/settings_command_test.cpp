@@ -1,4 +1,4 @@
-// `anticipate settings` prints the table README.md shows, so the two cannot diverge.
+// `anticipate settings` prints the table docs/deviations.md shows, so the two cannot diverge.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -10,7 +10,7 @@
 
 namespace {
 
-TEST(SettingsCommand, ReadmeHasTheTableVerbatim) {
+TEST(SettingsCommand, DeviationsDocHasTheTableVerbatim) {
   FILE* pipe = popen((std::string(ANTICIPATE_BINARY) + " settings").c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string table;
@@ -21,12 +21,12 @@ TEST(SettingsCommand, ReadmeHasTheTableVerbatim) {
   ASSERT_NE(table.find("| setting | paper | default | what |"), std::string::npos) << table;
   ASSERT_NE(table.find("| `eta` |"), std::string::npos) << table;
 
-  std::ifstream in(std::string(ANTICIPATE_SOURCE_DIR) + "/README.md");
+  std::ifstream in(std::string(ANTICIPATE_SOURCE_DIR) + "/docs/deviations.md");
   ASSERT_TRUE(in);
-  std::stringstream readme;
-  readme << in.rdbuf();
-  EXPECT_NE(readme.str().find(table), std::string::npos)
-      << "README.md's \"Learner settings\" table differs from `anticipate settings`; paste its output:\n" << table;
+  std::stringstream doc;
+  doc << in.rdbuf();
+  EXPECT_NE(doc.str().find(table), std::string::npos)
+      << "docs/deviations.md's \"Learner settings\" table differs from `anticipate settings`; paste its output:\n" << table;
 }
 
 }  // namespace

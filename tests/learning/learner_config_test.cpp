@@ -149,3 +149,43 @@ TEST(LearnerSettings, MarkdownTableHasOneRowPerSetting) {
 
 }  // namespace
 }  // namespace anticipate::learning
+
+namespace anticipate::learning {
+namespace {
+
+TEST(SettingDependencies, ADependentSwitchFollowsTheSwitchItNeeds) {
+  LearnerConfig c = DefaultConfig();  // both dependents on, under their switches
+  SetSetting(c, "model_prior", "false");
+  SetSetting(c, "sequence_subgoals", "false");
+  ApplyDependencies(c, {"model_prior", "sequence_subgoals"});
+  EXPECT_FALSE(c.moving_targets);    // nested under model_prior: off with it
+  EXPECT_FALSE(c.measured_margins);  // nested under sequence_subgoals
+  LearnerConfig on = DefaultConfig();
+  ApplyDependencies(on, {});
+  EXPECT_TRUE(on.moving_targets);
+  EXPECT_TRUE(on.measured_margins);
+}
+
+TEST(SettingDependencies, WritingAnInvalidCombinationIsRefusedNamingBoth) {
+  LearnerConfig c = PaperConfig();  // sequence_subgoals off
+  SetSetting(c, "measured_margins", "true");
+  try {
+    ApplyDependencies(c, {"measured_margins"});
+    FAIL() << "measured_margins without sequence_subgoals was accepted";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.setting(), "measured_margins");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'measured_margins' = true needs 'sequence_subgoals' = true"), std::string::npos) << what;
+  }
+  for (const SettingDependency& d : SettingDependencies()) {  // every pair names two real bools
+    bool found_setting = false, found_needs = false;
+    for (const Setting& s : Settings(c)) {
+      found_setting |= s.name == d.setting && s.type == "bool";
+      found_needs |= s.name == d.needs && s.type == "bool";
+    }
+    EXPECT_TRUE(found_setting && found_needs) << d.setting << " / " << d.needs;
+  }
+}
+
+}  // namespace
+}  // namespace anticipate::learning

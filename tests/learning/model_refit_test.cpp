@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "learning/subtask_trainer.h"
 #include "learning/td_learner.h"
 #include "learning/value_function.h"
 #include "sim/analytic_plant.h"
@@ -175,7 +176,7 @@ TEST(ModelRefit, TheRefitBoundCarriesWhereTheModelsBoundLosesTheObject) {
     v.SetTarget((Vector(2) << 1.5, 1.5).finished());
     sim::AnalyticPlant plant(truth);
     sim::Rng rng(1);
-    double budget = 1e6;
+    SimBudget budget(1e6);
     const TrainingResult r = TrainSubtask(plant, v, CarryGoal(), model.task.initial_state, config, rng, budget);
     if (!refit) {
       EXPECT_FALSE(r.reached);
@@ -221,7 +222,7 @@ TEST(ModelRefit, ACutThatDoesNotHelpIsUndone) {
   const SubtaskGoal goal{(Vector(2) << 0.8, 0.5).finished(), model.locations[0].InvariantSet(), Vector::Constant(2, 0.01)};
   sim::AnalyticPlant plant(truth);
   sim::Rng rng(1);
-  double budget = 1e6;
+  SimBudget budget(1e6);
   const TrainingResult r = TrainSubtask(plant, v, goal, model.task.initial_state, config, rng, budget);
   EXPECT_FALSE(r.reached);
   ASSERT_EQ(r.curve.size(), 2u);  // the rollout, and the rerun at the cut bound

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "tests/paper_scenes.h"
@@ -223,6 +225,81 @@ TEST(RandomStreams, DifferPerPurposeAndRepeatPerSeed) {
   EXPECT_EQ(first, b());
   EXPECT_NE(first, c());
   EXPECT_NE(first, d());
+}
+
+}  // namespace
+}  // namespace anticipate::learning
+
+namespace anticipate::learning {
+namespace {
+
+// The analytic plant whose state turns NaN at its `bad`-th Step and stays so: as a
+// diverged physics world (issue 26: a ball at y = -1e308 wrote 1,200 rows of -nan).
+class DivergingPlant : public sim::Plant {
+ public:
+  DivergingPlant(const sim::HybridAutomaton& ha, long bad) : inner_(ha), bad_(bad) {}
+  void SetState(int location, const Vector& x) override { inner_.SetState(location, x); }
+  void Step(const Vector& u, double dt) override {
+    inner_.Step(u, dt);
+    if (inner_.Steps() >= bad_) broken_ = true;
+  }
+  Vector State() const override {
+    Vector x = inner_.State();
+    if (broken_) x[0] = std::nan("");
+    return x;
+  }
+  int Location() const override { return inner_.Location(); }
+  bool Take(int transition) override { return inner_.Take(transition); }
+  long Steps() const override { return inner_.Steps(); }
+
+ private:
+  sim::AnalyticPlant inner_;
+  long bad_;
+  bool broken_ = false;
+};
+
+SolveResult SolveDiverging(long bad) {
+  const auto scene = testing::PaperArm2dof();
+  auto ha = std::make_shared<const sim::HybridAutomaton>(scene.automaton);
+  auto sga = std::make_shared<const SubgoalAutomaton>(BuildSubgoalAutomaton(*ha));
+  Run run(ha, sga, scene.Config("default"), 1, std::make_unique<DivergingPlant>(*ha, bad));
+  return run.Solve();
+}
+
+void ExpectFinite(const SolveResult& r) {
+  EXPECT_TRUE(r.final_state.allFinite());
+  EXPECT_TRUE(std::isfinite(r.final_error));
+  for (const auto& p : r.trajectory) {
+    EXPECT_TRUE(p.x.allFinite()) << "t = " << p.t;
+    EXPECT_TRUE(p.u.allFinite()) << "t = " << p.t;
+  }
+  for (const auto& it : r.trace)
+    for (const auto& sub : it.subtasks) EXPECT_TRUE(sub.end.allFinite());
+}
+
+TEST(Run, ANonFiniteStateEndsTheRunNamingStepAndLocation) {
+  // In the first learning trial (the early-stopping rollout is the first thing to step).
+  SolveResult r = SolveDiverging(5);
+  EXPECT_EQ(r.status, SolveStatus::kNonFinite);
+  EXPECT_STREQ(ToString(r.status), "not solved: the state became non-finite");
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_NE(r.infeasible_reason.find("of a trial or rollout of training in location z1, iteration 1"), std::string::npos)
+      << r.infeasible_reason;
+  ASSERT_FALSE(r.trace.empty());
+  ASSERT_FALSE(r.trace.back().subtasks.empty());
+  EXPECT_EQ(r.trace.back().subtasks.back().outcome, SubtaskOutcome::kNonFinite);
+  ExpectFinite(r);
+  // In the last execution, when the trajectory already has rows: none of them is NaN.
+  const SolveResult whole = SolveDiverging(std::numeric_limits<long>::max());
+  ASSERT_TRUE(whole.solved);
+  r = SolveDiverging(whole.sim_steps - 3);
+  EXPECT_EQ(r.status, SolveStatus::kNonFinite) << ToString(r.status);
+  EXPECT_NE(r.infeasible_reason.find("of the execution in location "), std::string::npos) << r.infeasible_reason;
+  EXPECT_FALSE(r.trajectory.empty());
+  ExpectFinite(r);
+  EXPECT_STREQ(ToString(SubtaskOutcome::kNonFinite), "not reached: the state became non-finite");
+  EXPECT_EQ(OutcomeOf(sim::RolloutEnd::kNonFinite), SubtaskOutcome::kNonFinite);
 }
 
 }  // namespace

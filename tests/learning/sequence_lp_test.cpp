@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
 #include <numbers>
 
 #include "learning/route_feasibility.h"
@@ -165,6 +167,69 @@ TEST(RouteFeasibility, ThePaperTaskHasItsRoutesShortestFirst) {
   for (const auto& r : report.feasible_routes) EXPECT_NE(sga.SequenceNames(r.sequence), "s0 s14 sF");
   EXPECT_GT(report.routes_checked, static_cast<int>(report.feasible_routes.size()));
   EXPECT_FALSE(report.truncated);
+}
+
+TEST(RouteFeasibility, SharedPrefixVerdictsGiveEveryRouteItsOwnPlanOrBlock) {
+  // Every simple SGA path of up to 6 edges (in depth-first order, at most 300),
+  // planned with one PrefixVerdicts for all and each on its own: the same verdicts,
+  // blocking steps, reasons and subgoals (bit for bit).
+  for (const char* file : {"paper_arm2dof.yaml", "arm3dof.yaml"}) {
+    const auto scene = scenes::LoadScene(testing::ScenePath(file));
+    const auto& ha = scene->automaton;
+    const auto sga = BuildSubgoalAutomaton(ha);
+    SequenceLpOptions options;
+    options.horizon = scene->Config("default").trial_seconds;
+    std::vector<std::vector<int>> routes;
+    std::vector<int> path = {sga.start()};
+    std::function<void()> walk = [&] {
+      if (routes.size() >= 300) return;
+      if (path.back() == sga.final()) return routes.push_back(path);
+      if (path.size() > 6) return;
+      for (int e : sga.out_edges[path.back()]) {
+        if (std::find(path.begin(), path.end(), sga.edges[e].to) != path.end()) continue;
+        path.push_back(sga.edges[e].to);
+        walk();
+        path.pop_back();
+      }
+    };
+    walk();
+    PrefixVerdicts prefixes;
+    int blocked = 0;
+    for (const auto& route : routes) {
+      const auto steps = StepsOf(sga, route);
+      const SequenceLpResult shared =
+          PlanSequenceLp(ha, steps, ha.task.initial_state, options, std::nullopt, std::nullopt, &prefixes);
+      const SequenceLpResult own = PlanSequenceLp(ha, steps, ha.task.initial_state, options);
+      ASSERT_EQ(shared.feasible, own.feasible) << sga.SequenceNames(route);
+      EXPECT_EQ(shared.blocking_step, own.blocking_step) << sga.SequenceNames(route);
+      EXPECT_EQ(shared.reason, own.reason);
+      ASSERT_EQ(shared.subgoals.size(), own.subgoals.size());
+      for (std::size_t k = 0; k < own.subgoals.size(); ++k) EXPECT_EQ(shared.subgoals[k], own.subgoals[k]);
+      blocked += !own.feasible;
+    }
+    EXPECT_GT(blocked, 1) << file;  // prefixes were shared by blocked routes
+  }
+}
+
+}  // namespace
+}  // namespace anticipate::learning
+
+namespace anticipate::learning {
+namespace {
+
+// Issue 26: an input bound of 1e-30 (which validation now refuses) put costs of 1e30
+// into the LP and CLP aborted the process (`Assertion 'fabs(obj[i]) < 1.0e25'`). Built
+// in code past validation, the LP is scaled and answers: a plan or an honest reason.
+TEST(SequenceLp, TinyInputBoundsGiveAnAnswerNotAnAbort) {
+  for (double umax : {1e-30, 1e-300}) {
+    auto scene = testing::PaperArm2dof();
+    auto& ha = scene.automaton;
+    for (auto& input : ha.inputs) input.max = umax;
+    const SequenceLpResult plan = PlanSequenceLp(ha, Steps(ha, {"z1", "z2", "z3", "z4"}), ha.task.initial_state, {});
+    if (!plan.feasible) EXPECT_FALSE(plan.reason.empty()) << umax;
+    const FeasibilityReport report = CheckRoutes(ha, BuildSubgoalAutomaton(ha), SequenceLpOptions{});
+    if (!report.feasible) EXPECT_FALSE(report.blocked_by.empty()) << umax;
+  }
 }
 
 }  // namespace

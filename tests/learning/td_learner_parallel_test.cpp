@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "experiment/execute.h"
+#include "learning/subtask_trainer.h"
 #include "learning/td_learner.h"
 #include "learning/value_function.h"
 #include "scenes/scene_loader.h"
@@ -110,10 +111,10 @@ Trained Train(const std::string& backend, const Subtask& s, const LearnerConfig&
   ValueFunction value(scene.automaton, s.location, config);
   value.SetTarget(s.target);
   sim::Rng rng(7);
-  double seconds_left = budget;
+  SimBudget left(budget);
   Trained out;
   const TrialObserver observer = [&](const std::vector<TrajectoryPoint>& p) { out.trajectories.push_back(p); };
-  out.result = TrainSubtask(*plant, value, s.goal, s.entry, config, rng, seconds_left, observer, threads);
+  out.result = TrainSubtask(*plant, value, s.goal, s.entry, config, rng, left, observer, threads);
   out.weights = value.weights();
   return out;
 }

@@ -1,3 +1,4 @@
+#include "learning/subtask_trainer.h"
 #include "learning/td_learner.h"
 
 #include <gtest/gtest.h>
@@ -88,7 +89,7 @@ TEST_P(SingleLocation, ReachingTaskIsLearned) {
   v.SetTarget(Vector::Constant(1, 0.8));
   sim::AnalyticPlant plant(ha);
   sim::Rng rng(3);
-  double budget = 1e6;
+  SimBudget budget(1e6);
   const SubtaskGoal goal = GoalAt(0.8, 0.01);
   // Before learning (paper: w = 0) the arm does not move.
   TrialOptions greedy;
@@ -171,7 +172,7 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
         v.SetTarget(Vector::Constant(1, 0.8));
         sim::AnalyticPlant plant(truth);
         sim::Rng rng((seed - 1) % 4 + 1);
-        double budget = 1e6;
+        SimBudget budget(1e6);
         const TrainingResult r = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
         ++runs;
         ASSERT_EQ(r.curve.size(), 2u);  // before training and after the batch
@@ -217,7 +218,7 @@ TEST(TdLearning, OffRunsTheGreedyLawAloneAndOnClosesTheModelsGap) {
     v.SetTarget(Vector::Constant(1, 0.8));
     sim::AnalyticPlant plant(truth);
     sim::Rng rng(1);
-    double budget = 1e6;
+    SimBudget budget(1e6);
     const TrainingResult r = TrainSubtask(plant, v, goal, Vector::Constant(1, 0.1), config, rng, budget);
     if (!learning) {
       EXPECT_EQ(r.trials, 0);

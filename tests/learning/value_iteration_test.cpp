@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
+#include "scenes/chain.h"
+#include "scenes/scene.h"
 #include "tests/paper_scenes.h"
 
 namespace anticipate::learning {
@@ -60,6 +63,33 @@ TEST(ValueIteration, TerminatesOnCyclesAndReportsUnreachableGoal) {
   EXPECT_LE(r.sweeps, 4 * 3 + 4);
   EXPECT_THROW(RunValueIteration(sga, {1.0}), std::invalid_argument);
   EXPECT_THROW(RunValueIteration(sga, {NAN, 1.0, 1.0}), std::invalid_argument);
+}
+
+TEST(ValueIteration, ComponentsGiveTheFixedPointOfSweepsOverAllStates) {
+  // max_sweeps set: all states swept together (Alg. 1); unset: component by component.
+  // Same values, policy and sequence, bit for bit, on the cyclic 2-DOF SGA and on a
+  // chain's acyclic one (settled in one pass per state: 2 sweeps, the second a check).
+  const auto chain = scenes::Compile(scenes::ChainSceneSpec(200), "chain200");
+  const SubgoalAutomaton arm = testing::PaperArm2dofSga();
+  for (const SubgoalAutomaton* sga : {&arm, &chain->sga}) {
+    sim::Rng rng(7);
+    std::uniform_real_distribution<double> reward(-2.0, -0.01);
+    for (int round = 0; round < 20; ++round) {
+      std::vector<double> rewards(sga->edges.size());
+      for (double& r : rewards) r = round == 0 ? -0.1 : reward(rng);
+      const auto components = RunValueIteration(*sga, rewards);
+      ValueIterationOptions all;
+      all.max_sweeps = 4 * static_cast<int>(sga->states.size()) + 4;
+      const auto swept = RunValueIteration(*sga, rewards, all);
+      ASSERT_TRUE(components.converged && swept.converged);
+      for (std::size_t s = 0; s < swept.values.size(); ++s) EXPECT_EQ(components.values[s], swept.values[s]);
+      EXPECT_EQ(components.policy, swept.policy);
+      EXPECT_EQ(components.sequence, swept.sequence);
+      if (sga == &chain->sga) {
+        EXPECT_EQ(components.sweeps, 2);
+      }
+    }
+  }
 }
 
 }  // namespace

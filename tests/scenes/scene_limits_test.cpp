@@ -3,11 +3,13 @@
 // seed the fuzz corpus (fuzz/regressions.py).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "scenes/families.h"
 #include "scenes/scene_loader.h"
 #include "scenes/validate.h"
 #include "tests/app/command_line.h"
@@ -97,8 +99,10 @@ TEST(SceneLimits, NestingPastTheYamlReadersLimitNamesFileAndLine) {
 
 TEST(SceneLimits, NumbersAreDecimalAndSubnormalsRead) {
   EXPECT_ERROR(With("max: 1}", "max: 0x10}"), "s.yaml:6: inputs[0].max: value '0x10'");
-  const auto scene = LoadSceneSpecFromString(With("max: 1}", "max: 1e-308}"));
-  EXPECT_EQ(scene.automaton.inputs[0].max, 1e-308);
+  // Read exactly (a flow coefficient has no lower limit; an input bound has: 1e-6).
+  const auto scene = LoadSceneSpecFromString(With("flow: {x: u}", "flow: {x: {u: 1e-308}}"));
+  EXPECT_EQ(scene.automaton.locations[0].B(0, 0), 1e-308);
+  EXPECT_ERROR(With("max: 1}", "max: 1e-308}"), "s.yaml:6: inputs[0].max: input bound 1e-308 is below the limit of 1e-06");
   EXPECT_ERROR(With("max: 1}", "max: 1e-400}"), "s.yaml:6: inputs[0].max: input bound must be > 0, got 0");
 }
 
@@ -227,6 +231,121 @@ TEST(SceneLimits, AHubLocationCannotMakeTheSubgoalAutomatonQuadratic) {
   std::string text = Tiny();
   text = text.substr(0, text.find("transitions:")) + transitions + text.substr(text.find("task:"));
   EXPECT_ERROR(text, "transitions: the subgoal automaton would have 45000 edges, more than the 20000 allowed");
+}
+
+}  // namespace
+}  // namespace anticipate::scenes
+
+// Issue 26 ("Hardening 2"): numbers that passed because a field had an upper limit
+// and no lower one, or no limit at all; tags and descriptions read as plain text.
+namespace anticipate::scenes {
+namespace {
+
+const std::string kArm1 = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm1dof.yaml";
+
+// The 1-based line of the first `needle` in `text`.
+int LineOf(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(at, text.size())), '\n'));
+}
+
+// The error of `text` with `from` replaced by `to` must begin "s.yaml:LINE: FIELD:"
+// (LINE: where the last line of `to` is) and contain `expected`.
+void ExpectRefused(const std::string& text, const std::string& from, const std::string& to, const std::string& field,
+                   const std::string& expected) {
+  const std::string changed = With(from, to, text);
+  const std::string error = ErrorOf(changed);
+  std::string last = to;
+  while (!last.empty() && last.back() == '\n') last.pop_back();
+  if (last.rfind('\n') != std::string::npos) last = last.substr(last.rfind('\n') + 1);
+  const std::string where = "s.yaml:" + std::to_string(LineOf(changed, last)) + ": " + field + ": ";
+  EXPECT_EQ(error.rfind(where, 0), 0u) << where << "\n" << error;
+  EXPECT_NE(error.find(expected), std::string::npos) << expected << "\n" << error;
+}
+
+TEST(SceneLimits2, TinyInputBoundsAreRefusedNotHandedToTheLp) {
+  // max: 1e-30 passed check and aborted solve inside CLP (exit 134).
+  ExpectRefused(Tiny(), "max: 1}", "max: 1e-30}", "inputs[0].max", "input bound 1e-30 is below the limit of 1e-06");
+  ExpectRefused(Tiny(), "max: 1}", "max: 1e-7}", "inputs[0].max", "below the limit");
+  EXPECT_EQ(ErrorOf(With("max: 1}", "max: 1e-6}")), "(no error)");
+}
+
+TEST(SceneLimits2, LearnerSettingsHaveBothEndsAtTheirOwnLine) {
+  const std::string arm = testing::ReadFile(kArm1);
+  const std::string at = "  time_step: 1/120";
+  // trial_seconds 1e17 overflowed the step count: 0 steps and "budget spent".
+  ExpectRefused(arm, at, at + "\n  trial_seconds: 1e17", "learning.trial_seconds", "'trial_seconds' = 1e+17 is out of range");
+  ExpectRefused(arm, at, "  time_step: 1e-300", "learning.time_step", "'time_step' = 1e-300 is out of range");
+  ExpectRefused(arm, at, "  time_step: 1e-7", "learning.time_step", "'time_step' = 1e-07 is out of range");
+  // rbf_width 1e-300 failed later as "value iteration: non-finite reward" with no field.
+  ExpectRefused(arm, at, at + "\n  rbf_width: 1e-300", "learning.rbf_width", "'rbf_width' = 1e-300 is out of range");
+  ExpectRefused(arm, at, at + "\n  tau: 1e300", "learning.tau", "'tau' = 1e+300 is out of range");
+  ExpectRefused(arm, at, at + "\n  reach_tolerance: 1e-300", "learning.reach_tolerance", "out of range");
+  // A trial of more than 1e6 control steps, even with both ends in range.
+  ExpectRefused(arm, at, "  time_step: 1e-4\n  trial_seconds: 1000", "learning.trial_seconds", "at most 1e6 control steps");
+}
+
+TEST(SceneLimits2, WorldNumbersHaveBothEnds) {
+  const std::string arm = testing::ReadFile(kArm1);
+  // 8.3 million physics steps per control step: refused, not run for hours.
+  ExpectRefused(arm, "  time_step: 1/240", "  time_step: 1e-9", "world.time_step", "must be in [1e-05, 0.1] s, got 1e-09");
+  // A control step of 0.1 s on physics steps of 1e-5 s: 10000 per control step.
+  ExpectRefused(With("  time_step: 1/240", "  time_step: 1e-5", arm), "  time_step: 1/120", "  time_step: 0.1",
+                "learning.time_step",
+                "time_step = 0.1 s is 10000 physics steps of world.time_step = 1e-05 s per control step, more than the "
+                "1000 allowed (configuration 'default')");
+  const std::string ball = "{name: ball, shape: sphere, size: [0.03], mass: m_b, position: [p0, 0, 0.03]";
+  // A ball at y = -1e308 made the run write 1,200 rows of -nan.
+  ExpectRefused(arm, ball, "{name: ball, shape: sphere, size: [0.03], mass: m_b, position: [p0, -1e308, 0.03]",
+                "world.bodies[2].position", "within +-1000 m");
+  ExpectRefused(arm, ball, "{name: ball, shape: sphere, size: [0.03], mass: 2e99, position: [p0, 0, 0.03]",
+                "world.bodies[2].mass", "got 2e+99");
+  ExpectRefused(arm, ball, "{name: ball, shape: sphere, size: [0.03], mass: 1e-9, position: [p0, 0, 0.03]",
+                "world.bodies[2].mass", "got 1e-09");
+  ExpectRefused(arm, ball, "{name: ball, shape: sphere, size: [5e298], mass: m_b, position: [p0, 0, 0.03]",
+                "world.bodies[2].size[0]", "got 5e+298");
+  ExpectRefused(arm, "gravity: [0, 0, -9.81]", "gravity: [0, 0, -1e300]", "world.gravity", "within +-1000 m/s^2");
+  ExpectRefused(arm, "table: {size: [1.6, 0.6, 0.05], top: 0}", "table: {size: [1.6, 0.6, 0.05], top: 1e9}",
+                "world.table.top", "got 1e+09");
+  ExpectRefused(arm, "motor: {mode: force, input: u}", "motor: {mode: force, input: u, max_force: 1e300}",
+                "world.joints[0].motor.max_force", "got 1e+300");
+  ExpectRefused(arm, "camera: {eye: [0.5, -1.3, 0.8]", "camera: {eye: [0.5, -1e30, 0.8]", "world.camera", "within +-1000 m");
+  ExpectRefused(arm, "reach_tolerance: 0.005}     # arm position", "reach_tolerance: 1e-300}     # arm position",
+                "variables[0].reach_tolerance", "got 1e-300");
+  // The shipped scene is inside every limit.
+  EXPECT_EQ(ErrorOf(arm), "(no error)");
+}
+
+TEST(SceneLimits2, YamlTagsAndNonStringDescriptionsAreRefused) {
+  // `to: !!null b` was read as `b`, `!!binary u` as `u`.
+  ExpectRefused(Tiny(), "    to: b", "    to: !!null b", "transitions[0].to", "YAML tag '!!null' is not accepted");
+  ExpectRefused(Tiny(), "flow: {x: u}", "flow: {x: !!binary u}", "locations[0].flow.x", "YAML tag '!!binary'");
+  ExpectRefused(Tiny(), "max: 1}", "max: !!str 1}", "inputs[0].max", "YAML tag '!!str'");
+  ExpectRefused(Tiny(), "name: tiny", "name: !custom tiny", "name", "YAML tag '!custom'");
+  // Quoted and plain values are the core schema's own: still read.
+  EXPECT_EQ(ErrorOf(With("name: tiny", "name: 'tiny'")), "(no error)");
+  ExpectRefused(Tiny(), "  - name: a\n", "  - name: a\n    description: {text: x}\n", "locations[0].description",
+                "expected a string, got a mapping");
+  ExpectRefused(Tiny(), "  - name: a\n", "  - name: a\n    description: [x]\n", "locations[0].description",
+                "expected a string, got a list");
+  EXPECT_EQ(ErrorOf(With("  - name: a\n", "  - name: a\n    description: free motion\n")), "(no error)");
+}
+
+}  // namespace
+}  // namespace anticipate::scenes
+
+namespace anticipate::scenes {
+namespace {
+
+TEST(SceneLimits2, AFamilyOptionIsGivenOnce) {
+  try {
+    ParseFamilyRef("physics2dof(motor_gain=1,motor_gain=2):test:0");
+    ADD_FAILURE() << "a repeated family option was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("option motor_gain is given twice"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ParseFamilyRef("physics2dof(motor_gain=2):test:0").options.at("motor_gain"), 2);
 }
 
 }  // namespace

@@ -78,10 +78,23 @@ task:
     LoadSceneFromString(base + "learning: {eta: -1}\n", "x.yaml");
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("x.yaml:10: learning: learner setting 'eta' = -1 is out of range"),
+    EXPECT_NE(std::string(e.what()).find("x.yaml:10: learning.eta: learner setting 'eta' = -1 is out of range"),
               std::string::npos)
         << e.what();
   }
+  // A switch that acts only under another, written on where that one is off: refused
+  // at its own line, naming both; left out, it follows the switch it needs.
+  try {
+    LoadSceneFromString(base + "learning:\n  default:\n    sequence_subgoals: false\n    measured_margins: true\n",
+                        "m.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:13: learning.default.measured_margins: default configuration: "
+                                         "learner setting 'measured_margins' = true needs 'sequence_subgoals' = true"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(LoadSceneFromString(base + "learning: {default: {model_prior: false}}\n")->Config("default").moving_targets);
   EXPECT_THROW(LoadSceneFromString(base + "learning: {trials: 2.5}\n"), SceneError);
   EXPECT_THROW(LoadSceneFromString(base + "learning: {model_prior: maybe}\n"), SceneError);
   EXPECT_THROW(LoadSceneFromString(""), SceneError);

@@ -104,7 +104,7 @@ TEST(Validate, LearnerSettingOutOfRangeAsInTheFile) {
   SceneSpec spec = Tiny();
   spec.configs.at("default").eta = -1;
   const std::string file = FileError("x.yaml", Text(kDir + "good_tiny.yaml") + "learning: {default: {eta: -1}}\n");
-  EXPECT_EQ(file, "learning.default: learner setting 'eta' = -1 is out of range (0 < eta <= 10)");
+  EXPECT_EQ(file, "learning.default.eta: learner setting 'eta' = -1 is out of range (0 < eta <= 10)");
   EXPECT_EQ(SpecError(spec), file);
 }
 
@@ -123,7 +123,7 @@ TEST(Validate, InvertedIntervalAndJointRulesAsInTheFile) {
   EXPECT_EQ(SpecError(arm), "world.joints[1].child: body 'turntable' already has a joint");
   arm = Arm2dof();
   arm.world.bodies[3].mass = -1;
-  EXPECT_EQ(SpecError(arm), "world.bodies[3].mass: mass must be >= 0 (0: static), got -1");
+  EXPECT_EQ(SpecError(arm), "world.bodies[3].mass: mass must be 0 (static) or in [0.0001, 100000] kg, got -1");
   arm = Arm2dof();
   arm.world.observables[2].index = -1;
   EXPECT_EQ(SpecError(arm), "world.observe: no observable for variable 'l_B'");

@@ -136,5 +136,48 @@ TEST(AnalyticPlant, StepsTakesGuardedTransitionsOnly) {
   EXPECT_NEAR(plant.State()[0], 1.4, 1e-12);
 }
 
+// A plant whose state turns NaN from its `bad`-th step on (a diverged physics world).
+class NanAfter : public Plant {
+ public:
+  NanAfter(const HybridAutomaton& ha, long bad) : inner_(ha), bad_(bad) {}
+  void SetState(int location, const Vector& x) override { inner_.SetState(location, x); }
+  void Step(const Vector& u, double dt) override { inner_.Step(u, dt); }
+  Vector State() const override {
+    Vector x = inner_.State();
+    if (inner_.Steps() >= bad_) x[0] = std::nan("");
+    return x;
+  }
+  int Location() const override { return inner_.Location(); }
+  bool Take(int transition) override { return inner_.Take(transition); }
+  long Steps() const override { return inner_.Steps(); }
+
+ private:
+  AnalyticPlant inner_;
+  long bad_;
+};
+
+TEST(Rollout, ANonFiniteStateEndsItBeforeThatStateIsRecordedOrLearnedFrom) {
+  const HybridAutomaton ha = Line();
+  NanAfter plant(ha, 7);
+  std::vector<TrajectoryPoint> record;
+  int hooked = 0;
+  const auto r = Rollout(
+      plant, 0, Vector::Constant(1, 0.1), ha.locations[0].InvariantSet(), 1,
+      [](const Vector&) { return Vector::Constant(1, 0.5); }, [](const Vector&) { return false; },
+      [&](const Vector& x, const Vector&, const Vector& next, bool, bool) {
+        EXPECT_TRUE(x.allFinite() && next.allFinite());
+        ++hooked;
+      },
+      Options(10, &record));
+  EXPECT_EQ(r.end, RolloutEnd::kNonFinite);
+  EXPECT_STREQ(ToString(r.end), "non-finite state");
+  EXPECT_EQ(r.steps, 7);
+  EXPECT_EQ(hooked, 6);  // the 7th step's state is not handed to the learner
+  EXPECT_TRUE(r.state.allFinite());
+  EXPECT_NEAR(r.state[0], 0.1 + 6 * 0.005, 1e-12);  // the last finite state
+  ASSERT_EQ(record.size(), 8u);  // the 7 states before each step, and the last finite one
+  for (const auto& p : record) EXPECT_TRUE(p.x.allFinite());
+}
+
 }  // namespace
 }  // namespace anticipate::sim
