@@ -57,7 +57,7 @@ int RunSolve(const std::vector<std::string>& args) {
   options.add_options()("backend", po::value<std::string>()->default_value("bullet"),
                         ("plant: " + sim::PlantNameList()).c_str())(
       "seed", po::value<long long>()->default_value(1), "random seed (>= 0) of the run")(
-      "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | default")(
+      "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | paper_literal | default")(
       "planner", po::value<std::string>(), "upper layer: value_iteration (the paper's) | random | dirl")(
       "set", po::value<std::vector<std::string>>()->composing(),
       "learner setting NAME=VALUE over the configuration (repeatable, each NAME once; `anticipate settings` lists them)")(

@@ -3,9 +3,11 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 namespace anticipate::app {
 namespace {
@@ -17,18 +19,29 @@ std::atomic<int> g_signals{0};
 static_assert(std::atomic<int>::is_always_lock_free && std::atomic<bool>::is_always_lock_free);
 
 // Prepared before the handlers are installed and never changed after: the handler
-// only reads them.
-std::string g_ack_int, g_ack_term, g_ack_again;
+// only reads them. Plain arrays, not strings: a signal that reaches another thread
+// (OpenBLAS's) while exit handlers run must not read a destroyed string.
+struct Acknowledgement {
+  char text[128];
+  std::size_t size;
+};
+Acknowledgement g_ack_int{}, g_ack_term{}, g_ack_again{};
+static_assert(std::is_trivially_destructible_v<Acknowledgement>);
+
+void Prepare(Acknowledgement& ack, const std::string& text) {
+  ack.size = std::min(text.size(), sizeof ack.text);
+  std::memcpy(ack.text, text.data(), ack.size);
+}
 
 extern "C" void RecordStopSignal(int signal) {
   const int saved_errno = errno;
   int none = 0;
   g_stop_signal.compare_exchange_strong(none, signal);
   g_stop_requested.store(true);
-  const std::string& text =
+  const Acknowledgement& ack =
       g_signals.fetch_add(1) > 0 ? g_ack_again : signal == SIGTERM ? g_ack_term : g_ack_int;
   // The acknowledgement: stderr only, so that stdout stays the command's output.
-  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, text.data(), text.size());
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, ack.text, ack.size);
   errno = saved_errno;
 }
 
@@ -39,13 +52,13 @@ Interrupted::Interrupted(int signal)
       signal_(signal) {}
 
 void InstallStopHandlers() {
-  if (g_ack_int.empty()) {
+  if (g_ack_int.size == 0) {
     // On a terminal a progress line may be showing: clear it first.
     const std::string start = ::isatty(STDERR_FILENO) ? "\r\033[K" : "";
     const std::string rest = ": stopping (the earlier outputs are left as they were) ...\n";
-    g_ack_int = start + "anticipate: SIGINT" + rest;
-    g_ack_term = start + "anticipate: SIGTERM" + rest;
-    g_ack_again = start + "anticipate: already stopping, cleaning up ...\n";
+    Prepare(g_ack_int, start + "anticipate: SIGINT" + rest);
+    Prepare(g_ack_term, start + "anticipate: SIGTERM" + rest);
+    Prepare(g_ack_again, start + "anticipate: already stopping, cleaning up ...\n");
   }
   struct sigaction action;
   std::memset(&action, 0, sizeof action);

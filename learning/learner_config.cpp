@@ -56,9 +56,18 @@ void LearnerConfig::Validate() const {
           "0 < w <= 1e6");
   Require(max_trials >= trials && max_trials <= 1000000, "max_trials", max_trials, "trials..1e6");
   Require(subgoal_candidates >= 0 && subgoal_candidates <= 100000, "subgoal_candidates", subgoal_candidates, "0..1e5");
+  Require(in(rbf_margin, 0, 10), "rbf_margin", rbf_margin, "0..10 spans");
+  const auto& layouts = RbfLayoutNames();
+  if (std::find(layouts.begin(), layouts.end(), rbf_layout) == layouts.end())
+    throw SettingError("rbf_layout", "learner setting 'rbf_layout' = '" + rbf_layout + "' is unknown (" + Join(layouts) + ")");
   const auto& planners = PlannerNames();
   if (std::find(planners.begin(), planners.end(), planner) == planners.end())
     throw SettingError("planner", "learner setting 'planner' = '" + planner + "' is unknown (" + Join(planners) + ")");
+}
+
+const std::vector<std::string>& RbfLayoutNames() {
+  static const std::vector<std::string> names = {"invariant", "subtask"};
+  return names;
 }
 
 const std::vector<std::string>& PlannerNames() {
@@ -179,19 +188,51 @@ void ApplyDependencies(LearnerConfig& config, const std::vector<std::string>& ex
   }
 }
 
-std::string SettingsMarkdownTable(const LearnerConfig& paper, const LearnerConfig& deflt) {
-  const std::vector<Setting> p = Settings(paper), d = Settings(deflt);
+std::string SettingsMarkdownTable(const std::vector<LearnerConfig>& presets) {
+  std::vector<std::vector<Setting>> columns;
+  for (const LearnerConfig& c : presets) columns.push_back(Settings(c));
   std::ostringstream out;
-  out << "| setting | paper | default | what |\n| --- | --- | --- | --- |\n";
-  for (std::size_t i = 0; i < p.size(); ++i)
-    out << "| `" << p[i].name << "` | " << p[i].value << " | " << d[i].value << " | " << p[i].doc << " |\n";
+  out << "| setting |";
+  for (const LearnerConfig& c : presets) out << " " << c.name << " |";
+  out << " what |\n| --- |";
+  for (std::size_t k = 0; k < presets.size(); ++k) out << " --- |";
+  out << " --- |\n";
+  const std::vector<Setting> names = Settings(LearnerConfig{});
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out << "| `" << names[i].name << "` |";
+    for (const auto& column : columns) out << " " << column[i].value << " |";
+    out << " " << names[i].doc << " |\n";
+  }
   return out.str();
 }
 
-LearnerConfig PaperConfig() {
+LearnerConfig PaperLiteralConfig() {
   LearnerConfig c;
-  c.name = "paper";
+  c.name = "paper_literal";
   return c;
+}
+
+LearnerConfig PaperConfig() {
+  LearnerConfig c = PaperLiteralConfig();
+  c.name = "paper";
+  // Readings of what the text leaves open (docs/deviations.md): which part of a guard
+  // Eq. 9 searches, where the Gaussians lie, and when x(t) = x_s holds.
+  c.reachable_candidates = true;
+  c.rbf_layout = "subtask";
+  c.reach_tolerance = 0.005;
+  return c;
+}
+
+const std::vector<std::string>& PresetNames() {
+  static const std::vector<std::string> names = {"paper", "paper_literal", "default"};
+  return names;
+}
+
+LearnerConfig PresetConfig(const std::string& name) {
+  if (name == "paper") return PaperConfig();
+  if (name == "paper_literal") return PaperLiteralConfig();
+  if (name == "default") return DefaultConfig();
+  throw std::invalid_argument("unknown configuration '" + name + "' (expected one of: " + Join(PresetNames()) + ")");
 }
 
 LearnerConfig DefaultConfig() {

@@ -12,6 +12,8 @@ namespace anticipate::learning {
 // The names of the upper layers (planners) a config may name, in one place; the
 // upper-layer registry uses the same names.
 const std::vector<std::string>& PlannerNames();
+// The RBF layouts rbf_layout may name.
+const std::vector<std::string>& RbfLayoutNames();
 
 // A setting out of range (LearnerConfig::Validate), naming it: a scene file's message
 // is then at the setting's own line and field.
@@ -27,7 +29,7 @@ class SettingError : public std::invalid_argument {
 
 // The meaning and unit of each setting is its doc text in Serialize below.
 struct LearnerConfig {
-  std::string name = "default";  // which preset this is ("paper", "default"); not a setting
+  std::string name = "default";  // which preset this is (PresetNames()); not a setting
 
   // --- Upper layer (Alg. 1 and 3) ---
   std::string planner = "value_iteration";
@@ -49,6 +51,8 @@ struct LearnerConfig {
   double rbf_width = 1.0;
   double rbf_cutoff = 3.0;
   bool rbf_normalised = true;
+  std::string rbf_layout = "invariant";  // where the grid lies: "invariant" or "subtask" (RbfLayoutNames)
+  double rbf_margin = 0.25;              // "subtask": the box's widening per side, in spans
   double reach_tolerance = 0.01;
 
   // --- Deviations from the paper (all off in PaperConfig; docs/deviations.md) ---
@@ -107,6 +111,8 @@ struct LearnerConfig {
     a.Visit("rbf_width", c.rbf_width, "Gaussian sigma / centre spacing");
     a.Visit("rbf_cutoff", c.rbf_cutoff, "centres farther than this many sigma are skipped");
     a.Visit("rbf_normalised", c.rbf_normalised, "normalised Gaussians (the features sum to 1)");
+    a.Visit("rbf_layout", c.rbf_layout, "where the Gaussian grid lies: invariant (the location's invariant box) or subtask (the box a subtask spans from its entry to its subgoal, widened by rbf_margin, on the coordinates its location moves; laid anew for each subtask, the learned V carried over)");
+    a.Visit("rbf_margin", c.rbf_margin, "with rbf_layout=subtask: the box's widening on each side, in units of its span");
     a.Visit("reach_tolerance", c.reach_tolerance, "subgoal reached: max-norm distance to it at most this, state units");
     a.Visit("model_prior", c.model_prior, "V = V_model (discounted LQR value of the location's linear model) + RBF learned by TD");
     a.Visit("unremovable_weight", c.unremovable_weight, "weight of V_model's cost of error the location cannot remove");
@@ -167,10 +173,22 @@ const std::vector<SettingDependency>& SettingDependencies();
 // so that an invalid combination written down is refused, not silently changed.
 void ApplyDependencies(LearnerConfig& config, const std::vector<std::string>& explicitly_set);
 
-// `| setting | paper | default | what |`, one row per setting, for docs/deviations.md.
-std::string SettingsMarkdownTable(const LearnerConfig& paper, const LearnerConfig& deflt);
+// `| setting | <preset>... | what |`, one row per setting and a column per preset in
+// the given order, for docs/deviations.md.
+std::string SettingsMarkdownTable(const std::vector<LearnerConfig>& presets);
 
+// The paper's text, with each choice it leaves open fixed by a named reading
+// (docs/deviations.md, "Readings of what the paper leaves open").
 LearnerConfig PaperConfig();
+// The paper read literally where it leaves choices open: Eq. 9 over whole guards, one
+// grid of Gaussians over each location's invariant, reached within 0.01. It does not
+// solve the paper's task (docs/deviations.md says why, measured).
+LearnerConfig PaperLiteralConfig();
 LearnerConfig DefaultConfig();
+
+// Every scene has these presets, by name ("paper", "paper_literal", "default").
+const std::vector<std::string>& PresetNames();
+// Throws std::invalid_argument naming the known presets for an unknown name.
+LearnerConfig PresetConfig(const std::string& name);
 
 }  // namespace anticipate::learning

@@ -37,22 +37,55 @@ RbfNetwork::RbfNetwork(const sim::Box& box, std::vector<int> dims, const RbfGrid
   const int d = static_cast<int>(dims_.size());
   lo_.resize(d);
   spacing_.resize(d);
-  sigma_.resize(d);
-  stride_.resize(d);
-  for (int i = d - 1; i >= 0; --i) {
+  count_.assign(d, config.centres);
+  for (int i = 0; i < d; ++i) {
     const int k = dims_[i];
     if (!(box.hi[k] > box.lo[k])) throw std::invalid_argument("RbfNetwork: degenerate box");
     lo_[i] = box.lo[k];
     spacing_[i] = (box.hi[k] - box.lo[k]) / (config.centres - 1);
-    sigma_[i] = config.width * spacing_[i];
-    stride_[i] = size_;
-    size_ *= config.centres;
   }
+  Finish();
+}
+
+RbfNetwork::RbfNetwork(std::vector<int> dims, std::vector<double> lo, std::vector<double> spacing,
+                       std::vector<int> count, const RbfGridConfig& config)
+    : dims_(std::move(dims)), config_(config), lo_(std::move(lo)), spacing_(std::move(spacing)), count_(std::move(count)) {
+  const std::size_t d = dims_.size();
+  if (lo_.size() != d || spacing_.size() != d || count_.size() != d)
+    throw std::invalid_argument("RbfNetwork: one origin, spacing and count per dimension");
+  for (std::size_t i = 0; i < d; ++i)
+    if (count_[i] < 2 || count_[i] > kMaxCentres || !(spacing_[i] > 0) || !std::isfinite(lo_[i]))
+      throw std::invalid_argument("RbfNetwork: 2.." + std::to_string(kMaxCentres) +
+                                  " centres per dimension at a positive spacing");
+  Finish();
+}
+
+void RbfNetwork::Finish() {
+  const int d = static_cast<int>(dims_.size());
+  sigma_.resize(d);
+  stride_.resize(d);
+  size_ = 1;
+  row_ = 1;
+  for (int i = d - 1; i >= 0; --i) {
+    sigma_[i] = config_.width * spacing_[i];
+    stride_[i] = size_;
+    size_ *= count_[i];
+    row_ = std::max(row_, count_[i]);
+  }
+}
+
+Vector RbfNetwork::CentrePoint(int k, Vector base) const {
+  for (std::size_t i = 0; i < dims_.size(); ++i) base[dims_[i]] = lo_[i] + ((k / stride_[i]) % count_[i]) * spacing_[i];
+  return base;
+}
+
+bool RbfNetwork::SameGrid(const RbfNetwork& other) const {
+  return dims_ == other.dims_ && lo_ == other.lo_ && spacing_ == other.spacing_ && count_ == other.count_;
 }
 
 double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, RbfFeatures* features) const {
   const int d = static_cast<int>(dims_.size());
-  const int n = config_.centres;
+  const int n = row_;
   // Per dimension: first active centre, count, their Gaussians (row i of g, n wide),
   // derivatives, and sums.
   const std::size_t grid = static_cast<std::size_t>(d) * n;
@@ -73,9 +106,11 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     int a = static_cast<int>(std::ceil((xi - reach - lo_[i]) / spacing_[i]));
     int b = static_cast<int>(std::floor((xi + reach - lo_[i]) / spacing_[i]));
     a = std::max(a, 0);
-    b = std::min(b, n - 1);
+    b = std::min(b, count_[i] - 1);
+    bool beyond = false;
     if (b < a) {  // far outside the grid: take the nearest centre so V stays defined
-      a = b = std::clamp(static_cast<int>(std::lround((xi - lo_[i]) / spacing_[i])), 0, n - 1);
+      a = b = std::clamp(static_cast<int>(std::lround((xi - lo_[i]) / spacing_[i])), 0, count_[i] - 1);
+      beyond = true;
     }
     first[i] = a;
     count[i] = b - a + 1;
@@ -88,6 +123,12 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
       dg[i * n + c] = -r * inv_var * gauss;
       s += gauss;
       ds += dg[i * n + c];
+    }
+    if (beyond && config_.normalised) {
+      // Normalised, one centre is a factor of exactly 1 (V is flat out there); its tiny
+      // Gaussian would instead underflow the product over dimensions to 0 (V = NaN).
+      s = g[i * n + 0] = 1.0;
+      ds = dg[i * n + 0] = 0.0;
     }
     if (s < 1e-300) {  // underflow far from the grid: use the nearest centre at full weight
       s = g[i * n + 0] = 1.0;

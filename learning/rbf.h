@@ -40,12 +40,26 @@ class RbfNetwork {
   // 16 dimensions and 256 centres in all, on the heap beyond).
   double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const;
 
+  // A grid of its own per dimension: dims[i] has count[i] centres from lo[i] at
+  // `spacing[i]` (state units); config.centres is not used. Throws on a count outside
+  // 2..kMaxCentres or a spacing that is not positive.
+  RbfNetwork(std::vector<int> dims, std::vector<double> lo, std::vector<double> spacing, std::vector<int> count,
+             const RbfGridConfig& config);
+  static constexpr int kMaxCentres = 64;
+
+  // `base` with the grid's coordinates set to those of centre k (0 <= k < Size()).
+  Vector CentrePoint(int k, Vector base) const;
+  // The same centres (dimensions, origins, spacings and counts) as `other`.
+  bool SameGrid(const RbfNetwork& other) const;
+
  private:
   std::vector<int> dims_;
   RbfGridConfig config_;
   std::vector<double> lo_, spacing_, sigma_;
-  std::vector<int> stride_;
+  std::vector<int> count_, stride_;
   int size_ = 1;
+  int row_ = 1;   // the largest count: the width of Evaluate's per-dimension scratch
+  void Finish();  // sigma, strides and size from lo, spacing and count
 };
 
 }  // namespace anticipate::learning

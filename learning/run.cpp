@@ -178,6 +178,7 @@ const IterationRecord& Run::Iterate() {
     }
     ValueFunction& value = values_.ValueFor(edge);
     value.SetTarget(decision.target);  // weights are kept: what was learned warm-starts the new target
+    value.LayOver(entry);
     sub.target = decision.target;
     record.subgoals[e.to] = decision.target;
     if (decision.vetoed) {

@@ -13,10 +13,14 @@ SubgoalChoice SelectSubgoal(const sim::Polytope& set, const Vector& origin, cons
   // Best sample; ties (within 1e-12, relative) broken uniformly at random.
   std::vector<double> values(candidates.size());
   double best = -INFINITY;
-  for (std::size_t i = 0; i < candidates.size(); ++i) best = std::max(best, values[i] = objective(candidates[i]));
+  // A NaN value ranks last; an infinite best ties only with itself.
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const double v = objective(candidates[i]);
+    best = std::max(best, values[i] = std::isnan(v) ? -INFINITY : v);
+  }
   std::vector<int> ties;
   for (std::size_t i = 0; i < candidates.size(); ++i)
-    if (values[i] >= best - 1e-12 * (1.0 + std::abs(best))) ties.push_back(static_cast<int>(i));
+    if (values[i] == best || values[i] >= best - 1e-12 * (1.0 + std::abs(best))) ties.push_back(static_cast<int>(i));
   const int pick = ties[std::uniform_int_distribution<int>(0, static_cast<int>(ties.size()) - 1)(rng)];
   choice.found = true;
   choice.state = candidates[pick];

@@ -88,6 +88,40 @@ void ValueFunction::SetTarget(const Vector& target) {
   if (orbit_.size() < 2) orbit_.clear();  // x_s at the invariant's upstream face: aim at it as a point
 }
 
+void ValueFunction::LayOver(const Vector& entry) {
+  if (config_.rbf_layout != "subtask" || !has_target_) return;
+  const sim::Location& z = automaton_.locations[location_];
+  const sim::Box& invariant = z.invariant;
+  std::vector<int> moved = MovableCoordinates(z);
+  if (moved.empty()) moved = network_.dims();
+  // A coordinate the subtask need not move still gets some room: the policy holds it
+  // against what the other inputs do to it.
+  double widest = 0;
+  for (int k : moved) widest = std::max(widest, std::abs(target_[k] - entry[k]));
+  const int n = config_.rbf_centres;
+  std::vector<int> dims, count;
+  std::vector<double> origin, spacing;
+  for (int k : moved) {
+    const double a = std::min(entry[k], target_[k]), b = std::max(entry[k], target_[k]);
+    const double span = std::max({b - a, 0.25 * widest, 10 * config_.reach_tolerance});
+    const double pad = 0.5 * (span - (b - a)) + config_.rbf_margin * span;
+    const double lo = std::max(invariant.lo[k], a - pad), hi = std::min(invariant.hi[k], b + pad);
+    if (!(hi > lo)) continue;
+    dims.push_back(k);
+    origin.push_back(lo);
+    spacing.push_back((hi - lo) / (n - 1));
+    count.push_back(n);
+  }
+  if (dims.empty()) return;
+  RbfNetwork laid(dims, origin, spacing, count, GridOf(config_));
+  if (network_.SameGrid(laid)) return;
+  Vector w(laid.Size());
+  for (int k = 0; k < laid.Size(); ++k)
+    w[k] = network_.Evaluate(weights_, laid.CentrePoint(k, target_), nullptr, nullptr);
+  network_ = std::move(laid);
+  weights_ = std::move(w);
+}
+
 Vector ValueFunction::AimPoint(const Vector& x) const {
   if (orbit_.empty()) return target_;
   const Matrix& P = prior_total_;
@@ -126,6 +160,10 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
     value -= e.dot(pe);
     if (gradient) *gradient -= 2.0 * pe;
     if (learned) *learned -= e.dot(removable);
+  } else if (ConstantCost() && has_target_) {
+    const Vector stuck = stuck_ * (x - target_);
+    value -= config_.tau * stuck.squaredNorm();
+    if (gradient) *gradient -= 2.0 * config_.tau * stuck;
   }
   return value;
 }
@@ -139,8 +177,10 @@ double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const
   return value;
 }
 
+bool ValueFunction::ConstantCost() const { return !config_.model_prior && config_.rbf_layout == "subtask"; }
+
 double ValueFunction::LearnedReward(const Vector& x, const Vector& u) const {
-  if (!config_.model_prior) return Reward(x, u);
+  if (!config_.model_prior && !ConstantCost()) return Reward(x, u);
   return Reward(x, u) + (stuck_ * (x - target_)).squaredNorm();
 }
 

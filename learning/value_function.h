@@ -33,6 +33,13 @@ class ValueFunction {
   ValueFunction(const sim::HybridAutomaton& automaton, int location, const LearnerConfig& config);
 
   void SetTarget(const Vector& target);  // x_s; V_model follows at once, weights are kept
+  // config.rbf_layout == "subtask": lays the grid over the box the subtask spans from
+  // `entry` to the target (widened by rbf_margin of its span per side, within the
+  // invariant), on the coordinates the location moves, so that the grid's resolution
+  // follows the subtask rather than the location. What was learned carries over: each
+  // new weight is the learned V at its centre. No-op for "invariant", or where the box
+  // is the one the grid already covers. Needs a target.
+  void LayOver(const Vector& entry);
   bool HasTarget() const { return has_target_; }
   const Vector& target() const { return target_; }
   int location() const { return location_; }
@@ -63,6 +70,11 @@ class ValueFunction {
   void SetInputScale(double scale);
   double InputScale() const { return input_scale_; }
   double Reward(const Vector& x, const Vector& u) const;  // r(x, u) (needs a target)
+
+  // rbf_layout=subtask without the prior: the grid leaves out the coordinates the
+  // location cannot move, and V has their part exactly: constant along a trial, their
+  // error e costs -tau |e|^2 (the discounted integral of the reward's -|e|^2).
+  bool ConstantCost() const;
 
   Vector& weights() { return weights_; }
   const Vector& weights() const { return weights_; }

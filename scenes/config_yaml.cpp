@@ -25,12 +25,13 @@ struct YamlArchive {
 };
 
 void ReadConfig(const Field& f, learning::LearnerConfig& c) {
-  std::vector<std::string> keys = {"paper", "default"};
+  std::vector<std::string> keys = learning::PresetNames();
   KeyArchive names{&keys};
   c.Serialize(names);
   f.Keys(keys);
-  if (f.path() != "learning" && (f.Child("paper").Present() || f.Child("default").Present()))
-    f.Fail("configurations do not nest");
+  if (f.path() != "learning")
+    for (const std::string& preset : learning::PresetNames())
+      if (f.Child(preset).Present()) f.Fail("configurations do not nest");
   YamlArchive archive{f};
   c.Serialize(archive);
   // A file that raises `trials` alone keeps max_trials >= trials.
@@ -66,14 +67,12 @@ void ApplyDependencies(const Field& f, const char* preset, learning::LearnerConf
 }  // namespace
 
 void ReadLearning(const Field& f, SceneSpec& spec) {
-  learning::LearnerConfig& paper = spec.configs.at("paper");
-  learning::LearnerConfig& deflt = spec.configs.at("default");
-  ReadConfig(f, paper);
-  ReadConfig(f, deflt);
-  if (f.Child("paper").Present()) ReadConfig(f.Child("paper"), paper);
-  if (f.Child("default").Present()) ReadConfig(f.Child("default"), deflt);
-  ApplyDependencies(f, "paper", paper);
-  ApplyDependencies(f, "default", deflt);
+  // The top-level keys go to every preset, then each preset's own section.
+  for (const std::string& preset : learning::PresetNames()) ReadConfig(f, spec.configs.at(preset));
+  for (const std::string& preset : learning::PresetNames())
+    if (f.Child(preset).Present()) ReadConfig(f.Child(preset), spec.configs.at(preset));
+  for (const std::string& preset : learning::PresetNames())
+    ApplyDependencies(f, preset.c_str(), spec.configs.at(preset));
 }
 
 }  // namespace anticipate::scenes

@@ -45,8 +45,7 @@ SceneSpec EmptySceneSpec(const std::string& name) {
   SceneSpec spec;
   spec.name = name;
   spec.automaton.name = name;
-  spec.configs["paper"] = learning::PaperConfig();
-  spec.configs["default"] = learning::DefaultConfig();
+  for (const std::string& preset : learning::PresetNames()) spec.configs[preset] = learning::PresetConfig(preset);
   return spec;
 }
 

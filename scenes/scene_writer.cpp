@@ -160,10 +160,7 @@ class Writer {
   void Learning() {
     std::ostringstream section;
     for (const auto& [name, config] : spec_.configs) {
-      learning::LearnerConfig preset;
-      if (name == "paper") preset = learning::PaperConfig();
-      else if (name == "default") preset = learning::DefaultConfig();
-      else throw std::invalid_argument("WriteSceneYaml: a scene file has no configuration '" + name + "' (only paper and default)");
+      const learning::LearnerConfig preset = learning::PresetConfig(name);  // throws for a name no file can hold
       const auto mine = learning::Settings(config), theirs = learning::Settings(preset);
       std::string entries;
       for (std::size_t i = 0; i < mine.size(); ++i)

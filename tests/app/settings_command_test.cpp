@@ -18,7 +18,7 @@ TEST(SettingsCommand, DeviationsDocHasTheTableVerbatim) {
   while (fgets(buffer.data(), buffer.size(), pipe)) table += buffer.data();
   const int status = pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << table;
-  ASSERT_NE(table.find("| setting | paper | default | what |"), std::string::npos) << table;
+  ASSERT_NE(table.find("| setting | paper | paper_literal | default | what |"), std::string::npos) << table;
   ASSERT_NE(table.find("| `eta` |"), std::string::npos) << table;
 
   std::ifstream in(std::string(ANTICIPATE_SOURCE_DIR) + "/docs/deviations.md");

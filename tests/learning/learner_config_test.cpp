@@ -34,7 +34,7 @@ TEST(LearnerSettings, EverySettingOnceWithTypeAndDoc) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
     EXPECT_TRUE(s.type == "bool" || s.type == "int" || s.type == "double" || s.type == "string") << s.name;
   }
-  EXPECT_EQ(settings.size(), 37u);
+  EXPECT_EQ(settings.size(), 39u);
   EXPECT_TRUE(names.count("eta") && names.count("planner") && names.count("early_stopping"));
 }
 
@@ -132,19 +132,20 @@ TEST(LearnerSettings, PlannerNamesAreWhatValidateAccepts) {
 }
 
 TEST(LearnerSettings, MarkdownTableHasOneRowPerSetting) {
-  const std::string table = SettingsMarkdownTable(PaperConfig(), DefaultConfig());
+  const std::string table = SettingsMarkdownTable({PaperConfig(), PaperLiteralConfig(), DefaultConfig()});
   std::istringstream in(table);
   std::string line;
   std::vector<std::string> lines;
   while (std::getline(in, line)) lines.push_back(line);
   const auto settings = Settings(PaperConfig());
   ASSERT_EQ(lines.size(), settings.size() + 2);
-  EXPECT_EQ(lines[0], "| setting | paper | default | what |");
-  EXPECT_EQ(lines[1], "| --- | --- | --- | --- |");
+  EXPECT_EQ(lines[0], "| setting | paper | paper_literal | default | what |");
+  EXPECT_EQ(lines[1], "| --- | --- | --- | --- | --- |");
   for (std::size_t i = 0; i < settings.size(); ++i)
     EXPECT_EQ(lines[i + 2].rfind("| `" + settings[i].name + "` | ", 0), 0u) << lines[i + 2];
-  EXPECT_NE(table.find("| `trials` | 10 | 20 | "), std::string::npos) << table;
-  EXPECT_NE(table.find("| `early_stopping` | false | true | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| `trials` | 10 | 10 | 20 | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| `early_stopping` | false | false | true | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| `rbf_layout` | subtask | invariant | invariant | "), std::string::npos) << table;
 }
 
 }  // namespace

@@ -95,5 +95,38 @@ TEST(Rbf, ManyDimensionsUseHeapScratchAndStayConsistent) {
   EXPECT_TRUE(gradient.allFinite());
 }
 
+// A grid of its own per dimension: centres where they were asked for, and the box
+// constructor's grid is the same grid.
+TEST(RbfGrid, PerDimensionCountsPlaceTheCentresAsAsked) {
+  const RbfGridConfig config{8, 1.0, 3.0, true};
+  const RbfNetwork net({0, 2}, {0.5, -1.0}, {0.1, 0.25}, {5, 9}, config);
+  EXPECT_EQ(net.Size(), 45);
+  const Vector base = Vector::Constant(3, 7.0);
+  const Vector c = net.CentrePoint(2 * 1 + 3 * 9, base);  // dimension 0 strides 9
+  EXPECT_DOUBLE_EQ(c[0], 0.5 + 3 * 0.1);
+  EXPECT_DOUBLE_EQ(c[1], 7.0);
+  EXPECT_DOUBLE_EQ(c[2], -1.0 + 2 * 0.25);
+  const RbfNetwork box(sim::Box{Vector::Zero(1), Vector::Ones(1)}, {0}, config);
+  const RbfNetwork same({0}, {0.0}, {1.0 / 7}, {8}, config);
+  EXPECT_TRUE(box.SameGrid(same));
+  EXPECT_FALSE(box.SameGrid(net));
+  EXPECT_THROW(RbfNetwork({0}, {0.0}, {0.0}, {8}, config), std::invalid_argument);
+  EXPECT_THROW(RbfNetwork({0}, {0.0}, {0.1}, {RbfNetwork::kMaxCentres + 1}, config), std::invalid_argument);
+}
+
+// Far outside a small grid in several dimensions each factor's nearest Gaussian is
+// tiny and their product underflowed to 0: V was NaN (it crashed Eq. 9's tie-break).
+// Normalised, V there is the corner weight, finite, with a zero gradient.
+TEST(RbfGrid, NormalisedValueStaysFiniteFarOutsideTheGrid) {
+  const RbfNetwork net({0, 1, 2, 3}, {0, 0, 0, 0}, {0.01, 0.01, 0.01, 0.01}, {8, 8, 8, 8}, {8, 1.0, 3.0, true});
+  Vector w = Vector::Zero(net.Size());
+  w[net.Size() - 1] = -2.5;  // the corner the far point is nearest to
+  Vector g;
+  const double v = net.Evaluate(w, Vector::Constant(4, 3.0), &g, nullptr);
+  EXPECT_DOUBLE_EQ(v, -2.5);
+  EXPECT_TRUE(g.allFinite());
+  EXPECT_EQ(g.cwiseAbs().maxCoeff(), 0.0);
+}
+
 }  // namespace
 }  // namespace anticipate::learning

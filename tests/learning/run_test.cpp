@@ -89,6 +89,48 @@ TEST(Run, AGuardThatDemandsASpeedIsMetByTrackingTheMovingTarget) {
   EXPECT_FALSE(resting.solved);
 }
 
+// The paper preset (its readings: the grid over each subtask, Eq. 9 over the reachable
+// part of a guard, reached within 0.005) solves the paper's task with TD alone: no
+// model prior, every subtask of the realised sequence trained by its 10 trials.
+class PaperPreset : public ::testing::TestWithParam<int> {};
+
+TEST_P(PaperPreset, SolvesThePapersTaskByTdAloneOnTable1sCourse) {
+  const auto scene = testing::PaperArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  LearnerConfig config = scene.Config("paper");
+  ASSERT_FALSE(config.model_prior);
+  config.max_iterations = 10;
+  const SolveResult r = MakeRun(scene.automaton, config, GetParam()).Solve();
+  ASSERT_TRUE(r.solved) << ToString(r.status);
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");  // all rewards equal: the shortest path
+  EXPECT_EQ(sga.SequenceNames(r.sequence), "s0 s12 s23 s34 sF");
+  EXPECT_GT(r.iterations, 1);
+  ASSERT_FALSE(r.trace.empty());
+  for (const SubtaskRecord& sub : r.trace.back().subtasks) {
+    EXPECT_EQ(sub.trials, config.trials) << sga.states[sga.edges[sub.edge].to].name;
+    EXPECT_GT(sub.samples, 0) << sga.states[sga.edges[sub.edge].to].name;
+  }
+  EXPECT_TRUE(scene.automaton.task.final_set.Contains(r.final_state));
+  // The failed first plan's values fall (Table 1): W(s0) of iteration 2 below that of 1.
+  ASSERT_GE(r.trace.size(), 2u);
+  EXPECT_LT(r.trace[1].values[sga.FindState("s0")], r.trace[0].values[sga.FindState("s0")]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, PaperPreset, ::testing::Values(1, 2));
+
+TEST(Run, PaperLiteralPresetKeepsTheFirstPlanAndEndsHonestly) {
+  const auto scene = testing::PaperArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  LearnerConfig config = scene.Config("paper_literal");
+  EXPECT_EQ(config.rbf_layout, "invariant");
+  EXPECT_FALSE(config.reachable_candidates);
+  config.max_iterations = 3;
+  const SolveResult r = MakeRun(scene.automaton, config, 1).Solve();
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.status, SolveStatus::kIterationBudget);
+  EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
+}
+
 TEST(Run, PaperConfigurationEndsWithAnHonestStatusWithinBudget) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "learning/linear_model.h"
+#include "learning/subgoal_selection.h"
 #include "tests/learning/small_automata.h"
 #include "tests/paper_scenes.h"
 
@@ -150,8 +154,9 @@ TEST(SubgoalPolicy, ReachableBackwardPassSetsEveryTargetBeforeExecution) {
 
 TEST(SubgoalPolicy, RegistryAndConfigSelection) {
   EXPECT_EQ(SubgoalPolicyNames(), (std::vector<std::string>{"whole_guard", "reachable", "sequence"}));
-  LearnerConfig c = PaperConfig();
+  LearnerConfig c = PaperLiteralConfig();
   EXPECT_EQ(SubgoalPolicyName(c), "whole_guard");
+  EXPECT_EQ(SubgoalPolicyName(PaperConfig()), "reachable");  // the paper preset's reading of Eq. 9
   c.reachable_candidates = true;
   EXPECT_EQ(SubgoalPolicyName(c), "reachable");
   c.sequence_subgoals = true;
@@ -160,6 +165,29 @@ TEST(SubgoalPolicy, RegistryAndConfigSelection) {
   const auto ha = testing::Chain(2);
   const auto sga = BuildSubgoalAutomaton(ha);
   EXPECT_THROW(MakeSubgoalPolicy("nonsense", ha, sga, c), std::invalid_argument);
+}
+
+// Eq. 9 over a value that is NaN or +inf at some candidates: NaN ranks last, +inf
+// wins, and there is always a pick (a NaN everywhere once read past an empty tie list).
+TEST(SelectSubgoal, NonFiniteValuesRankAndNeverLeaveNoPick) {
+  const sim::Polytope unit{{Vector::Zero(2), Vector::Ones(2)}, {}};
+  const Vector origin = Vector::Zero(2);
+  const Matrix basis = Matrix::Identity(2, 2);
+  sim::Rng rng(3);
+  const auto nan_everywhere = [](const Vector&) { return std::numeric_limits<double>::quiet_NaN(); };
+  const SubgoalChoice all_nan = SelectSubgoal(unit, origin, basis, nan_everywhere, 50, 4, rng);
+  ASSERT_TRUE(all_nan.found);
+  EXPECT_TRUE(unit.Contains(all_nan.state));
+  const auto nan_left = [](const Vector& x) {
+    return x[0] < 0.5 ? std::numeric_limits<double>::quiet_NaN() : -(x[1] - 0.5) * (x[1] - 0.5);
+  };
+  const SubgoalChoice right = SelectSubgoal(unit, origin, basis, nan_left, 200, 0, rng);
+  ASSERT_TRUE(right.found);
+  EXPECT_GE(right.state[0], 0.5);
+  const auto inf_top = [](const Vector& x) { return x[1] > 0.9 ? INFINITY : 0.0; };
+  const SubgoalChoice top = SelectSubgoal(unit, origin, basis, inf_top, 200, 0, rng);
+  ASSERT_TRUE(top.found);
+  EXPECT_GT(top.state[1], 0.9);
 }
 
 }  // namespace

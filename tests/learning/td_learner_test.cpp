@@ -60,7 +60,9 @@ TEST(TdLearner, UpdateLowersTheTdErrorOnAFixedTrajectory) {
   // before and after learning is measured on the same states.
   auto ha = Line();
   ha.locations[0].B.setZero();
-  LearnerConfig config = PaperConfig();
+  // The grid over the invariant: with rbf_layout=subtask a location that moves nothing
+  // has all of V exact (its error is constant) and TD has nothing to learn.
+  LearnerConfig config = PaperLiteralConfig();
   ValueFunction v(ha, 0, config);
   v.SetTarget(Vector::Constant(1, 0.8));
   sim::AnalyticPlant plant(ha);
@@ -144,6 +146,63 @@ TEST(TrialResult, MeasuresHowFarThePlantMovesWhatTheModelHoldsConstant) {
   ASSERT_EQ(r.constant_drift.size(), 2u);
   EXPECT_NEAR(r.constant_drift[0], 0.05 * r.seconds, 1e-6);  // y: the model holds it, the plant does not
   EXPECT_EQ(r.constant_drift[1], 0.0);                        // x: the input moves it, not a model error
+}
+
+// rbf_layout=subtask (the paper preset's reading): the grid follows the subtask, what
+// was learned carries over, and a coordinate the location cannot move costs its
+// constant error exactly, -tau e^2, outside what TD learns.
+TEST(SubtaskLayout, GridFollowsTheSubtaskKeepsWhatWasLearnedAndCostsWhatCannotMove) {
+  sim::HybridAutomaton ha;
+  ha.name = "slide";
+  ha.variables = {{"x", "m"}, {"y", "m"}};
+  ha.inputs = {{"u", "m/s", 0.5}};
+  const sim::Box box{Vector::Zero(2), Vector::Ones(2)};
+  ha.locations = {{"a", Matrix::Zero(2, 2), (Matrix(2, 1) << 1, 0).finished(), Vector::Zero(2), box, {}}};
+  ha.task = {0, (Vector(2) << 0.2, 0.5).finished(), 0, {(Vector(2) << 0.79, 0).finished(), (Vector(2) << 0.81, 1).finished()}};
+  sim::Validate(ha);
+  const LearnerConfig config = PaperConfig();
+  ASSERT_EQ(config.rbf_layout, "subtask");
+  ValueFunction v(ha, 0, config);
+  EXPECT_EQ(v.RbfSize(), 64);  // 8 x 8 over the invariant until a subtask lays it
+  // A smooth learned V: each weight the value at its centre of V(x, y) = -(x - 0.8)^2.
+  for (int k = 0; k < v.RbfSize(); ++k) {
+    const double x = (k / 8) / 7.0;
+    v.weights()[k] = -(x - 0.8) * (x - 0.8);
+  }
+  const Vector target = (Vector(2) << 0.8, 0.5).finished();
+  v.SetTarget(target);
+  std::vector<double> before;
+  for (double x = 0.3; x <= 0.71; x += 0.1) before.push_back(v.LearnedValue((Vector(2) << x, 0.5).finished()));
+  const Vector entry = (Vector(2) << 0.2, 0.5).finished();
+  v.LayOver(entry);
+  EXPECT_EQ(v.RbfSize(), 8);  // x only: y is not moved by the location
+  // Each new weight is the old V at its centre: a normalised grid smooths that once
+  // more (here by a tenth of V's range), keeping the shape: still rising to x_s.
+  int i = 0;
+  double last = -INFINITY;
+  for (double x = 0.3; x <= 0.71; x += 0.1, ++i) {
+    const double now = v.LearnedValue((Vector(2) << x, 0.5).finished());
+    EXPECT_NEAR(now, before[i], 0.02) << x;
+    EXPECT_GT(now, last) << x;
+    last = now;
+  }
+  const Vector laid = v.weights();
+  v.LayOver(entry);  // the same box: nothing changes
+  EXPECT_EQ(v.weights(), laid);
+  // y = 0.7 where the target has 0.5: V adds -tau 0.2^2, its gradient -2 tau 0.2; TD's part does not.
+  const Vector off = (Vector(2) << 0.5, 0.7).finished();
+  const Vector on = (Vector(2) << 0.5, 0.5).finished();
+  Vector g_off, g_on;
+  EXPECT_NEAR(v.Value(off, &g_off) - v.Value(on, &g_on), -config.tau * 0.04, 1e-12);
+  EXPECT_NEAR(g_off[1], -2 * config.tau * 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(v.LearnedValue(off), v.LearnedValue(on));
+  const Vector u = Vector::Zero(1);
+  EXPECT_DOUBLE_EQ(v.LearnedReward(off, u), v.LearnedReward(on, u));
+  // The literal reading keeps its one grid over the invariant.
+  ValueFunction literal(ha, 0, PaperLiteralConfig());
+  literal.SetTarget(target);
+  literal.LayOver(entry);
+  EXPECT_EQ(literal.RbfSize(), 64);
 }
 
 TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
