@@ -140,7 +140,8 @@ def test_evaluate_is_deterministic():
 def test_run_pipeline_writes_its_files(tmp_path, cli):
     env = dict(os.environ, PYTHONPATH=os.environ.get("PYTHONPATH", ""))
     run = [sys.executable, str(BASELINES / "run.py")]
-    common = ["--out", str(tmp_path), "--families", "carriage1dof:analytic", "--budget", "300", "--eval-every", "150"]
+    common = ["--out", str(tmp_path), "--families", "carriage1dof:analytic", "--ppo-budget", "300", "--sac-budget", "300",
+              "--ppo-eval-every", "150", "--sac-eval-every", "150"]
     subprocess.run(run + ["train"] + common + ["--ppo-instances", "1", "--sac-instances", "1"], check=True, env=env,
                    capture_output=True)
     runs = [json.loads(line) for line in open(tmp_path / "raw" / "runs.jsonl")]
