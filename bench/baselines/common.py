@@ -82,7 +82,8 @@ class Run:
             self.first_success_all = samples + self.eval_samples
         row = {"algo": self.algo, "id": self.env_id, "backend": self.backend, "seed": self.seed, "samples": samples,
                "eval_success": ev["success"], "eval_left_invariant": ev["left_invariant"],
-               "eval_return": ev["return"], "eval_samples": ev["samples"],
+               "eval_return": ev["return"], "eval_discounted_return": ev["discounted_return"],
+               "eval_min_distance2": ev["min_distance2"], "eval_samples": ev["samples"],
                "solved_so_far": self.first_success is not None,
                "train_episodes": self.train_episodes, "train_successes": self.train_successes,
                "train_exits": self.train_exits,

@@ -115,16 +115,24 @@ class FlatEnv:
 
 def evaluate(flat, act, seed):
     """One episode of the deterministic policy act(obs) -> action from the task's initial
-    state: {"success", "return" (sum of decision rewards), "decisions", "samples"}."""
+    state: {"success", "left_invariant", "return" (the sum of decision rewards),
+    "discounted_return" (sum gamma^t r_t: the learners' objective), "min_distance2"
+    (the least |x - x_s|^2 seen at a decision's end), "decisions", "samples"}."""
     obs = flat.reset(seed=seed)
     before = flat.samples
-    ret = 0.0
+    ret = disc = 0.0
+    weight = 1.0
+    closest = float(np.sum((flat._x - flat.target) ** 2))
     decisions = 0
     while True:
         obs, r, term, trunc, info = flat.step(act(obs))
         ret += r
+        disc += weight * r
+        weight *= flat.gamma
+        closest = min(closest, float(np.sum((flat._x - flat.target) ** 2)))
         decisions += 1
         if term or trunc:
             break
     return {"success": info["success"], "left_invariant": info["left_invariant"], "return": ret,
-            "decisions": decisions, "samples": flat.samples - before}
+            "discounted_return": disc, "min_distance2": closest, "decisions": decisions,
+            "samples": flat.samples - before}

@@ -244,12 +244,15 @@ def cmd_report(a):
                     curves_out.write(json.dumps(c) + "\n")
                     curves.setdefault(round(c["samples"] / every), []).append(c)
             with open(os.path.join(data_dir, f"{family}_{algo}_return.dat"), "w") as f:
-                f.write("# env samples (training), mean eval return, fraction of evaluations that succeed, runs\n")
+                f.write("# env samples (training), mean eval return, fraction of evaluations that succeed, runs, "
+                        "mean discounted eval return, median closest |x - x_s|^2\n")
                 for b in sorted(curves):
                     cs = curves[b]
                     f.write(f"{statistics.mean(c['samples'] for c in cs):.0f} "
                             f"{statistics.mean(c['eval_return'] for c in cs):.4f} "
-                            f"{sum(c['eval_success'] for c in cs) / len(cs):.4f} {len(cs)}\n")
+                            f"{sum(c['eval_success'] for c in cs) / len(cs):.4f} {len(cs)} "
+                            f"{statistics.mean(c['eval_discounted_return'] for c in cs):.4f} "
+                            f"{statistics.median(c['eval_min_distance2'] for c in cs):.6g}\n")
         plot(family, backend, data_dir, plots, a)
     curves_out.close()
     with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
@@ -287,20 +290,30 @@ set key outside right top
 set grid
 {marks}plot {', '.join(lines)}
 """
-    ret = [f"'{os.path.join(data_dir, f'{family}_{l}_return.dat')}' using 1:2 with linespoints {styles[l]} pt 7 "
-           f"ps 0.5 title '{LABEL[l]}'" for l in ("ppo", "sac")
-           if os.path.getsize(os.path.join(data_dir, f"{family}_{l}_return.dat")) > 90]
-    if ret:
+    have = [l for l in ("ppo", "sac") if os.path.getsize(os.path.join(data_dir, f"{family}_{l}_return.dat")) > 200]
+    if have:
+        def series(col):
+            return ", ".join(f"'{os.path.join(data_dir, f'{family}_{l}_return.dat')}' using 1:{col} with linespoints "
+                             f"{styles[l]} pt 7 ps 0.5 title '{LABEL[l]}'" for l in have)
         script += f"""unset arrow
 unset label
 unset logscale x
-set output '{os.path.join(plots, f'{family}_return.png')}'
-set title '{family} ({backend}): the deterministic policy from the initial state, mean over runs'
+unset key
+unset title
+set output '{os.path.join(plots, f'{family}_learning.png')}'
+set multiplot layout 2,1 title '{family} ({backend}): the deterministic policy from the initial state, over the runs'
 set xrange [0:{max(a.ppo_budget, a.sac_budget) * 1.02}]
-set autoscale y
+set yrange [*:*]
+set xlabel ''
+set ylabel 'discounted return (mean)'
+set key outside right top
+plot {series(5)}
+set logscale y
+set yrange [*:*]
 set xlabel 'env samples (training)'
-set ylabel 'evaluation return (sum of decision rewards)'
-plot {', '.join(ret)}
+set ylabel 'closest |x - x_s|^2 (median)'
+plot {series(6)}
+unset multiplot
 """
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 

@@ -135,6 +135,7 @@ def test_evaluate_is_deterministic():
     policy = lambda o: np.array([0.3, -1.0])  # noqa: E731
     a, b = evaluate(flat, policy, seed=1), evaluate(flat, policy, seed=1)
     assert a == b and a["samples"] > 0 and not a["success"]
+    assert a["discounted_return"] >= a["return"] and 0 <= a["min_distance2"] <= np.sum((flat.hi - flat.lo) ** 2)
 
 
 def test_run_pipeline_writes_its_files(tmp_path, cli):
@@ -168,6 +169,6 @@ def test_run_pipeline_writes_its_files(tmp_path, cli):
     assert default["solved"] == "True"  # the default hierarchy solves carriage1dof:test:0
     curves = [json.loads(line) for line in open(tmp_path / "curves.jsonl")]
     assert {c["algo"] for c in curves} == {"ppo", "sac"}
-    for name in ("carriage1dof_success.png", "carriage1dof_return.png"):
+    for name in ("carriage1dof_success.png", "carriage1dof_learning.png"):
         data = (tmp_path / "plots" / name).read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 2000, name
