@@ -102,7 +102,7 @@ def train_sac(env_id, backend="analytic", seed=1, budget=500_000, eval_every=25_
     target_params = list(target.parameters())
     opt_alpha = torch.optim.Adam([log_alpha], lr=cfg.lr)
 
-    capacity = budget // max(1, cfg.action_repeat) + 16 * cfg.action_repeat + 16
+    capacity = budget + 1  # a decision takes 1..action_repeat samples: at most `budget` decisions (+ the last)
     buf_obs = np.zeros((capacity, od), np.float32)
     buf_act = np.zeros((capacity, ad), np.float32)
     buf_rew = np.zeros(capacity, np.float32)
