@@ -227,10 +227,15 @@ def cmd_report(a):
                 cells = [instance_cell(next((r for r in rows[l] if r["id"] == i), None)) for l in LEARNERS]
                 md.append(f"| {i} | " + " | ".join(cells) + " |")
             md.append("")
-        tr = [f"{LABEL[algo]} {sum(r['train_successes'] for r in rows[algo])} of "
-              f"{sum(r['train_episodes'] for r in rows[algo])} (first at "
-              f"{fmt_k(med([r['first_train_success_samples'] for r in rows[algo]]))} samples, median over runs with one)"
-              for algo in ("ppo", "sac") if rows[algo]]
+        tr = []
+        for algo in ("ppo", "sac"):
+            if not rows[algo]:
+                continue
+            firsts = [r["first_train_success_samples"] for r in rows[algo] if r["first_train_success_samples"]]
+            when = (f" (in {len(firsts)} of {len(rows[algo])} runs, the first after a median "
+                    f"{fmt_k(med(firsts))} samples)") if firsts else ""
+            tr.append(f"{LABEL[algo]} {sum(r['train_successes'] for r in rows[algo])} of "
+                      f"{sum(r['train_episodes'] for r in rows[algo])}{when}")
         if tr:
             md += ["Training episodes (the stochastic policy) that reached the final set: " + "; ".join(tr) + ".",
                    ""]

@@ -7,8 +7,9 @@
 # stopped (finished runs are kept in raw/runs.jsonl); FRESH=1 starts over.
 #   bench/baselines/run.sh
 #   PPO_INSTANCES=5 SAC_INSTANCES=3 PPO_BUDGET=2400000 SAC_BUDGET=400000 bench/baselines/run.sh
-# About 57 minutes of one core with the defaults (measured: PPO 50k env samples/s on
-# the analytic plant, 27k/s on Bullet; SAC 1.45k/s, one gradient step per decision).
+# About 75 minutes of one core with the defaults, as measured (bench/results/baselines/:
+# PPO 47k env samples/s on the analytic plant, 9-27k/s on Bullet; SAC 1.3-1.5k/s, one
+# gradient step per decision), plus 3 minutes for the hierarchy.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${OUT:-bench/results/baselines}
@@ -21,7 +22,7 @@ mkdir -p "$out"
 {
   echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  echo "cores: $(nproc); load at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "cores: $(getconf _NPROCESSORS_ONLN); load at start: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "torch: $($py -c 'import torch; print(torch.__version__)')"
   echo "anticipate: $(build/app/anticipate --version | head -1)"
 } > "$out/machine.txt"
