@@ -32,7 +32,8 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
       network_(ha.locations.at(location).invariant, RbfDimensions(ha.locations.at(location), config, ha.StateDimension()),
                GridOf(config)),
       weights_(Vector::Zero(network_.Size())),
-      limits_(ha.InputLimits()) {
+      limits_(ha.InputLimits()),
+      constant_cost_(!config.model_prior && config.rbf_layout == "subtask") {
   const int n = ha.StateDimension();
   prior_ = Matrix::Zero(n, n);
   prior_stuck_ = Matrix::Zero(n, n);
@@ -176,8 +177,6 @@ double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const
   }
   return value;
 }
-
-bool ValueFunction::ConstantCost() const { return !config_.model_prior && config_.rbf_layout == "subtask"; }
 
 double ValueFunction::LearnedReward(const Vector& x, const Vector& u) const {
   if (!config_.model_prior && !ConstantCost()) return Reward(x, u);

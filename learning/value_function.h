@@ -74,7 +74,7 @@ class ValueFunction {
   // rbf_layout=subtask without the prior: the grid leaves out the coordinates the
   // location cannot move, and V has their part exactly: constant along a trial, their
   // error e costs -tau |e|^2 (the discounted integral of the reward's -|e|^2).
-  bool ConstantCost() const;
+  bool ConstantCost() const { return constant_cost_; }
 
   Vector& weights() { return weights_; }
   const Vector& weights() const { return weights_; }
@@ -90,6 +90,7 @@ class ValueFunction {
   Matrix prior_total_;  // prior_ + prior_stuck_: the metric of a moving target's aim point
   Matrix stuck_;        // projector onto the directions the location cannot move
   Vector limits_;
+  bool constant_cost_;  // ConstantCost(), fixed by the config: read on every TD step
   double input_scale_ = 1.0;
   void UpdateDriveOffset();  // drive_offset_ from feedforward_ at the scaled bound
   Vector target_;

@@ -9,18 +9,7 @@ fast=0
 scripts/setup.sh
 # The tests' own extra packages (not the demo's, so not in setup.sh): PyTorch and an
 # optimised BLAS for the flat RL baselines' smoke test (python/tests/test_baselines.py).
-test_packages=(python3-torch libopenblas0-pthread)
-missing=()
-for p in "${test_packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "test: installing ${missing[*]}"
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+scripts/install_packages.sh test python3-torch libopenblas0-pthread
 ctest --test-dir build --output-on-failure -j2
 
 if [ "$fast" -eq 0 ]; then
