@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -50,6 +51,19 @@ std::string Tail(const std::string& path, int lines) {
   return tail;
 }
 
+// Why a program that printed nothing may have failed: the space left where it writes.
+std::string FreeSpaceText(const std::string& dir) {
+  struct statvfs fs {};
+  if (::statvfs(dir.c_str(), &fs) != 0) return "";
+  const double free_bytes = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  std::ostringstream out;
+  if (free_bytes < 1 << 20)
+    out << "the disk is full (" << static_cast<long long>(free_bytes) << " bytes free)";
+  else
+    out << static_cast<long long>(free_bytes / (1 << 20)) << " MiB free on the disk";
+  return out.str();
+}
+
 std::string Text(double v) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
@@ -73,10 +87,18 @@ ProgramRun RunProgram(const std::vector<std::string>& argv, const std::string& c
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The log is opened here, not in the child, so that a log that cannot be written
+  // (a full disk) is reported with its reason instead of as exit 127.
+  const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log < 0) {
+    run.error = "cannot write " + argv[0] + "'s log: " + std::strerror(errno);
+    return run;
+  }
   const pid_t parent = ::getpid();
   const pid_t child = ::fork();
   if (child < 0) {
     run.error = std::string("fork failed: ") + std::strerror(errno);
+    ::close(log);
     return run;
   }
   if (child == 0) {
@@ -85,14 +107,14 @@ ProgramRun RunProgram(const std::vector<std::string>& argv, const std::string& c
     if (::getppid() != parent) ::_exit(127);  // the parent died before prctl
     if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(127);
     const int null = ::open("/dev/null", O_RDONLY);
-    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (null < 0 || log < 0) ::_exit(127);
+    if (null < 0) ::_exit(127);
     ::dup2(null, 0);
     ::dup2(log, 1);
     ::dup2(log, 2);
     ::execv(program.c_str(), args.data());
     ::_exit(127);
   }
+  ::close(log);
   ::setpgid(child, child);  // also here: the group exists before we might signal it
   run.started = true;
   using Clock = std::chrono::steady_clock;
@@ -141,9 +163,16 @@ VideoResult EncodeVideo(const std::string& frames_dir, double fps, const std::st
   if (run.stopped) return VideoResult::kStopped;
   if (!run.started) throw std::runtime_error("video: " + run.error);
   if (run.signal) throw std::runtime_error("video: ffmpeg was killed by signal " + std::to_string(run.signal));
-  if (run.exit_code != 0)
-    throw std::runtime_error("video: ffmpeg failed (exit " + std::to_string(run.exit_code) + ")" +
-                             (said.empty() ? "" : ": " + said));
+  if (run.exit_code != 0) {
+    // ffmpeg's own message, or, when it could not even write that, the disk's state.
+    std::string why = said;
+    if (why.empty()) {
+      const std::filesystem::path dir = std::filesystem::path(output).parent_path();
+      const std::string space = FreeSpaceText(dir.empty() ? "." : dir.string());
+      why = "it printed nothing" + (space.empty() ? std::string() : "; " + space);
+    }
+    throw std::runtime_error("video: ffmpeg failed (exit " + std::to_string(run.exit_code) + "): " + why);
+  }
   std::filesystem::rename(tmp, output);
   message = "wrote " + output;
   return VideoResult::kWritten;

@@ -28,6 +28,7 @@ const std::vector<std::unique_ptr<Family>>& Families() {
     f.push_back(MakeTwoBalls2dof());
     f.push_back(MakeChainFamily());
     f.push_back(MakeArm3dof());
+    f.push_back(MakeFriction1dof());
     return f;
   }();
   return families;

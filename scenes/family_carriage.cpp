@@ -33,6 +33,68 @@ void Recentre(std::vector<sim::LinearConstraint>& constraints, int d, double cen
   throw std::logic_error("carriage1dof: the base scene's guard has no constraint on one variable");
 }
 
+// The carriage's draws, shared by carriage1dof and friction1dof (whose stream goes
+// on to draw the joint's friction): masses, ball start and goal by route class.
+struct CarriageDraw {
+  double m_a = 0, m_b = 0, p0 = 0, p1 = 0;
+  bool forward = true;
+};
+
+CarriageDraw DrawCarriage(Draw& draw, int index) {
+  CarriageDraw c;
+  c.forward = index % 2 == 0;
+  c.m_a = draw.Uniform(0.5, 3.0);
+  c.m_b = draw.Uniform(0.2, 2.0);
+  do {
+    c.p0 = draw.Uniform(0.1, 0.9);
+    c.p1 = draw.Uniform(0.1, 0.9);
+  } while (std::abs(c.p1 - c.p0) < 0.15 || (c.p1 > c.p0) != c.forward);
+  return c;
+}
+
+// The paper's 1-DOF scene with the drawn masses, ball start and goal.
+FamilyInstance CarriageInstance(const CarriageDraw& c, const std::string& family, Split split, int index) {
+  FamilyInstance out;
+  out.spec = BaseSpec("paper_arm1dof");
+  SceneSpec& s = out.spec;
+  auto& ha = s.automaton;
+  const int x = VariableIndex(s, "x"), v = VariableIndex(s, "v"), xb = VariableIndex(s, "x_B");
+  const int z1 = family_detail::LocationIndex(s, "z1"), z2 = family_detail::LocationIndex(s, "z2");
+  ha.locations[z1].B(v, 0) = 1.0 / c.m_a;
+  ha.locations[z2].B(v, 0) = 1.0 / (c.m_a + c.m_b);
+  for (auto& t : ha.transitions) {
+    if (t.from == z1 && t.to == z2) Recentre(t.guard_constraints, x, c.p0);
+    if (t.from == z2 && t.to == z1) Recentre(t.guard_constraints, x, c.p1);
+  }
+  ha.task.initial_state = Vector::Zero(3);
+  ha.task.initial_state[xb] = c.p0;
+  Vector centre = Vector::Zero(3), tol(3);
+  centre[x] = c.p1;
+  centre[xb] = c.p1;
+  tol << 0.02, 0.05, 0.02;  // the paper scene's final tolerances (x, v, x_B)
+  family_detail::SetFinal(s, centre, tol);
+  if (s.world.present) {
+    s.world.bodies[family_detail::BodyIndex(s, "carriage")].mass = c.m_a;
+    auto& ball = s.world.bodies[family_detail::BodyIndex(s, "ball")];
+    ball.mass = c.m_b;
+    ball.position.x() = c.p0;
+  }
+  family_detail::Identify(out, family, split, index, c.forward ? "forward" : "backward", family);
+  out.drawn = {{"m_a", c.m_a}, {"m_b", c.m_b}, {"p0", c.p0}, {"p1", c.p1}};
+  return out;
+}
+
+const std::vector<FamilyParameter> kCarriageParameters = {
+    {"m_a", "carriage mass: uniform in [0.5, 3] kg"},
+    {"m_b", "ball mass: uniform in [0.2, 2] kg"},
+    {"p0, p1", "ball start and goal: uniform in [0.1, 0.9] m, |p0 - p1| >= 0.15 m (rejection)"},
+    {"forward", "p1 > p0"},
+    {"backward", "p1 < p0"}};
+
+const std::vector<RouteClass> kCarriageRoutes = {
+    {"forward", "grab, carry forward, release, rest (s0 s12 s21 sF)"},
+    {"backward", "grab, carry backward, release, rest (s0 s12 s21 sF)"}};
+
 class Carriage1dof final : public Family {
  public:
   std::string name() const override { return "carriage1dof"; }
@@ -43,59 +105,56 @@ class Carriage1dof final : public Family {
            "2). Feasibility is decided per instance by the sequence LP on the model (the input bound against the "
            "distance and the 10 s a subtask may take).";
   }
-  std::vector<FamilyParameter> parameters() const override {
-    return {{"m_a", "carriage mass: uniform in [0.5, 3] kg"},
-            {"m_b", "ball mass: uniform in [0.2, 2] kg"},
-            {"p0, p1", "ball start and goal: uniform in [0.1, 0.9] m, |p0 - p1| >= 0.15 m (rejection)"},
-            {"forward", "p1 > p0"},
-            {"backward", "p1 < p0"}};
-  }
-  std::vector<RouteClass> route_classes() const override {
-    return {{"forward", "grab, carry forward, release, rest (s0 s12 s21 sF)"},
-            {"backward", "grab, carry backward, release, rest (s0 s12 s21 sF)"}};
-  }
+  std::vector<FamilyParameter> parameters() const override { return kCarriageParameters; }
+  std::vector<RouteClass> route_classes() const override { return kCarriageRoutes; }
   FamilyInstance Generate(int index, Split split, const std::map<std::string, double>& options) const override {
     family_detail::CheckIndex(index, name());
     if (!options.empty()) throw std::invalid_argument("carriage1dof takes no options");
     Draw draw(InstanceSeed(name(), split, index));
-    const bool forward = index % 2 == 0;
-    const double m_a = draw.Uniform(0.5, 3.0), m_b = draw.Uniform(0.2, 2.0);
-    double p0 = 0, p1 = 0;
-    do {
-      p0 = draw.Uniform(0.1, 0.9);
-      p1 = draw.Uniform(0.1, 0.9);
-    } while (std::abs(p1 - p0) < 0.15 || (p1 > p0) != forward);
-    FamilyInstance out;
-    out.spec = BaseSpec("paper_arm1dof");
-    SceneSpec& s = out.spec;
-    auto& ha = s.automaton;
-    const int x = VariableIndex(s, "x"), v = VariableIndex(s, "v"), xb = VariableIndex(s, "x_B");
-    const int z1 = family_detail::LocationIndex(s, "z1"), z2 = family_detail::LocationIndex(s, "z2");
-    ha.locations[z1].B(v, 0) = 1.0 / m_a;
-    ha.locations[z2].B(v, 0) = 1.0 / (m_a + m_b);
-    for (auto& t : ha.transitions) {
-      if (t.from == z1 && t.to == z2) Recentre(t.guard_constraints, x, p0);
-      if (t.from == z2 && t.to == z1) Recentre(t.guard_constraints, x, p1);
-    }
-    ha.task.initial_state = Vector::Zero(3);
-    ha.task.initial_state[xb] = p0;
-    Vector centre = Vector::Zero(3), tol(3);
-    centre[x] = p1;
-    centre[xb] = p1;
-    tol << 0.02, 0.05, 0.02;  // the paper scene's final tolerances (x, v, x_B)
-    family_detail::SetFinal(s, centre, tol);
-    if (s.world.present) {
-      s.world.bodies[family_detail::BodyIndex(s, "carriage")].mass = m_a;
-      auto& ball = s.world.bodies[family_detail::BodyIndex(s, "ball")];
-      ball.mass = m_b;
-      ball.position.x() = p0;
-    }
-    family_detail::Identify(out, name(), split, index, forward ? "forward" : "backward", name());
-    out.drawn = {{"m_a", m_a}, {"m_b", m_b}, {"p0", p0}, {"p1", p1}};
+    const CarriageDraw c = DrawCarriage(draw, index);
+    FamilyInstance out = CarriageInstance(c, name(), split, index);
     std::ostringstream d;
-    d << "carriage1dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): m_a " << m_a
-      << " kg, m_b " << m_b << " kg, ball from " << p0 << " m to " << p1 << " m";
-    s.description = d.str();
+    d << "carriage1dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): m_a " << c.m_a
+      << " kg, m_b " << c.m_b << " kg, ball from " << c.p0 << " m to " << c.p1 << " m";
+    out.spec.description = d.str();
+    return out;
+  }
+};
+
+// The carriage on a rail with Coulomb friction and stiction the model does not know:
+// the model says x'' = u/m, the physics x'' = (u - F_c sign v)/m while moving and no
+// motion while |u| <= F_c. A gain cannot express that (the loss is an offset, not a
+// factor), so feedback from the model stalls short of every guard.
+class Friction1dof final : public Family {
+ public:
+  std::string name() const override { return "friction1dof"; }
+  std::string description() const override {
+    return "carriage1dof (its distributions, its own stream) on a rail with Coulomb friction F_c on the carriage's joint, which the "
+           "automaton does not know: its flows say x'' = u/m, the Bullet world moves the carriage only while |u| > F_c "
+           "and then by (u - F_c sign v)/m. The model's own feedback stalls short of each guard where the force it asks "
+           "falls below F_c; what the drive must add there has to be learned. Feasibility is decided by the model, "
+           "as for every family (the drive of 1 N keeps at least 0.6 N beyond the friction).";
+  }
+  std::vector<FamilyParameter> parameters() const override {
+    std::vector<FamilyParameter> p = kCarriageParameters;
+    p.insert(p.begin() + 3, {"F_c", "the slide joint's Coulomb friction: uniform in [0.1, 0.4] N (the drive: |u| <= 1 N)"});
+    return p;
+  }
+  std::vector<RouteClass> route_classes() const override { return kCarriageRoutes; }
+  FamilyInstance Generate(int index, Split split, const std::map<std::string, double>& options) const override {
+    family_detail::CheckIndex(index, name());
+    if (!options.empty()) throw std::invalid_argument("friction1dof takes no options");
+    Draw draw(InstanceSeed(name(), split, index));
+    const CarriageDraw c = DrawCarriage(draw, index);
+    const double friction = draw.Uniform(0.1, 0.4);
+    FamilyInstance out = CarriageInstance(c, name(), split, index);
+    if (out.spec.world.present) out.spec.world.joints[family_detail::JointIndex(out.spec, "slide")].friction = friction;
+    out.drawn.push_back({"F_c", friction});
+    std::ostringstream d;
+    d << "friction1dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): m_a " << c.m_a
+      << " kg, m_b " << c.m_b << " kg, ball from " << c.p0 << " m to " << c.p1 << " m, rail friction " << friction
+      << " N (not in the model)";
+    out.spec.description = d.str();
     return out;
   }
 };
@@ -150,6 +209,7 @@ class ChainFamily final : public Family {
 }  // namespace
 
 std::unique_ptr<Family> MakeCarriage1dof() { return std::make_unique<Carriage1dof>(); }
+std::unique_ptr<Family> MakeFriction1dof() { return std::make_unique<Friction1dof>(); }
 std::unique_ptr<Family> MakeChainFamily() { return std::make_unique<ChainFamily>(); }
 
 namespace family_detail {

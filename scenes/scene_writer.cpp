@@ -205,6 +205,7 @@ class Writer {
              << ", input: " << Quote(ha_.inputs.at(j.motor.input).name) << ", max_force: " << Num(j.motor.max_force)
              << (j.motor.gain != 1.0 ? ", gain: " + Num(j.motor.gain) : std::string()) << "}\n";
         if (j.damping != 0.0) out_ << "      damping: " << Num(j.damping) << "\n";
+        if (j.friction != 0.0) out_ << "      friction: " << Num(j.friction) << "\n";
       }
     }
     out_ << "  gripper: " << Quote(w.bodies.at(w.gripper).name) << "\n  observe:\n";

@@ -297,6 +297,11 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
     else if (j.motor.gain != 1 && j.motor.mode != sim::MotorSpec::Mode::kVelocity)
       out.push_back({path + ".motor.gain", "applies to velocity motors only (this one is a force motor)"});
     if (!(j.damping >= 0 && j.damping < 1)) out.push_back({path + ".damping", "must be in [0, 1), got " + Str(j.damping)});
+    if (!(j.friction >= 0 && j.friction <= SceneLimits::kForceMax))
+      out.push_back({path + ".friction",
+                     "must be in [0, " + Str(SceneLimits::kForceMax) + "] N or N m, got " + Str(j.friction)});
+    else if (j.friction != 0 && j.motor.mode != sim::MotorSpec::Mode::kForce)
+      out.push_back({path + ".friction", "applies to force motors only (a velocity motor's max_force bounds its drive)"});
   }
   if (!InRange(w.gripper, w.bodies.size())) out.push_back({"world.gripper", UnknownIndex("body", w.gripper, w.bodies.size())});
   // Every variable is observed, exactly once.

@@ -45,7 +45,7 @@ sim::BodySpec ReadBody(const Field& b) {
 
 sim::JointSpec ReadJoint(const Field& j, const sim::WorldSpec& w) {
   const YamlContext& ctx = j.context();
-  j.Keys({"name", "type", "parent", "child", "anchor", "axis", "limits", "motor", "damping"});
+  j.Keys({"name", "type", "parent", "child", "anchor", "axis", "limits", "motor", "damping", "friction"});
   sim::JointSpec joint;
   joint.name = j.Required("name").String();
   const std::string type = j.Required("type").String();
@@ -76,6 +76,7 @@ sim::JointSpec ReadJoint(const Field& j, const sim::WorldSpec& w) {
   if (m.Child("max_force").Present()) joint.motor.max_force = m.Child("max_force").Number();
   if (m.Child("gain").Present()) joint.motor.gain = m.Child("gain").Number();
   if (j.Child("damping").Present()) joint.damping = j.Child("damping").Number();
+  if (j.Child("friction").Present()) joint.friction = j.Child("friction").Number();
   return joint;
 }
 

@@ -223,6 +223,18 @@ BulletPlant::BulletPlant(const HybridAutomaton& automaton, const WorldSpec& spec
     }
     w.world->addConstraint(w.joints.back().get(), true);
     if (js.damping > 0) child.setDamping(js.damping, js.damping);
+    // Coulomb friction as a motor holding the joint still with at most that force: a
+    // drive below it does not move the joint, one above it loses that much.
+    if (js.friction > 0 && js.motor.mode == MotorSpec::Mode::kForce) {
+      if (js.type == JointSpec::Type::kRevolute) {
+        static_cast<btHingeConstraint*>(w.joints.back().get())->enableAngularMotor(true, 0.0, js.friction * spec.time_step);
+      } else {
+        auto* slider = static_cast<btGeneric6DofSpring2Constraint*>(w.joints.back().get());
+        slider->enableMotor(0, true);
+        slider->setTargetVelocity(0, 0.0);
+        slider->setMaxMotorForce(0, js.friction);
+      }
+    }
   }
   SetState(automaton.task.initial_location, automaton.task.initial_state);
 }

@@ -54,6 +54,10 @@ struct JointSpec {
   // Viscous damping of the child body: Bullet's fraction of its velocity removed per
   // second, in [0, 1). The model knows nothing of it (physics2dof varies it).
   double damping = 0.0;
+  // Coulomb friction of a force-driven joint (N or N m): the drive must exceed it to
+  // start the joint (stiction) and loses it while the joint moves. The model knows
+  // nothing of it (the friction1dof family draws it).
+  double friction = 0.0;
 };
 
 // How one state variable is read off (and set in) the world.

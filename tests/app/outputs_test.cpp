@@ -279,6 +279,17 @@ TEST(Outputs, AFailedOrStoppedVideoIsANonZeroExitAndLeavesNoChild) {
       << ReadFile(dir + "-log");
   EXPECT_EQ(CompleteRunSeed(dir), 1);
   EXPECT_EQ(Leftovers(dir), std::vector<std::string>{});
+  // ffmpeg fails without a word (as when a full disk takes its log too): the message
+  // says so and gives the disk's free space.
+  const std::string silent = FakeFfmpeg("silent", "exit 1");
+  ASSERT_EQ(WaitExit(StartAnticipate(RunArgs(dir, 2), dir + "-log", silent)), 1);
+  const std::string said = ReadFile(dir + "-log");
+  EXPECT_NE(said.find("ffmpeg failed (exit 1): it printed nothing; "), std::string::npos) << said;
+  EXPECT_TRUE(said.find("free on the disk") != std::string::npos || said.find("the disk is full") != std::string::npos)
+      << said;
+  EXPECT_EQ(said.find(".staging"), std::string::npos) << said;
+  EXPECT_EQ(CompleteRunSeed(dir), 1);
+  EXPECT_EQ(Leftovers(dir), std::vector<std::string>{});
   // ffmpeg hangs: Ctrl-C stops it and the run (130), and no ffmpeg is left.
   const std::string hanging = FakeFfmpeg("hang", "while :; do sleep 0.05; done");
   pid_t pid = StartAnticipate(RunArgs(dir, 2), dir + "-log", hanging);

@@ -136,6 +136,16 @@ TEST(Validate, InvertedIntervalAndJointRulesAsInTheFile) {
   arm.world.joints[0].motor.mode = sim::MotorSpec::Mode::kForce;
   arm.world.joints[0].motor.gain = 2;
   EXPECT_EQ(SpecError(arm), "world.joints[0].motor.gain: applies to velocity motors only (this one is a force motor)");
+  arm = Arm2dof();
+  arm.world.joints[0].friction = 0.3;
+  EXPECT_EQ(SpecError(arm),
+            "world.joints[0].friction: applies to force motors only (a velocity motor's max_force bounds its drive)");
+  arm.world.joints[0].motor.mode = sim::MotorSpec::Mode::kForce;
+  EXPECT_EQ(SpecError(arm), "(no error)");
+  arm.world.joints[0].friction = -0.1;
+  EXPECT_EQ(SpecError(arm), "world.joints[0].friction: must be in [0, 1e+07] N or N m, got -0.1");
+  arm.world.joints[0].friction = NAN;
+  EXPECT_EQ(SpecError(arm), "world.joints[0].friction: must be in [0, 1e+07] N or N m, got nan");
 }
 
 // What only code can get wrong (files cannot express it) is caught too.

@@ -113,6 +113,22 @@ TEST(BulletPlant, CarriedBallsMassEntersTheDynamics) {
   EXPECT_NEAR(plant.State()[1], 0.2 + 0.25 / 1.5, 1e-3);  // xdd = u / (m_a + m_b)
 }
 
+TEST(BulletPlant, JointFrictionHoldsBelowItAndSubtractsAboveIt) {
+  WorldSpec world = Arm1dof().world;
+  world.joints[world.FindJoint("slide")].friction = 0.3;  // N; m_a = 1 kg
+  BulletPlant plant(Arm1dof().automaton, world);
+  plant.SetState(0, V({0.5, 0, 0.3}));
+  Drive(plant, V({0.25}), 0.5);  // below the friction: stiction holds it
+  EXPECT_NEAR(plant.State()[0], 0.5, 1e-6);
+  EXPECT_NEAR(plant.State()[1], 0.0, 1e-6);
+  Drive(plant, V({0.8}), 0.5);  // above: xdd = (u - F_c) / m_a
+  EXPECT_NEAR(plant.State()[1], 0.25, 2e-3);
+  Drive(plant, V({0.0}), 0.5);  // coasting: F_c brakes it at 0.3 m/s^2
+  EXPECT_NEAR(plant.State()[1], 0.1, 2e-3);
+  Drive(plant, V({0.0}), 1.0);  // and it stays stopped
+  EXPECT_NEAR(plant.State()[1], 0.0, 1e-3);
+}
+
 TEST(BulletPlant, SameInputsSameStatesBitForBit) {
   auto run = [] {
     BulletPlant plant(Arm2dof().automaton, Arm2dof().world);

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Success against TD samples from `bench` run records: the learning curves of the
+model-wrong families (issue 22), one per family x backend x learning mode.
+
+    bench/model_wrong/curves.py OUT_DIR RUNS.jsonl [RUNS.jsonl ...]
+
+A run counts as solved at a budget B when it solved with at most B TD samples (the
+control steps of its learning trials; a run the model solves has 0). Writes
+OUT_DIR/curves.md (a table per family) and OUT_DIR/curves.csv; with gnuplot on
+PATH also OUT_DIR/curves_<family>_<backend>.png. Standard library only.
+"""
+import collections
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+BUDGETS = [0, 1_000, 10_000, 30_000, 100_000, 300_000, 1_000_000, 3_000_000]
+ORDER = ["model only", "model + refit", "model + TD", "learning only", "both"]
+
+
+def mode_of(config):
+    prior = config.get("model_prior", True) in (True, "true")
+    td = config.get("td_learning", True) in (True, "true")
+    refit = config.get("model_refit", False) in (True, "true")
+    if not prior:
+        return "learning only" if td else "neither"
+    if td and refit:
+        return "both"
+    if td:
+        return "model + TD"
+    return "model + refit" if refit else "model only"
+
+
+def main(argv):
+    if len(argv) < 3:
+        sys.exit(__doc__)
+    out = argv[1]
+    groups = collections.defaultdict(list)  # (family, backend, mode) -> [(solved, samples)]
+    for path in argv[2:]:
+        with open(path) as f:
+            for n, line in enumerate(f, 1):
+                if not line.strip():
+                    continue
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError as e:
+                    sys.exit(f"{path}:{n}: not a JSON record ({e})")
+                if r.get("status") == "error" or not r.get("family", {}).get("feasible", True):
+                    continue
+                key = (r["family"]["name"], r["spec"]["backend"], mode_of(r["config"]))
+                groups[key].append((bool(r["solved"]), int(r.get("td_samples", 0))))
+    if not groups:
+        sys.exit("curves.py: no feasible family runs in " + ", ".join(argv[2:]))
+    os.makedirs(out, exist_ok=True)
+    rows = []
+    for (family, backend, mode), runs in groups.items():
+        for b in BUDGETS:
+            solved = sum(1 for s, n in runs if s and n <= b)
+            rows.append((family, backend, mode, b, solved, len(runs)))
+    rows.sort(key=lambda r: (r[0], r[1], ORDER.index(r[2]) if r[2] in ORDER else 99, r[3]))
+    with open(os.path.join(out, "curves.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["family", "backend", "mode", "td_samples_budget", "solved", "runs"])
+        w.writerows(rows)
+    with open(os.path.join(out, "curves.md"), "w") as f:
+        f.write("# Success against TD samples (runs solved with at most that many)\n\n")
+        for family, backend in sorted({(r[0], r[1]) for r in rows}):
+            f.write(f"## {family}, {backend}\n\n| mode | " + " | ".join(f"<= {b:,}" for b in BUDGETS) + " |\n")
+            f.write("| --- |" + " ---: |" * len(BUDGETS) + "\n")
+            modes = sorted({r[2] for r in rows if r[0] == family and r[1] == backend},
+                           key=lambda m: ORDER.index(m) if m in ORDER else 99)
+            for m in modes:
+                cells = [f"{r[4]}/{r[5]}" for r in rows if r[:3] == (family, backend, m)]
+                f.write(f"| {m} | " + " | ".join(cells) + " |\n")
+            f.write("\n")
+    if shutil.which("gnuplot"):
+        for family, backend in sorted({(r[0], r[1]) for r in rows}):
+            modes = [m for m in ORDER if any(r[:3] == (family, backend, m) for r in rows)]
+            data = os.path.join(out, f".curves_{family}_{backend}.dat")
+            with open(data, "w") as f:
+                for m in modes:
+                    f.write(f'"{m}"\n')
+                    for r in rows:
+                        if r[:3] == (family, backend, m):
+                            f.write(f"{max(r[3], 100)} {100.0 * r[4] / r[5]}\n")
+                    f.write("\n\n")
+            png = os.path.join(out, f"curves_{family}_{backend}.png")
+            script = (f"set terminal png size 800,500; set output '{png}'; set logscale x; set key left top;"
+                      f"set xlabel 'TD samples (0 plotted at 100)'; set ylabel 'solved (%)'; set yrange [0:105];"
+                      f"set title '{family}, {backend}: success against TD samples';"
+                      f"plot for [i=0:{len(modes) - 1}] '{data}' index i with linespoints title columnheader(1)")
+            subprocess.run(["gnuplot", "-e", script], check=True)
+            os.remove(data)
+    print(f"wrote {out}/curves.md and curves.csv ({len(groups)} curves)")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
