@@ -38,6 +38,33 @@ void Place(SceneSpec& spec, const Placement& p) {
   }
 }
 
+// relocate2dof's draw of a placement of class `cls` (0 grab_on_axis, 1 rotate_only,
+// 2 rotate_grab_carry), shared with deadband2dof.
+Placement DrawPlacement(Draw& draw, int cls) {
+  Placement p{};
+  p.l0 = draw.Uniform(0.5, 1.2);
+  for (int attempt = 0;; ++attempt) {
+    if (attempt > 10000) throw std::logic_error("relocate2dof: no placement found");
+    p.r0 = draw.Uniform(0.6, 1.1);
+    p.a0 = cls == 0 ? 0.0 : draw.Uniform(-2.5, 2.5);
+    p.r1 = cls == 1 ? p.r0 : draw.Uniform(0.6, 1.1);
+    p.a1 = draw.Uniform(-2.5, 2.5);
+    const bool apart = std::abs(p.r1 - p.r0) >= 0.15 || std::abs(p.a1 - p.a0) >= 0.3;
+    const bool ok = cls == 0 ? apart
+                    : cls == 1 ? std::abs(p.a0) >= 0.3 && std::abs(p.a1 - p.a0) >= 0.3
+                               : std::abs(p.a0) >= 0.3 && std::abs(p.r1 - p.r0) >= 0.15;
+    if (ok) return p;
+  }
+}
+
+const std::vector<RouteClass> kRelocateRoutes = {
+    {"grab_on_axis", "the ball lies on the arm's start axis: grab in z1, carry, rotate, release, return "
+                     "(s0 s12 s23 s34 sF, the paper's route)"},
+    {"rotate_only", "the goal has the ball's radius: rotate to the ball, grab while rotating, rotate, "
+                    "release, return (s0 s14 s43 s34 sF)"},
+    {"rotate_grab_carry", "off-axis ball to another radius: rotate, grab while rotating, rotate back to 0, "
+                          "carry, rotate, release, return (s0 s14 s43 s32 s23 s34 sF)"}};
+
 class Relocate2dof final : public Family {
  public:
   std::string name() const override { return "relocate2dof"; }
@@ -57,33 +84,13 @@ class Relocate2dof final : public Family {
             {"rotate_only", "r1 = r0, |a0| >= 0.3 rad, |a1 - a0| >= 0.3 rad"},
             {"rotate_grab_carry", "|a0| >= 0.3 rad, |r1 - r0| >= 0.15 m"}};
   }
-  std::vector<RouteClass> route_classes() const override {
-    return {{"grab_on_axis", "the ball lies on the arm's start axis: grab in z1, carry, rotate, release, return "
-                             "(s0 s12 s23 s34 sF, the paper's route)"},
-            {"rotate_only", "the goal has the ball's radius: rotate to the ball, grab while rotating, rotate, "
-                            "release, return (s0 s14 s43 s34 sF)"},
-            {"rotate_grab_carry", "off-axis ball to another radius: rotate, grab while rotating, rotate back to 0, "
-                                  "carry, rotate, release, return (s0 s14 s43 s32 s23 s34 sF)"}};
-  }
+  std::vector<RouteClass> route_classes() const override { return kRelocateRoutes; }
   FamilyInstance Generate(int index, Split split, const std::map<std::string, double>& options) const override {
     family_detail::CheckIndex(index, name());
     if (!options.empty()) throw std::invalid_argument("relocate2dof takes no options");
     Draw draw(InstanceSeed(name(), split, index));
     const int cls = index % 3;
-    Placement p{};
-    p.l0 = draw.Uniform(0.5, 1.2);
-    for (int attempt = 0;; ++attempt) {
-      if (attempt > 10000) throw std::logic_error("relocate2dof: no placement found");
-      p.r0 = draw.Uniform(0.6, 1.1);
-      p.a0 = cls == 0 ? 0.0 : draw.Uniform(-2.5, 2.5);
-      p.r1 = cls == 1 ? p.r0 : draw.Uniform(0.6, 1.1);
-      p.a1 = draw.Uniform(-2.5, 2.5);
-      const bool apart = std::abs(p.r1 - p.r0) >= 0.15 || std::abs(p.a1 - p.a0) >= 0.3;
-      const bool ok = cls == 0 ? apart
-                      : cls == 1 ? std::abs(p.a0) >= 0.3 && std::abs(p.a1 - p.a0) >= 0.3
-                                 : std::abs(p.a0) >= 0.3 && std::abs(p.r1 - p.r0) >= 0.15;
-      if (ok) break;
-    }
+    const Placement p = DrawPlacement(draw, cls);
     FamilyInstance out;
     out.spec = BaseSpec("paper_arm2dof");
     Place(out.spec, p);
@@ -166,9 +173,57 @@ class Physics2dof final : public Family {
   }
 };
 
+// The relocation tasks with drives that have a dead band the model does not know: a
+// velocity command c moves a joint at (|c| - d) sign c, and not at all while
+// |c| <= d. Feedback from the model asks ever smaller speeds near a subgoal and stops
+// short of it once they fall inside the band; a gain cannot express that (the loss is
+// an offset, not a factor).
+class Deadband2dof final : public Family {
+ public:
+  std::string name() const override { return "deadband2dof"; }
+  std::string description() const override {
+    return "relocate2dof (its distributions, its own stream) with a dead band on each velocity drive, which the "
+           "automaton does not know: its flows say l' = u1, phi' = u2, the Bullet world moves a joint at "
+           "(|u| - d) sign u and not at all while |u| <= d (d drawn per drive). The model's own feedback stalls short "
+           "of each subgoal where the speed it asks falls inside the band; what the drive must be asked there has to "
+           "be learned. Feasible in the model as relocate2dof is (the bound 1 keeps at least 0.8 beyond the band).";
+  }
+  std::vector<FamilyParameter> parameters() const override {
+    return {{"r0, r1, a0, a1, l0", "ball start and goal, arm start: relocate2dof's distributions and classes"},
+            {"d_reach", "the reach drive's dead band: uniform in [0.05, 0.2] m/s (the bound: 1 m/s)"},
+            {"d_yaw", "the base drive's dead band: uniform in [0.05, 0.2] rad/s (the bound: 1 rad/s)"}};
+  }
+  std::vector<RouteClass> route_classes() const override { return kRelocateRoutes; }
+  FamilyInstance Generate(int index, Split split, const std::map<std::string, double>& options) const override {
+    family_detail::CheckIndex(index, name());
+    if (!options.empty()) throw std::invalid_argument("deadband2dof takes no options");
+    Draw draw(InstanceSeed(name(), split, index));
+    const int cls = index % 3;
+    const Placement p = DrawPlacement(draw, cls);
+    const double d_reach = draw.Uniform(0.05, 0.2), d_yaw = draw.Uniform(0.05, 0.2);
+    FamilyInstance out;
+    out.spec = BaseSpec("paper_arm2dof");
+    Place(out.spec, p);
+    if (out.spec.world.present) {
+      out.spec.world.joints[JointIndex(out.spec, "reach")].motor.deadband = d_reach;
+      out.spec.world.joints[JointIndex(out.spec, "base_yaw")].motor.deadband = d_yaw;
+    }
+    family_detail::Identify(out, name(), split, index, kRelocateRoutes[cls].name, name());
+    out.drawn = {{"l0", p.l0}, {"r0", p.r0}, {"a0", p.a0}, {"r1", p.r1}, {"a1", p.a1}, {"d_reach", d_reach},
+                 {"d_yaw", d_yaw}};
+    std::ostringstream d;
+    d << "deadband2dof " << ToString(split) << " instance " << index << " (" << out.route_class << "): ball from ("
+      << p.r0 << " m, " << p.a0 << " rad) to (" << p.r1 << " m, " << p.a1 << " rad), arm from " << p.l0
+      << " m, drive dead bands " << d_reach << " m/s and " << d_yaw << " rad/s (not in the model)";
+    out.spec.description = d.str();
+    return out;
+  }
+};
+
 }  // namespace
 
 std::unique_ptr<Family> MakeRelocate2dof() { return std::make_unique<Relocate2dof>(); }
 std::unique_ptr<Family> MakePhysics2dof() { return std::make_unique<Physics2dof>(); }
+std::unique_ptr<Family> MakeDeadband2dof() { return std::make_unique<Deadband2dof>(); }
 
 }  // namespace anticipate::scenes

@@ -10,6 +10,7 @@ namespace anticipate::scenes {
 std::unique_ptr<Family> MakeRelocate2dof();
 std::unique_ptr<Family> MakeCarriage1dof();
 std::unique_ptr<Family> MakeFriction1dof();
+std::unique_ptr<Family> MakeDeadband2dof();
 std::unique_ptr<Family> MakePhysics2dof();
 std::unique_ptr<Family> MakeTwoBalls2dof();
 std::unique_ptr<Family> MakeChainFamily();

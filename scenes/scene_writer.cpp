@@ -203,7 +203,8 @@ class Writer {
           out_ << "      limits: [" << Num(j.lower) << ", " << Num(j.upper) << "]\n";
         out_ << "      motor: {mode: " << (j.motor.mode == sim::MotorSpec::Mode::kVelocity ? "velocity" : "force")
              << ", input: " << Quote(ha_.inputs.at(j.motor.input).name) << ", max_force: " << Num(j.motor.max_force)
-             << (j.motor.gain != 1.0 ? ", gain: " + Num(j.motor.gain) : std::string()) << "}\n";
+             << (j.motor.gain != 1.0 ? ", gain: " + Num(j.motor.gain) : std::string())
+             << (j.motor.deadband != 0.0 ? ", deadband: " + Num(j.motor.deadband) : std::string()) << "}\n";
         if (j.damping != 0.0) out_ << "      damping: " << Num(j.damping) << "\n";
         if (j.friction != 0.0) out_ << "      friction: " << Num(j.friction) << "\n";
       }

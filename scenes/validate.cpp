@@ -296,6 +296,14 @@ void CheckWorld(const SceneSpec& spec, Issues& out) {
       out.push_back({path + ".motor.gain", "must be in (0, 100], got " + Str(j.motor.gain)});
     else if (j.motor.gain != 1 && j.motor.mode != sim::MotorSpec::Mode::kVelocity)
       out.push_back({path + ".motor.gain", "applies to velocity motors only (this one is a force motor)"});
+    if (InRange(j.motor.input, ha.inputs.size())) {
+      const double bound = ha.inputs[j.motor.input].max;
+      if (!(j.motor.deadband >= 0 && j.motor.deadband < bound))
+        out.push_back({path + ".motor.deadband", "must be in [0, " + Str(bound) + ") (below the bound of input '" +
+                                                     ha.inputs[j.motor.input].name + "'), got " + Str(j.motor.deadband)});
+      else if (j.motor.deadband != 0 && j.motor.mode != sim::MotorSpec::Mode::kVelocity)
+        out.push_back({path + ".motor.deadband", "applies to velocity motors only (this one is a force motor)"});
+    }
     if (!(j.damping >= 0 && j.damping < 1)) out.push_back({path + ".damping", "must be in [0, 1), got " + Str(j.damping)});
     if (!(j.friction >= 0 && j.friction <= SceneLimits::kForceMax))
       out.push_back({path + ".friction",

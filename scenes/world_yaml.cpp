@@ -65,7 +65,7 @@ sim::JointSpec ReadJoint(const Field& j, const sim::WorldSpec& w) {
     joint.upper = lim[1].Number();
   }
   const Field m = j.Required("motor");
-  m.Keys({"mode", "input", "max_force", "gain"});
+  m.Keys({"mode", "input", "max_force", "gain", "deadband"});
   const std::string mode = m.Required("mode").String();
   if (mode == "velocity") joint.motor.mode = sim::MotorSpec::Mode::kVelocity;
   else if (mode == "force") joint.motor.mode = sim::MotorSpec::Mode::kForce;
@@ -75,6 +75,7 @@ sim::JointSpec ReadJoint(const Field& j, const sim::WorldSpec& w) {
   joint.motor.input = ctx.inputs.at(input);
   if (m.Child("max_force").Present()) joint.motor.max_force = m.Child("max_force").Number();
   if (m.Child("gain").Present()) joint.motor.gain = m.Child("gain").Number();
+  if (m.Child("deadband").Present()) joint.motor.deadband = m.Child("deadband").Number();
   if (j.Child("damping").Present()) joint.damping = j.Child("damping").Number();
   if (j.Child("friction").Present()) joint.friction = j.Child("friction").Number();
   return joint;

@@ -14,11 +14,12 @@ ctest --test-dir build --output-on-failure -j2
 
 if [ "$fast" -eq 0 ]; then
   scripts/setup.sh --sanitize
-  # The golden trace hashes (tests/golden/) are solved in the release build above:
-  # 35 whole solves, several minutes more under ASan, for the same arithmetic.
+  # The golden trace hashes (tests/golden/) and the model-wrong families' learning
+  # (ModelWrong.*: whole Bullet solves with TD) run in the release build above: 40
+  # whole solves, several minutes more under ASan, for the same arithmetic.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
-    ctest --test-dir build-asan --output-on-failure -j2 -E '^Table/GoldenTrace\.'
+    ctest --test-dir build-asan --output-on-failure -j2 -E '^(Table/GoldenTrace|ModelWrong)\.'
   # A short, bounded fuzz run of every target (fuzz/, scripts/fuzz.sh): any crash,
   # leak, sanitizer report or hang fails.
   scripts/fuzz.sh 45

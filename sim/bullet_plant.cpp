@@ -277,7 +277,9 @@ void BulletPlant::Step(const Vector& u_in, double dt) {
     const JointSpec& js = w.spec.joints[j];
     if (js.motor.mode != MotorSpec::Mode::kVelocity) continue;
     // Correct the lag accumulated so far; then account for this step's command.
-    const double command = js.motor.gain * u[js.motor.input];
+    const double asked = u[js.motor.input];
+    const double past_band = std::max(0.0, std::abs(asked) - js.motor.deadband);
+    const double command = js.motor.gain * std::copysign(past_band, asked);
     const double target = command + kServoGain * (w.servo_ref[j] - w.JointPosition(static_cast<int>(j)));
     w.servo_ref[j] = std::clamp(w.servo_ref[j] + command * dt, js.lower, js.upper);
     if (js.type == JointSpec::Type::kRevolute) {

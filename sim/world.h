@@ -39,6 +39,10 @@ struct MotorSpec {
   // velocity, as the automaton's flows say). Another value is a drive whose
   // calibration the model does not know (a model wrong on purpose).
   double gain = 1;
+  // Velocity motors: a dead band of the drive (input units): a command c moves the
+  // joint at gain x (|c| - deadband) sign c, and not at all while |c| <= deadband.
+  // The model knows nothing of it (the deadband2dof family draws it).
+  double deadband = 0;
 };
 
 struct JointSpec {

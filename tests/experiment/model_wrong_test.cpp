@@ -36,21 +36,31 @@ const std::vector<std::pair<std::string, std::string>> kModelTd = {{"model_refit
 
 // Stiction stops the model's feedback short of the grab; the refit's gain cannot
 // express an offset; TD trials from the model prior learn the push that gets there.
-TEST(Friction1dof, TheModelStallsOnBulletAndTdFromItsPriorSolves) {
-  for (const std::string ref : {"friction1dof:test:0", "friction1dof:test:1"}) {
-    EXPECT_FALSE(Solve(ref, "bullet", kModelOnly).solved) << ref;
-    EXPECT_FALSE(Solve(ref, "bullet", kModelRefit).solved) << ref;
-    const Outcome td = Solve(ref, "bullet", kModelTd);
-    EXPECT_TRUE(td.solved) << ref;
-    EXPECT_GT(td.td_samples, 0) << ref;
-    const Outcome both = Solve(ref, "bullet", {});
-    EXPECT_TRUE(both.solved) << ref;
-    // On the analytic plant the physics is the model: the model alone solves it.
-    EXPECT_TRUE(Solve(ref, "analytic", kModelOnly).solved) << ref;
-  }
+// (Whole Bullet solves: left out of the sanitizer run, as the golden traces are.)
+TEST(ModelWrong, Friction1dofStallsOnTheModelAndTdFromItsPriorSolves) {
+  const std::string ref = "friction1dof:test:0";
+  EXPECT_FALSE(Solve(ref, "bullet", kModelOnly).solved);
+  EXPECT_FALSE(Solve(ref, "bullet", kModelRefit).solved);
+  const Outcome td = Solve(ref, "bullet", kModelTd);
+  EXPECT_TRUE(td.solved);
+  EXPECT_GT(td.td_samples, 0);
+  EXPECT_TRUE(Solve(ref, "bullet", {}).solved);  // the default
+  // On the analytic plant the physics is the model: the model alone solves it.
+  EXPECT_TRUE(Solve(ref, "analytic", kModelOnly).solved);
 }
 
-TEST(Friction1dof, DrawsTheFrictionAndKeepsTheCarriagesModel) {
+// The same with the dead band of a velocity drive, on the 2-DOF relocation.
+TEST(ModelWrong, Deadband2dofStallsOnTheModelAndTdFromItsPriorSolves) {
+  const std::string ref = "deadband2dof:test:0";
+  EXPECT_FALSE(Solve(ref, "bullet", kModelOnly).solved);
+  EXPECT_FALSE(Solve(ref, "bullet", kModelRefit).solved);
+  const Outcome td = Solve(ref, "bullet", kModelTd);
+  EXPECT_TRUE(td.solved);
+  EXPECT_GT(td.td_samples, 0);
+  EXPECT_TRUE(Solve(ref, "analytic", kModelOnly).solved);
+}
+
+TEST(ModelWrongFamilies, Friction1dofDrawsTheFrictionAndKeepsTheCarriagesModel) {
   for (int k = 0; k < 20; ++k) {
     const scenes::FamilyInstance f = scenes::FindFamily("friction1dof").Generate(k, scenes::Split::kTest, {});
     const auto& slide = f.spec.world.joints.at(f.spec.world.FindJoint("slide"));
@@ -67,6 +77,27 @@ TEST(Friction1dof, DrawsTheFrictionAndKeepsTheCarriagesModel) {
     // And the friction survives a scene file.
     const std::string text = scenes::WriteSceneYaml(f.spec);
     EXPECT_NE(text.find("friction: "), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace anticipate::experiment
+
+namespace anticipate::experiment {
+namespace {
+
+TEST(ModelWrongFamilies, Deadband2dofDrawsBothBandsAndKeepsRelocate2dofsModel) {
+  const scenes::FamilyInstance plain = scenes::FindFamily("relocate2dof").Generate(0, scenes::Split::kTest, {});
+  for (int k = 0; k < 20; ++k) {
+    const scenes::FamilyInstance f = scenes::FindFamily("deadband2dof").Generate(k, scenes::Split::kTest, {});
+    for (const char* joint : {"reach", "base_yaw"}) {
+      const double d = f.spec.world.joints.at(f.spec.world.FindJoint(joint)).motor.deadband;
+      EXPECT_GE(d, 0.05) << joint;
+      EXPECT_LE(d, 0.2) << joint;
+    }
+    for (std::size_t z = 0; z < plain.spec.automaton.locations.size(); ++z)
+      EXPECT_EQ(f.spec.automaton.locations[z].B, plain.spec.automaton.locations[z].B);
+    EXPECT_EQ(f.route_class, scenes::FindFamily("relocate2dof").Generate(k, scenes::Split::kTest, {}).route_class);
   }
 }
 

@@ -146,6 +146,15 @@ TEST(Validate, InvertedIntervalAndJointRulesAsInTheFile) {
   EXPECT_EQ(SpecError(arm), "world.joints[0].friction: must be in [0, 1e+07] N or N m, got -0.1");
   arm.world.joints[0].friction = NAN;
   EXPECT_EQ(SpecError(arm), "world.joints[0].friction: must be in [0, 1e+07] N or N m, got nan");
+  arm = Arm2dof();
+  arm.world.joints[0].motor.deadband = 1;  // the input's bound: the drive could never move
+  EXPECT_EQ(SpecError(arm), "world.joints[0].motor.deadband: must be in [0, 1) (below the bound of input 'u2'), got 1");
+  arm.world.joints[0].motor.deadband = -0.1;
+  EXPECT_EQ(SpecError(arm), "world.joints[0].motor.deadband: must be in [0, 1) (below the bound of input 'u2'), got -0.1");
+  arm.world.joints[0].motor.deadband = 0.2;
+  EXPECT_EQ(SpecError(arm), "(no error)");
+  arm.world.joints[0].motor.mode = sim::MotorSpec::Mode::kForce;
+  EXPECT_EQ(SpecError(arm), "world.joints[0].motor.deadband: applies to velocity motors only (this one is a force motor)");
 }
 
 // What only code can get wrong (files cannot express it) is caught too.

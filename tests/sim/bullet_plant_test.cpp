@@ -129,6 +129,19 @@ TEST(BulletPlant, JointFrictionHoldsBelowItAndSubtractsAboveIt) {
   EXPECT_NEAR(plant.State()[1], 0.0, 1e-3);
 }
 
+TEST(BulletPlant, ADriveDeadBandSwallowsSmallCommandsAndShortensLargeOnes) {
+  WorldSpec world = Arm2dof().world;
+  world.joints[world.FindJoint("reach")].motor.deadband = 0.15;  // m/s
+  BulletPlant plant(Arm2dof().automaton, world);
+  plant.SetState(0, V({0.6, 0, 1.1, 0}));
+  Drive(plant, V({0.1, 0}), 0.5);  // inside the band: the joint stays
+  EXPECT_NEAR(plant.State()[0], 0.6, 1e-4);
+  Drive(plant, V({0.4, 0}), 0.5);  // beyond it: at 0.4 - 0.15 m/s
+  EXPECT_NEAR(plant.State()[0], 0.6 + 0.25 * 0.5, 2e-3);
+  Drive(plant, V({-0.4, 0}), 0.5);  // symmetric
+  EXPECT_NEAR(plant.State()[0], 0.6, 3e-3);
+}
+
 TEST(BulletPlant, SameInputsSameStatesBitForBit) {
   auto run = [] {
     BulletPlant plant(Arm2dof().automaton, Arm2dof().world);
