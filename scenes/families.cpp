@@ -30,6 +30,7 @@ const std::vector<std::unique_ptr<Family>>& Families() {
     f.push_back(MakeArm3dof());
     f.push_back(MakeFriction1dof());
     f.push_back(MakeDeadband2dof());
+    f.push_back(MakeTilted1dof());
     return f;
   }();
   return families;

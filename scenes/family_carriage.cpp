@@ -18,21 +18,6 @@ using sim::Vector;
 
 namespace {
 
-// The constraint of `constraints` on the single variable `d` (a = e_d), recentred.
-void Recentre(std::vector<sim::LinearConstraint>& constraints, int d, double centre) {
-  for (auto& c : constraints) {
-    bool only_d = c.a[d] != 0.0;
-    for (int k = 0; k < c.a.size(); ++k)
-      if (k != d && c.a[k] != 0.0) only_d = false;
-    if (!only_d) continue;
-    const double half = 0.5 * (c.hi - c.lo) / std::abs(c.a[d]);
-    c.lo = c.a[d] * centre - half * std::abs(c.a[d]);
-    c.hi = c.a[d] * centre + half * std::abs(c.a[d]);
-    return;
-  }
-  throw std::logic_error("carriage1dof: the base scene's guard has no constraint on one variable");
-}
-
 // The carriage's draws, shared by carriage1dof and friction1dof (whose stream goes
 // on to draw the joint's friction): masses, ball start and goal by route class.
 struct CarriageDraw {
@@ -63,8 +48,8 @@ FamilyInstance CarriageInstance(const CarriageDraw& c, const std::string& family
   ha.locations[z1].B(v, 0) = 1.0 / c.m_a;
   ha.locations[z2].B(v, 0) = 1.0 / (c.m_a + c.m_b);
   for (auto& t : ha.transitions) {
-    if (t.from == z1 && t.to == z2) Recentre(t.guard_constraints, x, c.p0);
-    if (t.from == z2 && t.to == z1) Recentre(t.guard_constraints, x, c.p1);
+    if (t.from == z1 && t.to == z2) family_detail::Recentre(t.guard_constraints, x, c.p0);
+    if (t.from == z2 && t.to == z1) family_detail::Recentre(t.guard_constraints, x, c.p1);
   }
   ha.task.initial_state = Vector::Zero(3);
   ha.task.initial_state[xb] = c.p0;
@@ -247,6 +232,20 @@ void Identify(FamilyInstance& out, const std::string& family, Split split, int i
   out.route_class = route_class;
   out.spec.name = stem + "_" + ToString(split) + "_" + std::to_string(index);
   out.spec.automaton.name = out.spec.name;
+}
+
+void Recentre(std::vector<sim::LinearConstraint>& constraints, int d, double centre) {
+  for (auto& c : constraints) {
+    bool only_d = c.a[d] != 0.0;
+    for (int k = 0; k < c.a.size(); ++k)
+      if (k != d && c.a[k] != 0.0) only_d = false;
+    if (!only_d) continue;
+    const double half = 0.5 * (c.hi - c.lo) / std::abs(c.a[d]);
+    c.lo = c.a[d] * centre - half * std::abs(c.a[d]);
+    c.hi = c.a[d] * centre + half * std::abs(c.a[d]);
+    return;
+  }
+  throw std::logic_error("family base scene: a guard has no constraint on variable " + std::to_string(d) + " alone");
 }
 
 void CheckIndex(int index, const std::string& family) {

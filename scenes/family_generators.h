@@ -11,6 +11,7 @@ std::unique_ptr<Family> MakeRelocate2dof();
 std::unique_ptr<Family> MakeCarriage1dof();
 std::unique_ptr<Family> MakeFriction1dof();
 std::unique_ptr<Family> MakeDeadband2dof();
+std::unique_ptr<Family> MakeTilted1dof();
 std::unique_ptr<Family> MakePhysics2dof();
 std::unique_ptr<Family> MakeTwoBalls2dof();
 std::unique_ptr<Family> MakeChainFamily();
@@ -40,6 +41,9 @@ int LocationIndex(const SceneSpec& spec, const std::string& name);
 // The final set as centre +- tolerance.
 void SetFinal(SceneSpec& spec, const sim::Vector& centre, const sim::Vector& tolerance);
 void CheckIndex(int index, const std::string& family);
+// Moves the guard constraint on the single variable d (a = e_d) to be centred at
+// `centre`, keeping its width; throws std::logic_error when there is none.
+void Recentre(std::vector<sim::LinearConstraint>& constraints, int d, double centre);
 // Fills an instance's identity: family, split, index, route class, and the spec's
 // (and automaton's) name "<stem>_<split>_<index>".
 void Identify(FamilyInstance& out, const std::string& family, Split split, int index, const std::string& route_class,

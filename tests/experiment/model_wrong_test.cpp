@@ -2,6 +2,8 @@
 // not solve them on Bullet, and TD starting from the model prior does.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <string>
 
 #include "experiment/execute.h"
@@ -60,6 +62,15 @@ TEST(ModelWrong, Deadband2dofStallsOnTheModelAndTdFromItsPriorSolves) {
   EXPECT_TRUE(Solve(ref, "analytic", kModelOnly).solved);
 }
 
+// The tilt's torque: the model's feedback leaves a steady error at the guards (TD
+// from the prior solves some instances, not yet most: docs/families.md).
+TEST(ModelWrong, Tilted1dofIsNotSolvedByTheModelOnBulletAndIsOnTheModel) {
+  const std::string ref = "tilted1dof:test:0";
+  EXPECT_FALSE(Solve(ref, "bullet", kModelOnly).solved);
+  EXPECT_FALSE(Solve(ref, "bullet", kModelRefit).solved);
+  EXPECT_TRUE(Solve(ref, "analytic", kModelOnly).solved);
+}
+
 TEST(ModelWrongFamilies, Friction1dofDrawsTheFrictionAndKeepsTheCarriagesModel) {
   for (int k = 0; k < 20; ++k) {
     const scenes::FamilyInstance f = scenes::FindFamily("friction1dof").Generate(k, scenes::Split::kTest, {});
@@ -85,6 +96,31 @@ TEST(ModelWrongFamilies, Friction1dofDrawsTheFrictionAndKeepsTheCarriagesModel) 
 
 namespace anticipate::experiment {
 namespace {
+
+TEST(ModelWrongFamilies, Tilted1dofTiltsGravityAndKeepsTheInertiasExact) {
+  for (int k = 0; k < 20; ++k) {
+    const scenes::FamilyInstance f = scenes::FindFamily("tilted1dof").Generate(k, scenes::Split::kTest, {});
+    const auto& g = f.spec.world.gravity;
+    EXPECT_NEAR(g.norm(), 9.81, 1e-12);
+    const double tilt = std::acos(-g.z() / g.norm()) * 180 / 3.141592653589793;
+    EXPECT_GE(tilt, 2.0 - 1e-9);
+    EXPECT_LE(tilt, 5.0 + 1e-9);
+    std::map<std::string, double> drawn(f.drawn.begin(), f.drawn.end());
+    const auto& block = f.spec.world.bodies.at(f.spec.world.FindBody("block"));
+    EXPECT_EQ(block.mass, drawn["m_b"]);
+    EXPECT_NEAR(std::atan2(block.position.y(), block.position.x()), drawn["p0"], 1e-12);
+    // The model: w' = u / I, the block's inertia about the axis added in z2, no gravity term.
+    const auto& z1 = f.spec.automaton.locations[0];
+    const auto& z2 = f.spec.automaton.locations[1];
+    const double r = std::hypot(block.position.x(), block.position.y()), s = block.size.x();
+    EXPECT_NEAR(1.0 / z2.B(1, 0) - 1.0 / z1.B(1, 0), drawn["m_b"] * (r * r + s * s / 6), 1e-12);
+    EXPECT_TRUE(z1.c.isZero());
+    EXPECT_TRUE(z2.c.isZero());
+    // The tilt survives a scene file.
+    const auto back = scenes::LoadSceneSpecFromString(scenes::WriteSceneYaml(f.spec), "tilted.yaml");
+    EXPECT_NEAR((back.world.gravity - g).norm(), 0, 1e-12);
+  }
+}
 
 TEST(ModelWrongFamilies, Deadband2dofDrawsBothBandsAndKeepsRelocate2dofsModel) {
   const scenes::FamilyInstance plain = scenes::FindFamily("relocate2dof").Generate(0, scenes::Split::kTest, {});
