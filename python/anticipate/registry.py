@@ -13,7 +13,7 @@ from .env import Env
 from .vector import VectorEnv
 
 # The scenes compiled into the library (scenes/*.yaml; a test checks the list).
-SHIPPED_SCENES = ("paper_arm2dof", "paper_arm1dof", "two_balls2dof", "arm3dof")
+SHIPPED_SCENES = ("paper_arm2dof", "paper_arm1dof", "two_balls2dof", "arm3dof", "tilted1dof")
 
 
 def env_ids():
