@@ -155,6 +155,14 @@ TEST(Validate, InvertedIntervalAndJointRulesAsInTheFile) {
   EXPECT_EQ(SpecError(arm), "(no error)");
   arm.world.joints[0].motor.mode = sim::MotorSpec::Mode::kForce;
   EXPECT_EQ(SpecError(arm), "world.joints[0].motor.deadband: applies to velocity motors only (this one is a force motor)");
+  // In a file, both keys are read and named with their line.
+  std::string carriage = Text(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm1dof.yaml");
+  carriage.replace(carriage.find("motor: {mode: force, input: u}"), 30, "motor: {mode: force, input: u}\n      friction: -1");
+  EXPECT_EQ(FileError("c.yaml", carriage), "world.joints[0].friction: must be in [0, 1e+07] N or N m, got -1");
+  std::string arm_text = Text(std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/paper_arm2dof.yaml");
+  arm_text.replace(arm_text.find("max_force: 500}"), 15, "max_force: 500, deadband: 1.5}");
+  EXPECT_EQ(FileError("a.yaml", arm_text),
+            "world.joints[0].motor.deadband: must be in [0, 1) (below the bound of input 'u2'), got 1.5");
 }
 
 // What only code can get wrong (files cannot express it) is caught too.
