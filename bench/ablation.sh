@@ -49,4 +49,6 @@ done
 code=0
 $bin aggregate "$out"/*/runs.jsonl --out "$out" > "$out/aggregate.txt" || code=$?
 [ "$code" -eq 0 ] || [ "$code" -eq 4 ] || exit "$code"
+# Success against TD samples per family and learning mode.
+python3 bench/learning_curves.py bench/results/learning/curves/ablation "$out"/*/runs.jsonl
 cat "$out/ablation.md"

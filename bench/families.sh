@@ -30,4 +30,6 @@ for f in "${families[@]}"; do
 done
 # One report over every family's records that are there.
 $bin aggregate "$out"/*/runs.jsonl --out "$out" > "$out/aggregate.txt" || true
+# Success against TD samples per family, configuration, planner and backend.
+python3 bench/learning_curves.py bench/results/learning/curves/families "$out"/*/runs.jsonl
 cat "$out/families.md"

@@ -39,5 +39,5 @@ done
 code=0
 $bin aggregate "$out"/*/runs.jsonl --out "$out" > "$out/aggregate.txt" || code=$?
 [ "$code" -eq 0 ] || [ "$code" -eq 4 ] || exit "$code"
-python3 bench/model_wrong/curves.py "$out" "$out"/*/runs.jsonl
+python3 bench/learning_curves.py "$out" "$out"/*/runs.jsonl
 cat "$out/ablation.md"

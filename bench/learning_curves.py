@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Success against TD samples from `bench` run records: the learning curves of the
-model-wrong families (issue 22), one per family x backend x learning mode.
+"""Success against TD samples from `bench` run records: learning curves, one per
+family (with its sweep's variant) x backend x learning mode (bench --ablation).
 
-    bench/model_wrong/curves.py OUT_DIR RUNS.jsonl [RUNS.jsonl ...]
+    bench/learning_curves.py OUT_DIR RUNS.jsonl [RUNS.jsonl ...]
 
 A run counts as solved at a budget B when it solved with at most B TD samples (the
 control steps of its learning trials; a run the model solves has 0). Writes
@@ -50,10 +50,18 @@ def main(argv):
                     sys.exit(f"{path}:{n}: not a JSON record ({e})")
                 if r.get("status") == "error" or not r.get("family", {}).get("feasible", True):
                     continue
-                key = (r["family"]["name"], r["spec"]["backend"], mode_of(r["config"]))
+                # The sweep's own label (physics2dof's motor_gain=2), without the ablation's.
+                variant = ",".join(p for p in r["spec"].get("variant", "-").split(",")
+                                   if p and p != "-" and not p.startswith("learning="))
+                name = r["family"]["name"] + (f" ({variant})" if variant else "")
+                if r["spec"].get("config", "default") != "default":
+                    name += f" [--config {r['spec']['config']}]"
+                if r.get("planner", "value_iteration") != "value_iteration":
+                    name += f" [{r['planner']}]"
+                key = (name, r["spec"]["backend"], mode_of(r["config"]))
                 groups[key].append((bool(r["solved"]), int(r.get("td_samples", 0))))
     if not groups:
-        sys.exit("curves.py: no feasible family runs in " + ", ".join(argv[2:]))
+        sys.exit("learning_curves.py: no feasible family runs in " + ", ".join(argv[2:]))
     os.makedirs(out, exist_ok=True)
     rows = []
     for (family, backend, mode), runs in groups.items():
@@ -79,7 +87,8 @@ def main(argv):
     if shutil.which("gnuplot"):
         for family, backend in sorted({(r[0], r[1]) for r in rows}):
             modes = [m for m in ORDER if any(r[:3] == (family, backend, m) for r in rows)]
-            data = os.path.join(out, f".curves_{family}_{backend}.dat")
+            stem = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in family).strip("_")
+            data = os.path.join(out, f".curves_{stem}_{backend}.dat")
             with open(data, "w") as f:
                 for m in modes:
                     f.write(f'"{m}"\n')
@@ -87,7 +96,7 @@ def main(argv):
                         if r[:3] == (family, backend, m):
                             f.write(f"{max(r[3], 100)} {100.0 * r[4] / r[5]}\n")
                     f.write("\n\n")
-            png = os.path.join(out, f"curves_{family}_{backend}.png")
+            png = os.path.join(out, f"curves_{stem}_{backend}.png")
             script = (f"set terminal png size 800,500; set output '{png}'; set logscale x; set key left top;"
                       f"set xlabel 'TD samples (0 plotted at 100)'; set ylabel 'solved (%)'; set yrange [0:105];"
                       f"set title '{family}, {backend}: success against TD samples';"

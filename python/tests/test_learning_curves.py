@@ -1,0 +1,41 @@
+"""bench/learning_curves.py: success against TD samples from run records."""
+import csv
+import json
+import subprocess
+import sys
+
+from conftest import SOURCE_DIR
+
+
+def record(instance, solved, samples, prior=True, td=True, refit=True, variant="learning=both", feasible=True):
+    return {"family": {"name": "fam", "feasible": feasible, "instance": instance},
+            "spec": {"backend": "bullet", "config": "default", "variant": variant},
+            "planner": "value_iteration", "solved": solved, "td_samples": samples, "status": "solved" if solved else "x",
+            "config": {"model_prior": prior, "td_learning": td, "model_refit": refit}}
+
+
+def test_counts_runs_solved_within_each_budget_per_mode(tmp_path):
+    runs = tmp_path / "runs.jsonl"
+    rows = [record(0, True, 0), record(1, True, 50_000), record(2, False, 2_000_000),
+            record(3, True, 0, td=False, refit=False, variant="learning=model-only"),
+            record(4, False, 0, td=False, refit=False, variant="learning=model-only"),
+            record(5, True, 10, feasible=False)]  # infeasible: left out
+    runs.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    out = tmp_path / "out"
+    subprocess.run([sys.executable, str(SOURCE_DIR / "bench" / "learning_curves.py"), str(out), str(runs)], check=True)
+    table = {(r["mode"], int(r["td_samples_budget"])): (int(r["solved"]), int(r["runs"]))
+             for r in csv.DictReader(open(out / "curves.csv"))}
+    assert table[("both", 0)] == (1, 3)
+    assert table[("both", 30_000)] == (1, 3)
+    assert table[("both", 100_000)] == (2, 3)
+    assert table[("both", 3_000_000)] == (2, 3)  # the unsolved run never counts
+    assert table[("model only", 0)] == (1, 2)
+    assert "| model only | 1/2 |" in (out / "curves.md").read_text()
+
+
+def test_a_broken_record_is_named_with_its_line(tmp_path):
+    runs = tmp_path / "runs.jsonl"
+    runs.write_text(json.dumps(record(0, True, 0)) + "\n{not json\n")
+    run = subprocess.run([sys.executable, str(SOURCE_DIR / "bench" / "learning_curves.py"), str(tmp_path / "o"), str(runs)],
+                         capture_output=True, text=True)
+    assert run.returncode != 0 and f"{runs}:2:" in run.stderr
