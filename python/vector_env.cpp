@@ -6,10 +6,24 @@
 
 namespace anticipate::python {
 
+namespace {
+// Spins of a waiting thread before it sleeps: about 50 microseconds here.
+constexpr int kSpins = 20000;
+
+template <class Ready>
+bool SpinUntil(const Ready& ready) {
+  for (int k = 0; k < kSpins; ++k) {
+    if (ready()) return true;
+    if (k % 64 == 63) std::this_thread::yield();
+  }
+  return ready();
+}
+}  // namespace
+
 WorkerPool::WorkerPool(int threads) : threads_(threads) {
   if (threads < 1 || threads > 256)
     throw std::invalid_argument("VectorEnv: threads must be 1..256, got " + std::to_string(threads));
-  for (int k = 1; k < threads_; ++k) workers_.emplace_back([this, k] { Work(k); });
+  for (int k = 1; k < threads_; ++k) workers_.emplace_back([this] { Work(); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -21,56 +35,55 @@ WorkerPool::~WorkerPool() {
   for (auto& t : workers_) t.join();
 }
 
-void WorkerPool::Work(int worker) {
+void WorkerPool::RunClaimed() {
+  for (int i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) {
+    try {
+      (*job_)(i);
+    } catch (...) {
+      errors_[i] = std::current_exception();  // one slot per index: no race
+    }
+  }
+}
+
+void WorkerPool::Work() {
   std::uint64_t seen = 0;
   for (;;) {
-    const std::function<void(int)>* job;
-    int count;
-    {
+    const auto started = [&] { return stop_.load() || generation_.load() != seen; };
+    if (!SpinUntil(started)) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      job = job_;
-      count = count_;
+      start_.wait(lock, started);
     }
-    for (int i = worker; i < count; i += threads_) {
-      try {
-        (*job)(i);
-      } catch (...) {
-        errors_[i] = std::current_exception();  // one slot per index: no race
-      }
-    }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_.notify_one();
+    if (stop_) return;
+    seen = generation_.load();
+    RunClaimed();
+    if (pending_.fetch_sub(1) == 1) {
+      std::lock_guard<std::mutex> lock(mutex_);  // the caller may be about to sleep on done_
+      done_.notify_one();
     }
   }
 }
 
 void WorkerPool::Run(int count, const std::function<void(int)>& job) {
   errors_.assign(count, nullptr);
-  if (threads_ > 1 && count > 1) {
+  job_ = &job;
+  count_ = count;
+  next_ = 0;
+  const bool parallel = threads_ > 1 && count > 1;
+  if (parallel) {
+    pending_ = threads_ - 1;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      job_ = &job;
-      count_ = count;
-      pending_ = threads_ - 1;
-      ++generation_;
+      generation_.fetch_add(1);  // publishes job_, count_ and next_ to the workers
     }
     start_.notify_all();
   }
-  const int stride = (threads_ > 1 && count > 1) ? threads_ : 1;
-  for (int i = 0; i < count; i += stride) {
-    try {
-      job(i);
-    } catch (...) {
-      errors_[i] = std::current_exception();
+  RunClaimed();
+  if (parallel) {
+    const auto finished = [&] { return pending_.load() == 0; };
+    if (!SpinUntil(finished)) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_.wait(lock, finished);
     }
-  }
-  if (stride > 1) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return pending_ == 0; });
   }
   for (const auto& e : errors_)
     if (e) std::rethrow_exception(e);

@@ -3,6 +3,7 @@
 // of anticipate.VectorEnv (Gymnasium's vector API). Plain C++ so the binding can step
 // with the GIL released. Each environment owns its plant and its start stream, so a
 // step's result does not depend on which thread ran it: bit-identical for any thread count.
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -19,8 +20,11 @@ namespace anticipate::python {
 // Gymnasium's gymnasium.vector.AutoresetMode.
 enum class AutoresetMode { kNextStep, kSameStep, kDisabled };
 
-// A fixed set of worker threads running one job over indices 0..count-1, split
-// statically (worker k takes k, k + T, ...). threads == 1: no workers, the caller runs it.
+// A fixed set of worker threads running one job over indices 0..count-1. Indices are
+// claimed one at a time from a shared counter (an environment that resets costs more
+// than one that steps), and a waiting thread spins briefly before it sleeps: a step of
+// a few environments takes tens of microseconds, about what a condition variable's
+// wake-up costs. threads == 1: no workers, the caller runs it.
 class WorkerPool {
  public:
   explicit WorkerPool(int threads);
@@ -33,15 +37,18 @@ class WorkerPool {
   int threads() const { return threads_; }
 
  private:
-  void Work(int worker);
+  void Work();
+  void RunClaimed();  // job(i) for every index this thread claims
   int threads_;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(int)>* job_ = nullptr;
-  int count_ = 0, pending_ = 0;
-  std::uint64_t generation_ = 0;
-  bool stop_ = false;
+  int count_ = 0;
+  std::atomic<int> next_{0};      // the next unclaimed index
+  std::atomic<int> pending_{0};   // workers still on this job
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<bool> stop_{false};
   std::vector<std::exception_ptr> errors_;
 };
 
