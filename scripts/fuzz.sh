@@ -8,7 +8,8 @@
 # FUZZ_TARGETS="fuzz_scene ..." picks targets; FUZZ_RUNS=N also stops a target after
 # N executions (whichever comes first); FUZZ_MAX_LEN=BYTES caps the input size (longer
 # seeds are cut to it; default: the largest seed); FUZZ_CORPUS_OUT=DIR
-# keeps the grown corpora.
+# keeps the grown corpora; FUZZ_TIMEOUT=SECONDS replaces the per-input limits (for a
+# long run on a shared machine, where a starved process takes many times longer).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -40,6 +41,7 @@ for t in "${targets[@]}"; do
   # fuzz_solve runs a (bounded) solve per input: a longer limit for one input.
   limit=5
   [ "$t" = fuzz_solve ] && limit=20
+  [ -n "${FUZZ_TIMEOUT:-}" ] && limit=$FUZZ_TIMEOUT
   start=$(date +%s)
   set +e
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0:quarantine_size_mb=64 UBSAN_OPTIONS=print_stacktrace=1 \
