@@ -9,6 +9,7 @@
 #include "sim/crosscheck.h"
 #include "sim/kinematic_tree.h"
 #include "sim/plants.h"
+#include "scenes/scene_loader.h"
 #include "tests/paper_scenes.h"
 
 namespace anticipate::sim {
@@ -127,6 +128,20 @@ TEST(BulletPlant, JointFrictionHoldsBelowItAndSubtractsAboveIt) {
   EXPECT_NEAR(plant.State()[1], 0.1, 2e-3);
   Drive(plant, V({0.0}), 1.0);  // and it stays stopped
   EXPECT_NEAR(plant.State()[1], 0.0, 1e-3);
+}
+
+TEST(BulletPlant, RevoluteJointFrictionHoldsBelowItAndSubtractsAboveIt) {
+  const auto scene = scenes::LoadScene(testing::ScenePath("tilted1dof.yaml"));  // a torque-driven bar, no tilt
+  WorldSpec world = scene->world;
+  world.joints[world.FindJoint("turn")].friction = 0.3;  // N m
+  BulletPlant plant(scene->automaton, world);
+  const double inertia = 1.0 / scene->automaton.locations[0].B(1, 0);
+  plant.SetState(0, V({0.2, 0, 0.5}));
+  Drive(plant, V({0.25}), 0.5);  // below the friction: the bar stays
+  EXPECT_NEAR(plant.State()[0], 0.2, 1e-6);
+  EXPECT_NEAR(plant.State()[1], 0.0, 1e-6);
+  Drive(plant, V({0.8}), 0.25);  // above: w' = (u - F_c) / I
+  EXPECT_NEAR(plant.State()[1], 0.5 / inertia * 0.25, 0.02 * 0.5 / inertia * 0.25);
 }
 
 TEST(BulletPlant, ADriveDeadBandSwallowsSmallCommandsAndShortensLargeOnes) {
