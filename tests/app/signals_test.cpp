@@ -133,9 +133,18 @@ int Inject(const std::vector<std::string>& args, const std::string& log, int sig
 
 TEST(Signals, SolveSignalledTwiceAtRandomMomentsCleansUpAndKeepsAWholeRun) {
   const std::string dir = Fresh("solve"), log = dir + "-log";
+  // The moments are drawn over the length of the run that is interrupted (seed 2),
+  // timed whole first, and of seed 1's (the run kept in `dir`): the shorter of the two,
+  // so that a moment of load on a shared machine does not stretch the range past the
+  // runs that follow.
+  const std::string timed = Fresh("solve-timed");
   auto start = Clock::now();
+  ASSERT_EQ(WaitAtMost(StartInGroup(SolveArgs(timed, 2), log), 60), 0) << ReadFile(log);
+  double seconds = Since(start);
+  fs::remove_all(timed);
+  start = Clock::now();
   ASSERT_EQ(WaitAtMost(StartInGroup(SolveArgs(dir, 1), log), 60), 0) << ReadFile(log);
-  const double seconds = Since(start);
+  seconds = std::min(seconds, Since(start));
   ASSERT_EQ(CompleteRunSeed(dir), 1);
   std::mt19937 rng(25);
   std::uniform_real_distribution<double> moment(0.0, 1.1 * seconds), gap(0.0, 0.03);
