@@ -119,9 +119,9 @@ std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::str
   for (const auto& [overrides, label] : grid)
     for (const auto& m : modes) {
       auto o = overrides;
-      o.emplace_back("model_prior", m.model_prior);
-      o.emplace_back("td_learning", m.td_learning);
-      o.emplace_back("model_refit", m.model_refit);
+      o.emplace_back("value.model_prior.enabled", m.model_prior);
+      o.emplace_back("trainer.td_learning", m.td_learning);
+      o.emplace_back("trainer.model_refit", m.model_refit);
       out.emplace_back(o, label + (label.empty() ? "" : ",") + experiment::kAblationLabelPrefix + m.label);
     }
   return out;
@@ -394,8 +394,10 @@ int RunBench(const std::vector<std::string>& args) {
     // The modes set these two; a --set or --grid of them would be silently overridden.
     for (const char* option : {"set", "grid"})
       for (const auto& [name, value] : ParseSettingList(vm, option))
-        if (name == "model_prior" || name == "td_learning" || name == "model_refit")
-          throw po::error("--ablation sets model_prior, td_learning and model_refit itself; drop --" +
+        if (const std::string path = learning::SettingPath(name);
+            path == "value.model_prior.enabled" || path == "trainer.td_learning" || path == "trainer.model_refit")
+          throw po::error("--ablation sets value.model_prior.enabled, trainer.td_learning and trainer.model_refit "
+                          "itself; drop --" +
                           std::string(option) + " " +
                           name + "=" + value);
     grid = WithAblation(grid, SplitList(vm["ablation"].as<std::string>()));

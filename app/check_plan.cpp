@@ -64,10 +64,10 @@ int RunPlan(const std::vector<std::string>& args) {
   const scenes::Scene& scene = *loaded;
   const auto& config = scene.Config(vm["config"].as<std::string>());
   const auto sga = learning::BuildSubgoalAutomaton(scene.automaton);
-  const std::vector<double> rewards(sga.edges.size(), config.initial_reward);
+  const std::vector<double> rewards(sga.edges.size(), config.upper.initial_reward);
   const auto result = learning::RunValueIteration(sga, rewards);
   std::cout << "value iteration: " << result.sweeps << " sweeps, " << (result.converged ? "converged" : "NOT converged")
-            << ", every reward " << config.initial_reward << "\n";
+            << ", every reward " << config.upper.initial_reward << "\n";
   PrintValueTable(std::cout, sga, {result.values}, {result.sequence}, {"W^0"});
   std::cout << "sequence: " << SequenceText(sga, result.sequence) << "\n";
   if (result.sequence.empty()) {

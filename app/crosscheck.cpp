@@ -47,7 +47,7 @@ int RunCrosscheck(const std::vector<std::string>& args) {
   const auto b = sim::MakePlant(name_b, ha, scene.world);
   sim::CrosscheckOptions o;
   o.seconds = seconds;
-  o.time_step = scene.Config("default").time_step;
+  o.time_step = scene.Config("default").td.time_step;
   bool ok = true;
   std::cout << "location  seconds  max divergence  variable\n";
   for (const auto& d : sim::Crosscheck(ha, *a, *b, static_cast<std::uint64_t>(seed), o)) {

@@ -111,7 +111,7 @@ int RunSolve(const std::vector<std::string>& args) {
   }
   try {
     // Bad --config / --set: exit 2 before any work.
-    const bool parallel_batches = experiment::ResolveConfig(*scene, spec).parallel_batches;
+    const bool parallel_batches = experiment::ResolveConfig(*scene, spec).trainer.batches == "parallel";
     if (threads > 1 && !parallel_batches)
       std::cerr << "solve: --threads " << threads
                 << " has no effect without parallel_batches (trials build on each other one by one); "

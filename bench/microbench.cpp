@@ -60,7 +60,7 @@ void RunLearnerSteps(benchmark::State& state, const learning::LearnerConfig& con
 
 // Learning on Bullet: TD trials of 0.5 s in z1 (the arm's linear motion, no grasp)
 // towards a target never reached, default configuration; each TD step is one control
-// step (config.time_step of simulated time, several fixed physics steps).
+// step (config.td.time_step of simulated time, several fixed physics steps).
 void BM_LearnerStepBullet(benchmark::State& state) {
   const auto& scene = Arm2dof();
   const learning::LearnerConfig config = scene.Config("default");
@@ -78,14 +78,14 @@ void BM_LearnerStepBullet(benchmark::State& state) {
 }
 BENCHMARK(BM_LearnerStepBullet)->Unit(benchmark::kMillisecond);
 
-// A batch of config.parallel_batches (config.trials trials of config.trial_seconds,
+// A batch of config.trainer.batches = parallel (config.trainer.trials trials of config.trainer.trial_seconds,
 // default configuration, 2-DOF arm in z1, alternately from the entry and from points
 // towards the target, which the tolerance never lets them reach) on fresh Bullet
 // plants, 1 or 2 at once. Wall time: the ratio of the two is the speed-up.
 void BM_ParallelBatchBullet(benchmark::State& state) {
   const auto& scene = Arm2dof();
   learning::LearnerConfig config = scene.Config("default");
-  config.parallel_batches = true;
+  config.trainer.batches = "parallel";
   sim::BulletPlant plant(scene.automaton, scene.world);
   learning::ValueFunction v(scene.automaton, 0, config);
   const sim::Vector target = (sim::Vector(4) << 1.0, 0, 1.1, 0).finished();
@@ -93,15 +93,15 @@ void BM_ParallelBatchBullet(benchmark::State& state) {
   const learning::SubtaskGoal goal{target, scene.automaton.locations[0].InvariantSet(), sim::Vector::Constant(4, 1e-9)};
   const sim::Vector entry = (sim::Vector(4) << 0.8, 0, 1.1, 0).finished();
   std::vector<sim::Vector> starts;
-  for (int j = 0; j < config.trials; ++j) starts.push_back(j % 2 ? entry : entry + 0.05 * j / config.trials * (target - entry));
+  for (int j = 0; j < config.trainer.trials; ++j) starts.push_back(j % 2 ? entry : entry + 0.05 * j / config.trainer.trials * (target - entry));
   learning::TrialOptions options;
-  options.max_seconds = config.trial_seconds;
+  options.max_seconds = config.trainer.trial_seconds;
   const int threads = static_cast<int>(state.range(0));
   long steps = 0;
   for (auto _ : state)
     for (const auto& t : learning::RunBatch(plant, v, goal, starts, config, options, threads)) steps += t.result.steps;
   state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
-  state.SetLabel(std::to_string(config.trials) + " trials of " + std::to_string(static_cast<int>(config.trial_seconds)) +
+  state.SetLabel(std::to_string(config.trainer.trials) + " trials of " + std::to_string(static_cast<int>(config.trainer.trial_seconds)) +
                  " s, " + std::to_string(threads) + " thread(s)");
 }
 BENCHMARK(BM_ParallelBatchBullet)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -119,7 +119,7 @@ BENCHMARK(BM_FreshBulletPlant)->Unit(benchmark::kMicrosecond);
 // over this one's steps/s is the learner's share of a learning step.
 void BM_RawBulletControlStep(benchmark::State& state) {
   const auto& scene = Arm2dof();
-  const double dt = scene.Config("default").time_step;
+  const double dt = scene.Config("default").td.time_step;
   sim::BulletPlant plant(scene.automaton, scene.world);
   plant.SetState(0, (sim::Vector(4) << 0.8, 0, 1.1, 0).finished());
   // Fixed steps per control step, on average (1/240 s steps into 0.01 s: 2.4).
@@ -146,8 +146,8 @@ BENCHMARK(BM_LearnerStepAnalytic)->Unit(benchmark::kMillisecond);
 // An RBF over all four coordinates, 10 centres each (10^4 weights), cut-off 2 or 3 sigma.
 void BM_LearnerStep10kCentres(benchmark::State& state) {
   learning::LearnerConfig config = Arm2dof().Config("paper");
-  config.rbf_centres = 10;
-  config.rbf_cutoff = static_cast<double>(state.range(0));
+  config.value.rbf.centres = 10;
+  config.value.rbf.cutoff = static_cast<double>(state.range(0));
   RunLearnerSteps(state, config);
   state.SetLabel("cut-off " + std::to_string(state.range(0)) + " sigma");
 }

@@ -18,13 +18,16 @@ namespace {
 
 const char* const kModes[] = {"model only", "model + refit", "model + TD", "learning only", "both"};
 
-// A setting as recorded: a JSON bool, or the text of one; `fallback` where a record
-// predates the setting.
-bool Flag(const json& config, const char* name, bool fallback) {
-  if (!config.is_object() || !config.contains(name)) return fallback;
-  const json& v = config[name];
-  if (v.is_boolean()) return v.get<bool>();
-  if (v.is_string()) return v.get<std::string>() == "true";
+// A setting as recorded: a JSON bool, or the text of one, at its place in the tree
+// (`path`, "/value/model_prior/enabled") or, in records from before the settings
+// nested, under its flat name; `fallback` where a record predates the setting.
+bool Flag(const json& config, const char* path, const char* flat, bool fallback) {
+  if (!config.is_object()) return fallback;
+  const json::json_pointer at(path);
+  const json* v = config.contains(at) ? &config.at(at) : config.contains(flat) ? &config.at(flat) : nullptr;
+  if (!v) return fallback;
+  if (v->is_boolean()) return v->get<bool>();
+  if (v->is_string()) return v->get<std::string>() == "true";
   return fallback;
 }
 
@@ -73,8 +76,9 @@ std::string PairCell(const json& row, const char* name) {
 }  // namespace
 
 std::string LearningMode(const json& config) {
-  const bool prior = Flag(config, "model_prior", false), td = Flag(config, "td_learning", true),
-             refit = Flag(config, "model_refit", false);  // records before model_refit: none
+  const bool prior = Flag(config, "/value/model_prior/enabled", "model_prior", false),
+             td = Flag(config, "/trainer/td_learning", "td_learning", true),
+             refit = Flag(config, "/trainer/model_refit", "model_refit", false);  // records before model_refit: none
   if (prior && td) return refit ? "both" : "model + TD";
   if (prior) return refit ? "model + refit" : "model only";
   if (td) return refit ? "learning + refit" : "learning only";

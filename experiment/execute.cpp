@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "experiment/execute.h"
 
 #include <chrono>
@@ -110,25 +111,28 @@ std::string Hash(const std::string& text) {
 learning::LearnerConfig ResolveConfig(const scenes::Scene& scene, const RunSpec& spec) {
   learning::LearnerConfig config = scene.Config(spec.config);
   std::vector<std::string> named;
-  for (const auto& [name, value] : spec.overrides) {
-    learning::SetSetting(config, name, value);
-    named.push_back(name);
-  }
+  for (const auto& [name, value] : spec.overrides) named.push_back(name);
+  learning::SetSettings(config, spec.overrides);
   learning::ApplyDependencies(config, named);
-  // `--set time_step=...` may ask more physics steps per control step than a run can
+  // `--set td.time_step=...` may ask more physics steps per control step than a run can
   // take; a scene's own settings were checked by Validate.
   const std::string budget = scenes::PhysicsBudgetIssue(scene.spec.world, config);
-  if (!budget.empty()) throw std::invalid_argument("learner setting 'time_step': " + budget);
+  if (!budget.empty()) throw std::invalid_argument("learner setting 'td.time_step': " + budget);
   return config;
 }
 
 json SettingsJson(const learning::LearnerConfig& config) {
   json j = json::object();
   for (const auto& s : learning::Settings(config)) {
-    if (s.type == "bool") j[s.name] = s.value == "true";
-    else if (s.type == "int") j[s.name] = std::stoll(s.value);
-    else if (s.type == "double") j[s.name] = std::stod(s.value);
-    else j[s.name] = s.value;
+    json::json_pointer at("/" + [&] {
+      std::string p = s.name;
+      std::replace(p.begin(), p.end(), '.', '/');
+      return p;
+    }());
+    if (s.type == "bool") j[at] = s.value == "true";
+    else if (s.type == "int") j[at] = std::stoll(s.value);
+    else if (s.type == "double") j[at] = std::stod(s.value);
+    else j[at] = s.value;
   }
   return j;
 }
@@ -143,9 +147,9 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   // The route check (model_routes) here rather than in Run's constructor, where it
   // would be: the same report, but its LPs (seconds on a 6-D task) see the stop flag.
   std::shared_ptr<const learning::FeasibilityReport> routes = options.routes;
-  if (out.config.model_routes && (!routes || routes->horizon != out.config.trial_seconds)) {
+  if ((out.config.upper.routes == "model_feasible") && (!routes || routes->horizon != out.config.trainer.trial_seconds)) {
     learning::SequenceLpOptions lp;
-    lp.horizon = out.config.trial_seconds;
+    lp.horizon = out.config.trainer.trial_seconds;
     lp.stop = options.stop;
     routes = std::make_shared<const learning::FeasibilityReport>(learning::CheckRoutes(scene->automaton, scene->sga, lp));
   }
@@ -173,7 +177,7 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   RunRecord& r = out.record;
   r.spec = spec;
   r.scene_name = scene->name;
-  r.planner = out.config.planner;
+  r.planner = out.config.upper.planner;
   r.solved = result.solved;
   r.status = learning::ToString(result.status);
   r.iterations = result.iterations;

@@ -29,7 +29,7 @@ struct ExecuteOptions {
   learning::Run::TrialCallback on_trial;
   // The scene's route check, when the sweep has it (SceneEntry::routes): runs share it.
   std::shared_ptr<const learning::FeasibilityReport> routes;
-  // Learning trials of a batch run at once (config.parallel_batches; Run::SetTrialThreads).
+  // Learning trials of a batch run at once (config.trainer.batches = parallel; Run::SetTrialThreads).
   int trial_threads = 1;
   // Not owned: once true, Execute throws sim::Stopped within one control step
   // (Run::SetStopFlag). Neither this nor on_progress changes the run's result.

@@ -41,16 +41,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (scene->automaton.locations.size() > 6 || scene->sga.edges.size() > 40) return 0;
   learning::LearnerConfig config = scene->Config("default");
   // A bounded budget: what is fuzzed is the numbers, not the patience.
-  config.max_iterations = 1;
-  config.trials = 1;
-  config.max_trials = 1;
-  config.rbf_centres = std::min(config.rbf_centres, 4);
-  config.subgoal_samples = std::min(config.subgoal_samples, 50);
-  config.subgoal_refine_steps = std::min(config.subgoal_refine_steps, 4);
-  config.subgoal_candidates = std::min(config.subgoal_candidates, 2);
-  config.trial_seconds = std::min(config.trial_seconds, 100 * config.time_step);
-  config.max_sim_seconds = std::min(config.max_sim_seconds, 4 * config.trial_seconds);
-  if (config.tau <= config.time_step) config.tau = 2 * config.time_step;
+  config.budget.max_iterations = 1;
+  config.trainer.trials = 1;
+  config.trainer.max_trials = 1;
+  config.value.rbf.centres = std::min(config.value.rbf.centres, 4);
+  config.subgoals.samples = std::min(config.subgoals.samples, 50);
+  config.subgoals.refine_steps = std::min(config.subgoals.refine_steps, 4);
+  config.subgoals.sequence.candidates = std::min(config.subgoals.sequence.candidates, 2);
+  config.trainer.trial_seconds = std::min(config.trainer.trial_seconds, 100 * config.td.time_step);
+  config.budget.max_sim_seconds = std::min(config.budget.max_sim_seconds, 4 * config.trainer.trial_seconds);
+  if (config.td.tau <= config.td.time_step) config.td.tau = 2 * config.td.time_step;
   try {
     config.Validate();
   } catch (const std::invalid_argument&) {

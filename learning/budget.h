@@ -3,7 +3,22 @@
 // simulated experience still to spend, shared by the Run and every subtask trainer it
 // starts, which charge each trial and rollout to it as they go.
 
+#include "learning/setting.h"
+
 namespace anticipate::learning {
+
+// Alg. 3's budget: when the Run stops iterating the layers.
+struct BudgetSettings {
+  int max_iterations = 40;
+  double max_sim_seconds = 2e4;
+
+  template <class V>
+  void Serialize(V& v) {
+    v.Visit("max_iterations", max_iterations, "higher-layer iterations at most (Alg. 3)", "max_iterations");
+    v.Visit("max_sim_seconds", max_sim_seconds, "s of simulated experience at most (Alg. 3)", "max_sim_seconds");
+  }
+  void Validate() const;  // learning/run.cpp
+};
 
 class SimBudget {
  public:

@@ -17,62 +17,44 @@ std::string Join(const std::vector<std::string>& names) {
   for (const auto& n : names) out += std::string(out.empty() ? "" : ", ") + n;
   return out;
 }
-
-void Require(bool ok, const char* field, double value, const char* rule) {
-  if (ok) return;
-  std::ostringstream out;
-  out << "learner setting '" << field << "' = " << value << " is out of range (" << rule << ")";
-  throw SettingError(field, out.str());
-}
+bool In(double v, double lo, double hi) { return v >= lo && v <= hi; }  // false for NaN
 }  // namespace
 
+void RequireChoice(const char* path, const std::string& value, const std::vector<std::string>& names) {
+  if (std::find(names.begin(), names.end(), value) == names.end())
+    throw SettingError(path, std::string("learner setting '") + path + "' = '" + value + "' is unknown (" + Join(names) + ")");
+}
+
+// Every number has both ends, in physical terms: a value past them is no learner
+// setting but a way to overflow a budget or a cost (trial_seconds 1e17 overflowed the
+// step count to 0 steps, rbf_width 1e-300 made value iteration see NaN). The ends
+// are listed in docs/limits.md. Each component checks its own; these are the rules
+// that join two components' settings.
 void LearnerConfig::Validate() const {
-  // Every number has both ends, in physical terms: a value past them is no learner
-  // setting but a way to overflow a budget or a cost (trial_seconds 1e17 overflowed the
-  // step count to 0 steps, rbf_width 1e-300 made value iteration see NaN). The ends
-  // are listed in docs/limits.md.
-  auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
-  Require(in(initial_reward, -1e6, 0) && initial_reward < 0, "initial_reward", initial_reward, "-1e6 <= r < 0");
-  Require(max_iterations >= 1 && max_iterations <= 100000, "max_iterations", max_iterations, "1..100000");
-  Require(in(max_sim_seconds, 0, 1e9) && max_sim_seconds > 0, "max_sim_seconds", max_sim_seconds, "0 < s <= 1e9");
-  Require(in(failure_penalty, 0, 1e6), "failure_penalty", failure_penalty, "0..1e6");
-  Require(subgoal_samples >= 1 && subgoal_samples <= 10000000, "subgoal_samples", subgoal_samples, "1..1e7");
-  Require(subgoal_refine_steps >= 0 && subgoal_refine_steps <= 60, "subgoal_refine_steps", subgoal_refine_steps, "0..60");
-  Require(trials >= 1 && trials <= 1000000, "trials", trials, "1..1e6");
-  Require(in(trial_seconds, 1e-3, 1e5), "trial_seconds", trial_seconds, "1e-3..1e5 s");
-  Require(in(time_step, 1e-4, 1) && time_step <= trial_seconds, "time_step", time_step, "1e-4..1 s and <= trial_seconds");
+  budget.Validate();
+  upper.Validate();
+  subgoals.Validate();
+  value.Validate();
+  trainer.Validate();
+  td.Validate();
+  RequireSetting(td.time_step <= trainer.trial_seconds, "td.time_step", td.time_step, "1e-4..1 s and <= trainer.trial_seconds");
   // Control steps per trial: the rollout counts them in a long; past this a trial is
   // hours of wall time, not a trial.
-  Require(trial_seconds / time_step <= kMaxStepsPerTrial, "trial_seconds", trial_seconds,
-          "at most 1e6 control steps of time_step per trial");
-  Require(in(tau, 0, 1e6) && tau > time_step, "tau", tau, "time_step < tau <= 1e6 s");
-  Require(in(eta, 0, 10) && eta > 0, "eta", eta, "0 < eta <= 10");
-  Require(in(nu, 0, 1e6) && nu > 0, "nu", nu, "0 < nu <= 1e6");
-  Require(rbf_centres >= 2 && rbf_centres <= 64, "rbf_centres", rbf_centres, "2..64");
-  Require(in(rbf_width, 1e-3, 1e3), "rbf_width", rbf_width, "1e-3..1e3 centre spacings");
-  Require(in(rbf_cutoff, 1, 1e3), "rbf_cutoff", rbf_cutoff, "1..1e3 sigma");
-  Require(in(reach_tolerance, 1e-9, 1e6), "reach_tolerance", reach_tolerance, "1e-9..1e6 state units");
-  Require(in(unremovable_weight, 0, 1e6) && unremovable_weight > 0, "unremovable_weight", unremovable_weight,
-          "0 < w <= 1e6");
-  Require(max_trials >= trials && max_trials <= 1000000, "max_trials", max_trials, "trials..1e6");
-  Require(subgoal_candidates >= 0 && subgoal_candidates <= 100000, "subgoal_candidates", subgoal_candidates, "0..1e5");
-  Require(in(rbf_margin, 0, 10), "rbf_margin", rbf_margin, "0..10 spans");
-  const auto& layouts = RbfLayoutNames();
-  if (std::find(layouts.begin(), layouts.end(), rbf_layout) == layouts.end())
-    throw SettingError("rbf_layout", "learner setting 'rbf_layout' = '" + rbf_layout + "' is unknown (" + Join(layouts) + ")");
-  const auto& planners = PlannerNames();
-  if (std::find(planners.begin(), planners.end(), planner) == planners.end())
-    throw SettingError("planner", "learner setting 'planner' = '" + planner + "' is unknown (" + Join(planners) + ")");
+  RequireSetting(trainer.trial_seconds / td.time_step <= kMaxStepsPerTrial, "trainer.trial_seconds", trainer.trial_seconds,
+                 "at most 1e6 control steps of td.time_step per trial");
+  RequireSetting(td.tau > td.time_step, "td.tau", td.tau, "td.time_step < tau <= 1e6 s");
 }
 
-const std::vector<std::string>& RbfLayoutNames() {
-  static const std::vector<std::string> names = {"invariant", "subtask"};
-  return names;
+void BudgetSettings::Validate() const {
+  RequireSetting(max_iterations >= 1 && max_iterations <= 100000, "budget.max_iterations", max_iterations, "1..100000");
+  RequireSetting(In(max_sim_seconds, 0, 1e9) && max_sim_seconds > 0, "budget.max_sim_seconds", max_sim_seconds, "0 < s <= 1e9");
 }
 
-const std::vector<std::string>& PlannerNames() {
-  static const std::vector<std::string> names = {"value_iteration", "random", "dirl"};
-  return names;
+void TdSettings::Validate() const {
+  RequireSetting(In(time_step, 1e-4, 1), "td.time_step", time_step, "1e-4..1 s and <= trainer.trial_seconds");
+  RequireSetting(In(tau, 0, 1e6) && tau > 0, "td.tau", tau, "td.time_step < tau <= 1e6 s");
+  RequireSetting(In(eta, 0, 10) && eta > 0, "td.eta", eta, "0 < eta <= 10");
+  RequireSetting(In(nu, 0, 1e6) && nu > 0, "td.nu", nu, "0 < nu <= 1e6");
 }
 
 namespace {
@@ -117,24 +99,70 @@ bool Parse(const std::string& text, std::string& out) {
 struct ListArchive {
   std::vector<Setting>* out;
   template <class T>
-  void Visit(const char* name, const T& value, const char* doc) {
-    out->push_back({name, TypeName(value), Text(value), doc});
+  void Visit(const SettingInfo& info, const T& value) {
+    std::string when;
+    if (info.when) {
+      when = info.when->path + " = ";
+      for (std::size_t k = 0; k < info.when->values.size(); ++k)
+        when += (k == 0 ? "" : k + 1 == info.when->values.size() ? " or " : ", ") + info.when->values[k];
+    }
+    out->push_back({info.path, TypeName(value), Text(value), info.doc, info.alias ? info.alias : "", when});
   }
 };
 
+struct DependencyArchive {
+  std::vector<SettingDependency>* out;
+  template <class T>
+  void Visit(const SettingInfo& info, const T&) {
+    if (info.when) out->push_back({info.path, info.when->path, info.when->values});
+  }
+};
+
+// Sets the leaf at `path` (exactly) from text.
 struct SetArchive {
-  const std::string& name;
+  const std::string& path;
+  const std::string& written;  // as the user wrote the name, for the message
   const std::string& value;
   bool found = false;
   template <class T>
-  void Visit(const char* key, T& field, const char* /*doc*/) {
-    if (name != key) return;
+  void Visit(const SettingInfo& info, T& field) {
+    if (info.path != path) return;
     found = true;
     if (!Parse(value, field))
-      throw std::invalid_argument("learner setting '" + name + "': cannot read '" + value + "' as " + TypeName(field) +
-                                  (std::is_same_v<T, bool> ? " (true, false, 1 or 0)" : ""));
+      throw SettingError(path, "learner setting '" + written + "': cannot read '" + value + "' as " + TypeName(field) +
+                                   (std::is_same_v<T, bool> ? " (true, false, 1 or 0)" : ""));
   }
 };
+
+// The old pairs of booleans that chose what is now one named value: each maps its
+// bool and the choice as it stands to the choice. sequence_subgoals = false leaves the
+// reachable rule (the sequence policy's own fallback); reachable_candidates never
+// changes the sequence policy (it was ignored under sequence_subgoals).
+struct ChoiceAlias {
+  const char* alias;
+  const char* path;
+  std::string (*choose)(bool on, const std::string& current);
+};
+const ChoiceAlias kChoiceAliases[] = {
+    {"sequence_subgoals", "subgoals.policy",
+     [](bool on, const std::string& c) { return on ? std::string("sequence") : c == "sequence" ? std::string("reachable") : c; }},
+    {"reachable_candidates", "subgoals.policy",
+     [](bool on, const std::string& c) { return c == "sequence" ? c : std::string(on ? "reachable" : "whole_guard"); }},
+    {"model_routes", "upper.routes", [](bool on, const std::string&) { return std::string(on ? "model_feasible" : "all"); }},
+    {"parallel_batches", "trainer.batches", [](bool on, const std::string&) { return std::string(on ? "parallel" : "sequential"); }},
+};
+
+const ChoiceAlias* FindChoiceAlias(const std::string& name) {
+  for (const ChoiceAlias& a : kChoiceAliases)
+    if (name == a.alias) return &a;
+  return nullptr;
+}
+
+std::string ValueOf(const LearnerConfig& config, const std::string& path) {
+  for (const Setting& s : Settings(config))
+    if (s.name == path) return s.value;
+  throw std::logic_error("no learner setting '" + path + "'");
+}
 
 }  // namespace
 
@@ -145,46 +173,117 @@ std::vector<Setting> Settings(const LearnerConfig& config) {
   return out;
 }
 
-void SetSetting(LearnerConfig& config, const std::string& name, const std::string& value) {
-  LearnerConfig changed = config;
-  SetArchive archive{name, value};
-  changed.Serialize(archive);
-  if (!archive.found) {
-    std::vector<std::string> names;
-    for (const Setting& s : Settings(changed)) names.push_back(s.name);
-    throw std::invalid_argument("unknown learner setting '" + name + "' (in '" + name + "=" + value + "'" +
-                                sim::DidYouMean(name, names) + "; known: " + Join(names) + ")");
-  }
-  // As in a scene file: raising `trials` alone keeps max_trials >= trials.
-  if (name == "trials" && changed.max_trials < changed.trials) changed.max_trials = changed.trials;
-  changed.Validate();  // its message names the setting and the value
-  config = std::move(changed);
+std::vector<std::string> SettingAliases() {
+  std::vector<std::string> out;
+  for (const Setting& s : Settings(LearnerConfig{}))
+    if (!s.alias.empty()) out.push_back(s.alias);
+  for (const ChoiceAlias& a : kChoiceAliases) out.push_back(a.alias);
+  return out;
 }
 
-const std::vector<SettingDependency>& SettingDependencies() {
-  static const std::vector<SettingDependency> dependencies = {
-      {"moving_targets", "model_prior"},
-      {"measured_margins", "sequence_subgoals"},
-  };
-  return dependencies;
+std::string SettingPath(const std::string& name) {
+  if (const ChoiceAlias* a = FindChoiceAlias(name)) return a->path;
+  for (const Setting& s : Settings(LearnerConfig{}))
+    if (s.name == name || s.alias == name) return s.name;
+  return "";
 }
 
 namespace {
-bool IsOn(const LearnerConfig& config, const std::string& name) {
-  for (const Setting& s : Settings(config))
-    if (s.name == name) return s.value == "true";
-  throw std::logic_error("no boolean setting '" + name + "'");
+
+// One setting without Validate: SetSetting and SetSettings validate the result once.
+void Assign(LearnerConfig& changed, const std::string& name, const std::string& value) {
+  const std::string path = SettingPath(name);
+  std::string text = value;
+  if (path.empty()) {
+    std::vector<std::string> names, known;
+    for (const Setting& s : Settings(changed)) {
+      names.push_back(s.name);
+      known.push_back(s.name);
+    }
+    for (const std::string& a : SettingAliases()) names.push_back(a);
+    throw std::invalid_argument("unknown learner setting '" + name + "' (in '" + name + "=" + value + "'" +
+                                sim::DidYouMean(name, names) + "; known: " + Join(known) +
+                                "; the flat names of docs/deviations.md work too)");
+  }
+  if (const ChoiceAlias* a = FindChoiceAlias(name)) {
+    bool on = false;
+    if (!Parse(value, on))
+      throw SettingError(path, "learner setting '" + name + "': cannot read '" + value + "' as bool (true, false, 1 or 0)");
+    text = a->choose(on, ValueOf(changed, path));
+  }
+  SetArchive archive{path, name, text};
+  changed.Serialize(archive);
+  // As in a scene file: raising `trials` alone keeps max_trials >= trials.
+  if (path == "trainer.trials" && changed.trainer.max_trials < changed.trainer.trials)
+    changed.trainer.max_trials = changed.trainer.trials;
 }
+
+// Validate, its message naming the setting as it was written where that was a flat name.
+void ValidateAsWritten(const LearnerConfig& changed, const std::vector<std::pair<std::string, std::string>>& written) {
+  try {
+    changed.Validate();
+  } catch (const SettingError& e) {
+    for (const auto& [name, value] : written)
+      if (name != e.setting() && SettingPath(name) == e.setting())
+        throw SettingError(e.setting(), std::string(e.what()) + " (written as '" + name + "')");
+    throw;
+  }
+}
+
 }  // namespace
 
+void SetSetting(LearnerConfig& config, const std::string& name, const std::string& value) {
+  SetSettings(config, {{name, value}});
+}
+
+void SetSettings(LearnerConfig& config, const std::vector<std::pair<std::string, std::string>>& settings) {
+  auto ordered = settings;
+  std::stable_sort(ordered.begin(), ordered.end(), [](const auto& x, const auto& y) {
+    return (x.first == "reachable_candidates") < (y.first == "reachable_candidates");
+  });
+  LearnerConfig changed = config;
+  for (const auto& [name, value] : ordered) Assign(changed, name, value);
+  ValidateAsWritten(changed, ordered);
+  config = std::move(changed);
+}
+
+std::vector<SettingDependency> SettingDependencies() {
+  std::vector<SettingDependency> out;
+  DependencyArchive archive{&out};
+  LearnerConfig{}.Serialize(archive);
+  return out;
+}
+
+std::vector<SettingDependency> UnmetDependencies(const LearnerConfig& config) {
+  std::vector<SettingDependency> out;
+  const std::vector<Setting> settings = Settings(config);
+  auto value = [&](const std::string& path) {
+    for (const Setting& s : settings)
+      if (s.name == path) return s.value;
+    throw std::logic_error("no learner setting '" + path + "'");
+  };
+  for (SettingDependency& d : SettingDependencies()) {
+    const std::string v = value(d.needs);
+    if (std::find(d.values.begin(), d.values.end(), v) == d.values.end()) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::string DependencyMessage(const SettingDependency& d, const std::string& written) {
+  std::string needs;
+  for (std::size_t k = 0; k < d.values.size(); ++k)
+    needs += (k == 0 ? "" : k + 1 == d.values.size() ? " or " : ", ") + d.values[k];
+  return "learner setting '" + written + "'" + (written == d.setting ? "" : " (" + d.setting + ")") + " acts only where '" + d.needs + "' = " + needs +
+         " (it is nested inside it); set " + d.needs + "=" + d.values.front() + ", or leave " + written + " out";
+}
+
 void ApplyDependencies(LearnerConfig& config, const std::vector<std::string>& explicitly_set) {
-  for (const SettingDependency& d : SettingDependencies()) {
-    if (!IsOn(config, d.setting) || IsOn(config, d.needs)) continue;
-    if (std::find(explicitly_set.begin(), explicitly_set.end(), d.setting) != explicitly_set.end())
-      throw SettingError(d.setting, std::string("learner setting '") + d.setting + "' = true needs '" + d.needs +
-                                        "' = true (it acts only under it); set " + d.needs + "=true, or leave " +
-                                        d.setting + " out");
-    SetSetting(config, d.setting, "false");
+  for (const SettingDependency& d : UnmetDependencies(config)) {
+    for (const std::string& name : explicitly_set)
+      if (SettingPath(name) == d.setting) throw SettingError(d.setting, DependencyMessage(d, name));
+    // The nesting's meaning: a dependent switch is off where what it needs is not there.
+    for (const Setting& s : Settings(config))
+      if (s.name == d.setting && s.type == "bool" && s.value == "true") SetSetting(config, d.setting, "false");
   }
 }
 
@@ -192,16 +291,20 @@ std::string SettingsMarkdownTable(const std::vector<LearnerConfig>& presets) {
   std::vector<std::vector<Setting>> columns;
   for (const LearnerConfig& c : presets) columns.push_back(Settings(c));
   std::ostringstream out;
-  out << "| setting |";
+  out << "| setting | flat name |";
   for (const LearnerConfig& c : presets) out << " " << c.name << " |";
-  out << " what |\n| --- |";
+  out << " what |\n| --- | --- |";
   for (std::size_t k = 0; k < presets.size(); ++k) out << " --- |";
   out << " --- |\n";
   const std::vector<Setting> names = Settings(LearnerConfig{});
   for (std::size_t i = 0; i < names.size(); ++i) {
-    out << "| `" << names[i].name << "` |";
+    const Setting& s = names[i];
+    std::string alias = s.alias.empty() ? "" : "`" + s.alias + "`";
+    for (const ChoiceAlias& a : kChoiceAliases)
+      if (s.name == a.path) alias += std::string(alias.empty() ? "" : ", ") + "`" + a.alias + "`";
+    out << "| `" << s.name << "` | " << alias << " |";
     for (const auto& column : columns) out << " " << column[i].value << " |";
-    out << " " << names[i].doc << " |\n";
+    out << " " << s.doc << (s.when.empty() ? "" : " (only where " + s.when + ")") << " |\n";
   }
   return out.str();
 }
@@ -217,9 +320,9 @@ LearnerConfig PaperConfig() {
   c.name = "paper";
   // Readings of what the text leaves open (docs/deviations.md): which part of a guard
   // Eq. 9 searches, where the Gaussians lie, and when x(t) = x_s holds.
-  c.reachable_candidates = true;
-  c.rbf_layout = "subtask";
-  c.reach_tolerance = 0.005;
+  c.subgoals.policy = "reachable";
+  c.value.rbf.layout = "subtask";
+  c.trainer.reach_tolerance = 0.005;
   return c;
 }
 
@@ -238,28 +341,28 @@ LearnerConfig PresetConfig(const std::string& name) {
 LearnerConfig DefaultConfig() {
   LearnerConfig c;
   c.name = "default";
-  c.max_iterations = 10;
-  c.trials = 20;
-  c.max_trials = 200;
-  c.trial_seconds = 10.0;
-  c.model_prior = true;
-  c.unremovable_weight = 100.0;
-  c.random_starts = true;
-  c.train_until_reached = true;
-  c.early_stopping = true;
-  c.reachable_candidates = true;
-  c.per_edge = true;
-  c.model_routes = true;
-  c.sequence_subgoals = true;
-  c.repeated_failures = true;
-  c.moving_targets = true;
-  c.measured_margins = true;
-  c.keep_best = true;
-  c.model_refit = true;
-  // parallel_batches stays off: it loses no success but needs 20-40% more TD samples
-  // (docs/deviations.md), and samples to solve is what the tables report.
-  c.skip_unreachable = true;
-  c.reach_tolerance = 0.002;
+  c.budget.max_iterations = 10;
+  c.upper.repeated_failures = true;
+  c.upper.routes = "model_feasible";
+  c.subgoals.policy = "sequence";
+  c.subgoals.sequence.measured_margins = true;
+  c.value.per_edge = true;
+  c.value.model_prior.enabled = true;
+  c.value.model_prior.unremovable_weight = 100.0;
+  c.value.model_prior.moving_targets = true;
+  c.trainer.trials = 20;
+  c.trainer.max_trials = 200;
+  c.trainer.trial_seconds = 10.0;
+  c.trainer.reach_tolerance = 0.002;
+  c.trainer.random_starts = true;
+  c.trainer.until_reached = true;
+  c.trainer.early_stopping = true;
+  c.trainer.keep_best = true;
+  c.trainer.model_refit = true;
+  // trainer.batches stays sequential: parallel loses no success but needs 20-40% more
+  // TD samples (docs/deviations.md), and samples to solve is what the tables report.
+  // subgoals.eq9.skip_unreachable is off: it acts only under the Eq. 9 policies, and
+  // under the sequence policy with upper.routes = model_feasible no path reached it.
   return c;
 }
 

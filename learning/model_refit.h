@@ -1,5 +1,5 @@
 #pragma once
-// Model refit from experience (config.model_refit, a deviation from the paper): what a
+// Model refit from experience (config.trainer.model_refit, a deviation from the paper): what a
 // trial measured of how the plant answers the inputs, fitted by least squares on its
 // observed transitions, and the input bound that keeps what the model holds constant
 // (a carried object's lag) inside the location's invariant.

@@ -54,24 +54,24 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
       planner_rng_(MakeStream(seed, RngPurpose::kPlanner)),
       subgoal_rng_(MakeStream(seed, RngPurpose::kSubgoals)),
       start_rng_(MakeStream(seed, RngPurpose::kTrialStarts)),
-      budget_(config_.max_sim_seconds),
+      budget_(config_.budget.max_sim_seconds),
       tried_(sga_->edges.size(), false),
       failed_(sga_->edges.size(), false),
       entries_(sga_->edges.size()) {
   config_.Validate();
   if (!plant_) throw std::invalid_argument("Run: no plant");
-  upper_ = MakeUpperLayer(config_.planner);
-  subgoals_ = MakeSubgoalPolicy(SubgoalPolicyName(config_), *automaton_, *sga_, config_);
+  upper_ = MakeUpperLayer(config_.upper.planner);
+  subgoals_ = MakeSubgoalPolicy(config_.subgoals.policy, *automaton_, *sga_, config_);
   steps_before_ = plant_->Steps();
-  done_ = config_.max_iterations <= 0;
+  done_ = config_.budget.max_iterations <= 0;
   failures_.assign(sga_->edges.size(), 0);
   input_scales_.assign(automaton_->locations.size(), 1.0);
-  if (config_.model_routes) {
+  if ((config_.upper.routes == "model_feasible")) {
     // Which routes the model can realise at all, before any trial: a task none of
     // whose routes it can ends here, honestly, instead of spending its budget.
-    if (!routes || routes->horizon != config_.trial_seconds) {
+    if (!routes || routes->horizon != config_.trainer.trial_seconds) {
       SequenceLpOptions options;
-      options.horizon = config_.trial_seconds;
+      options.horizon = config_.trainer.trial_seconds;
       routes = std::make_shared<const FeasibilityReport>(CheckRoutes(*automaton_, *sga_, options));
     }
     subgoals_->KnowRoutes(routes);
@@ -100,16 +100,16 @@ const IterationRecord& Run::Iterate() {
   IterationRecord record;
   record.iteration = iteration;
   // Eq. 8 for every edge that has been executed: c = V(entry), low if it failed.
-  record.rewards.assign(sga.edges.size(), config_.initial_reward);
+  record.rewards.assign(sga.edges.size(), config_.upper.initial_reward);
   for (std::size_t e = 0; e < sga.edges.size(); ++e)
     if (tried_[e])
       record.rewards[e] = values_.ValueFor(static_cast<int>(e)).Value(entries_[e]) -
                           (!failed_[e]                    ? 0.0
-                           : config_.repeated_failures ? config_.failure_penalty * failures_[e]
-                                                       : config_.failure_penalty);
+                           : config_.upper.repeated_failures ? config_.upper.failure_penalty * failures_[e]
+                                                       : config_.upper.failure_penalty);
   record.values = RunValueIteration(sga, record.rewards).values;  // the table is printed for every planner
   int route = -1;
-  if (config_.model_routes) {
+  if ((config_.upper.routes == "model_feasible")) {
     // Among the routes the model can realise, leaving out those that failed under
     // exactly these rewards (nothing learned since: they would fail the same way).
     std::vector<std::vector<int>> candidates;
@@ -119,7 +119,7 @@ const IterationRecord& Run::Iterate() {
       for (std::size_t r = 0; r < routes_.size(); ++r) {
         if (pass == 0 && failed_under_[r] == record.rewards) continue;
         candidates.push_back(routes_[r]);
-        penalties.push_back(config_.repeated_failures ? config_.failure_penalty * route_failures_[r] : 0.0);
+        penalties.push_back(config_.upper.repeated_failures ? config_.upper.failure_penalty * route_failures_[r] : 0.0);
         index.push_back(static_cast<int>(r));
       }
     record.sequence = upper_->PlanAmong(sga, record.rewards, candidates, penalties, planner_rng_);
@@ -198,7 +198,7 @@ const IterationRecord& Run::Iterate() {
     if (on_progress_) {
       RunProgress progress;
       progress.iteration = iteration;
-      progress.max_iterations = config_.max_iterations;
+      progress.max_iterations = config_.budget.max_iterations;
       progress.subtask = static_cast<int>(i);
       progress.subtasks = static_cast<int>(edges.size());
       progress.edge = edge;
@@ -237,7 +237,7 @@ const IterationRecord& Run::Iterate() {
     // The execution: one greedy rollout from the entry, recorded.
     TrialOptions execute;
     execute.learn = false;
-    execute.max_seconds = config_.trial_seconds;
+    execute.max_seconds = config_.trainer.trial_seconds;
     execute.time_offset = t;
     execute.record = &trajectory;
     execute.stop = stop_;
@@ -305,7 +305,7 @@ const IterationRecord& Run::Iterate() {
   } else if (budget_.Spent()) {
     result_.status = SolveStatus::kTimeBudget;
     done_ = true;
-  } else if (iteration >= config_.max_iterations) {
+  } else if (iteration >= config_.budget.max_iterations) {
     result_.status = SolveStatus::kIterationBudget;
     done_ = true;
   }

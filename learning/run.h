@@ -101,7 +101,7 @@ struct SolveResult {
 // of its trials and rollouts.
 struct RunProgress {
   int iteration = 0;         // 1-based, the one running
-  int max_iterations = 0;    // config.max_iterations
+  int max_iterations = 0;    // config.budget.max_iterations
   int subtask = 0;           // 0-based index in the iteration's sequence
   int subtasks = 0;          // subtasks of the sequence
   int edge = -1;             // SGA edge of the subtask
@@ -119,11 +119,11 @@ class Run {
  public:
   // `automaton` and `sga` (built from it) are shared and never changed; they may be
   // aliasing pointers into an object owning both. The run owns `plant`, which must
-  // simulate `automaton`. The planner is made by name (config.planner) from the
+  // simulate `automaton`. The planner is made by name (config.upper.planner) from the
   // upper-layer registry, the subgoal policy from config (SubgoalPolicyName).
-  // Throws std::invalid_argument on an invalid config. With config.model_routes the
+  // Throws std::invalid_argument on an invalid config. With config.upper.routes = model_feasible the
   // routes are checked here, unless `routes` (the same automaton's report for a
-  // horizon of config.trial_seconds, shared by the runs of a sweep) is given.
+  // horizon of config.trainer.trial_seconds, shared by the runs of a sweep) is given.
   Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<const SubgoalAutomaton> sga,
       LearnerConfig config, std::uint64_t seed, std::unique_ptr<sim::Plant> plant,
       std::shared_ptr<const FeasibilityReport> routes = nullptr);
@@ -143,7 +143,7 @@ class Run {
   using TrialCallback =
       std::function<void(int iteration, int edge, int trial, const std::vector<sim::TrajectoryPoint>&)>;
   void SetTrialCallback(TrialCallback callback) { on_trial_ = std::move(callback); }
-  // How many learning trials of a batch run at once with config.parallel_batches (>= 1;
+  // How many learning trials of a batch run at once with config.trainer.batches = parallel (>= 1;
   // ignored without it). A resource, not a setting: the result is the same for any.
   void SetTrialThreads(int threads) { trial_threads_ = std::max(1, threads); }
   // A stop request (not owned): once *stop is true, Iterate() throws sim::Stopped
@@ -182,16 +182,16 @@ class Run {
   sim::Rng planner_rng_, subgoal_rng_, start_rng_;
   // Budget and progress.
   long steps_before_;
-  SimBudget budget_;  // simulated seconds (config.max_sim_seconds)
+  SimBudget budget_;  // simulated seconds (config.budget.max_sim_seconds)
   bool done_ = false;
   SolveResult result_;
   // Eq. 8's record per edge.
   std::vector<bool> tried_;      // executed at least once
   std::vector<bool> failed_;     // the last execution missed its subgoal
-  std::vector<int> failures_;    // consecutive failed executions (config.repeated_failures)
+  std::vector<int> failures_;    // consecutive failed executions (config.upper.repeated_failures)
   std::vector<double> input_scales_;  // per location: the bound scale model_refit left it (1: none)
   std::vector<Vector> entries_;  // entry state of the last execution
-  // config.model_routes: the SGA sequences the linear model can realise, how often
+  // config.upper.routes = model_feasible: the SGA sequences the linear model can realise, how often
   // each failed, and the rewards it last failed under (not planned again unchanged).
   std::vector<std::vector<int>> routes_;
   std::vector<int> route_failures_;

@@ -17,15 +17,15 @@ namespace anticipate::learning {
 SubtaskGoal GoalOf(const sim::HybridAutomaton& ha, const SgaEdge& e, const Vector& target, const LearnerConfig& config) {
   SubtaskGoal goal;
   goal.target = target;
-  goal.tolerance = Vector::Constant(target.size(), config.reach_tolerance);
+  goal.tolerance = Vector::Constant(target.size(), config.trainer.reach_tolerance);
   for (int d = 0; d < goal.tolerance.size(); ++d)
     if (ha.variables[d].reach_tolerance > 0) goal.tolerance[d] = ha.variables[d].reach_tolerance;
-  if (config.model_prior && config.moving_targets) {
+  if (config.value.model_prior.enabled && config.value.model_prior.moving_targets) {
     // A moving target passes through its tolerance window: at least one control step
     // of its motion wide, so a sampled trajectory cannot step over it.
     const sim::Location& z = ha.locations[e.location];
     const Vector motion = z.A * target + z.B * HoldingInput(z, target, ha.InputLimits()) + z.c;
-    goal.tolerance = goal.tolerance.cwiseMax(0.55 * config.time_step * motion.cwiseAbs());
+    goal.tolerance = goal.tolerance.cwiseMax(0.55 * config.td.time_step * motion.cwiseAbs());
   }
   if (e.transition >= 0) {
     goal.set = ha.Guard(e.transition);
@@ -50,7 +50,7 @@ namespace {
 class Eq9Policy : public SubgoalPolicy {
  public:
   Eq9Policy(const sim::HybridAutomaton& ha, const SubgoalAutomaton& sga, const LearnerConfig& config)
-      : ha_(ha), sga_(sga), config_(config) {}
+      : ha_(ha), sga_(sga), config_(config), vetoes_(config.subgoals.eq9.skip_unreachable) {}
 
  protected:
   // Eq. 9 for the subgoal ending `edge`, with `next` the edge after it (-1 if none).
@@ -65,7 +65,7 @@ class Eq9Policy : public SubgoalPolicy {
     const ValueFunction* v_next = next >= 0 ? &values.ValueFor(next) : nullptr;
     const auto objective = [&](const Vector& x) { return v_next ? v_next->Value(t.reset.Apply(x)) : 0.0; };
     const SubgoalChoice choice = SelectSubgoal(ha_.Guard(e.transition), origin, basis, objective,
-                                               config_.subgoal_samples, config_.subgoal_refine_steps, rng);
+                                               config_.subgoals.samples, config_.subgoals.refine_steps, rng);
     if (choice.found) subgoal = choice.state;
     return choice.found;
   }
@@ -79,7 +79,7 @@ class Eq9Policy : public SubgoalPolicy {
     if (!d.found) return d;
     const SgaEdge& e = sga_.edges[edge];
     d.goal = GoalOf(ha_, e, d.target, config_);
-    if (config_.skip_unreachable) {
+    if (vetoes_) {
       // Out of reach: the part of target - entry outside what the location can move
       // exceeds the tolerance (exact for the linear model's flows).
       const Matrix reach = ReachableBasis(ha_.locations[e.location]);
@@ -95,6 +95,10 @@ class Eq9Policy : public SubgoalPolicy {
   const sim::HybridAutomaton& ha_;
   const SubgoalAutomaton& sga_;
   LearnerConfig config_;
+  // subgoals.eq9.skip_unreachable: an Eq. 9 policy's own veto. The sequence policy,
+  // falling back to the reachable rule, does not take it (subgoals.eq9 acts only
+  // under the Eq. 9 policies).
+  bool vetoes_;
 };
 
 class WholeGuardPolicy : public Eq9Policy {
@@ -138,14 +142,15 @@ sim::Polytope Shrunk(sim::Polytope set, double fraction) {
 }
 
 // Where the LP has no plan for the sequence (a route the upper layer chose without
-// the model check, config.model_routes off), it falls back to the reachable policy.
+// the model check, config.upper.routes = model_feasible off), it falls back to the reachable policy.
 class SequencePolicy : public ReachablePolicy {
  public:
   SequencePolicy(const sim::HybridAutomaton& ha, const SubgoalAutomaton& sga, const LearnerConfig& config)
       : ReachablePolicy(ha, sga, config),
         plan_([this](const std::vector<SequenceStep>& steps, const Vector& entry, const std::optional<Vector>& first_end,
                      const std::optional<Vector>& last_end) { return Plan(steps, entry, first_end, last_end); }) {
-    options_.horizon = config.trial_seconds;
+    vetoes_ = false;
+    options_.horizon = config.trainer.trial_seconds;
   }
   // plan_ solves through this object: a copy would plan with the original's options.
   SequencePolicy(const SequencePolicy&) = delete;
@@ -173,7 +178,7 @@ class SequencePolicy : public ReachablePolicy {
     }
     const SequenceLpResult plan = plan_.Rest(index, entry);  // from where we actually are
     if (!plan.feasible) {
-      if (config_.model_routes) {  // the route was feasible from the start: this entry lost it
+      if ((config_.upper.routes == "model_feasible")) {  // the route was feasible from the start: this entry lost it
         d.no_plan = true;
         return d;
       }
@@ -183,7 +188,7 @@ class SequencePolicy : public ReachablePolicy {
     const SgaEdge& e = sga_.edges[edge];
     Vector best = plan.subgoals[0];
     const int next = index + 1 < static_cast<int>(edges.size()) ? edges[index + 1] : -1;
-    if (e.transition >= 0 && next >= 0 && config_.subgoal_candidates > 0) {
+    if (e.transition >= 0 && next >= 0 && config_.subgoals.sequence.candidates > 0) {
       // Eq. 9 among plans: the learned V of the next subtask ranks candidates of the
       // guard (kept half the plan's margin inside it) that the location can reach.
       const sim::Transition& t = ha_.transitions[e.transition];
@@ -191,7 +196,7 @@ class SequencePolicy : public ReachablePolicy {
       const auto objective = [&](const Vector& x) { return v_next.Value(t.reset.Apply(x)); };
       std::vector<Vector> candidates =
           sim::SampleUniform(Shrunk(ha_.Guard(e.transition), 0.5 * plan.margin), entry,
-                             ReachableBasis(ha_.locations[e.location]), config_.subgoal_candidates, rng);
+                             ReachableBasis(ha_.locations[e.location]), config_.subgoals.sequence.candidates, rng);
       std::vector<std::pair<double, int>> ranked;
       for (std::size_t c = 0; c < candidates.size(); ++c) ranked.emplace_back(objective(candidates[c]), static_cast<int>(c));
       std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -234,7 +239,7 @@ class SequencePolicy : public ReachablePolicy {
   }
 
   void Observe(int location, const std::vector<double>& constant_drift) override {
-    if (!config_.measured_margins) return;
+    if (!config_.subgoals.sequence.measured_margins) return;
     auto& measured = options_.invariant_deviation;
     if (measured.size() < ha_.locations.size()) measured.resize(ha_.locations.size());
     auto& here = measured[location];
@@ -315,9 +320,12 @@ std::vector<std::string> SubgoalPolicyNames() {
   return names;
 }
 
-std::string SubgoalPolicyName(const LearnerConfig& config) {
-  if (config.sequence_subgoals) return "sequence";
-  return config.reachable_candidates ? "reachable" : "whole_guard";
+void SubgoalSettings::Validate() const {
+  RequireChoice("subgoals.policy", policy, SubgoalPolicyNames());
+  RequireSetting(samples >= 1 && samples <= 10000000, "subgoals.samples", samples, "1..1e7");
+  RequireSetting(refine_steps >= 0 && refine_steps <= 60, "subgoals.refine_steps", refine_steps, "0..60");
+  RequireSetting(sequence.candidates >= 0 && sequence.candidates <= 100000, "subgoals.sequence.candidates",
+                 sequence.candidates, "0..1e5");
 }
 
 }  // namespace anticipate::learning

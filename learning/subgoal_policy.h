@@ -7,14 +7,15 @@
 //                  backward pass over each new sequence that sets every subtask's
 //                  target from the end, so that Eq. 9's V_next already aims at this
 //                  sequence
-//   "sequence"     the default (config.sequence_subgoals): all subgoals of the rest of
+//   "sequence"     the default (config.subgoals.policy = sequence): all subgoals of the rest of
 //                  the sequence at once, from the actual entry, by the sequence LP
 //                  (learning/sequence_lp.h): consistent with what each location can
 //                  reach and what later guards demand, centred in guards and next
 //                  invariants; Eq. 9's V_next then ranks sampled candidates, and one
 //                  that beats the LP's point wins if the LP can still realise the rest
 //                  from it
-// Both veto a subgoal the linear model puts out of reach when config.skip_unreachable.
+// The two Eq. 9 policies veto a subgoal the linear model puts out of reach where
+// config.subgoals.eq9.skip_unreachable; the sequence policy never does.
 // A policy that plans all subgoals of a sequence at once does so in BeginSequence and
 // hands them out in Choose. To add one: implement SubgoalPolicy, add it to the registry
 // in subgoal_policy.cpp.
@@ -51,7 +52,7 @@ class SubgoalPolicy {
   virtual SubgoalDecision Choose(const std::vector<int>& edges, int index, const Vector& entry, ValueStore& values,
                                  sim::Rng& rng) = 0;
   // The routes the model can realise from the task's entry, with their plans, as the
-  // run's route check found them (config.model_routes). A policy may take a route's
+  // run's route check found them (config.upper.routes = model_feasible). A policy may take a route's
   // plan from there rather than solve the same LP again.
   virtual void KnowRoutes(std::shared_ptr<const FeasibilityReport> /*routes*/) {}
   // What a subtask in `location` measured (TrialResult::constant_drift: how far the
@@ -67,12 +68,9 @@ class SubgoalPolicy {
 std::unique_ptr<SubgoalPolicy> MakeSubgoalPolicy(const std::string& name, const sim::HybridAutomaton& automaton,
                                                  const SubgoalAutomaton& sga, const LearnerConfig& config);
 std::vector<std::string> SubgoalPolicyNames();  // "whole_guard", "reachable", "sequence"
-// The policy `config` selects: "sequence" with config.sequence_subgoals, else "reachable"
-// with config.reachable_candidates, else "whole_guard".
-std::string SubgoalPolicyName(const LearnerConfig& config);
 
 // Where the subtask of `edge` aiming at `target` ends: within the tolerance
-// (config.reach_tolerance, or a variable's own) of `target` and inside the guard; into
+// (config.trainer.reach_tolerance, or a variable's own) of `target` and inside the guard; into
 // sF, inside the final set and within its half-widths in what the location cannot move.
 SubtaskGoal GoalOf(const sim::HybridAutomaton& automaton, const SgaEdge& edge, const Vector& target,
                    const LearnerConfig& config);

@@ -47,9 +47,9 @@ SubtaskTrainer::SubtaskTrainer(sim::Plant& plant, ValueFunction& value, const Su
       threads_(threads),
       watch_(std::move(watch)) {
   const sim::Location& z = value.automaton().locations[value.location()];
-  if (config.random_starts)
-    starts_ = sim::SampleUniform(z.InvariantSet(), entry, ReachableBasis(z), config.max_trials, rng);
-  learn_.max_seconds = config.trial_seconds;
+  if (config.trainer.random_starts)
+    starts_ = sim::SampleUniform(z.InvariantSet(), entry, ReachableBasis(z), config.trainer.max_trials, rng);
+  learn_.max_seconds = config.trainer.trial_seconds;
   learn_.stop = watch_.stop;
   if (on_trial_) learn_.record = &recorded_;
   greedy_ = learn_;
@@ -92,7 +92,7 @@ void SubtaskTrainer::Validate() {
   batch_td_ = 0;
   batch_steps_ = 0;
   out_.curve.push_back(p);
-  if (config_.keep_best && (!have_best_ || Better(p, best_))) {
+  if (config_.trainer.keep_best && (!have_best_ || Better(p, best_))) {
     best_ = p;
     best_weights_ = value_.weights();
     best_scale_ = value_.InputScale();
@@ -104,7 +104,7 @@ void SubtaskTrainer::Validate() {
 // Learning trials do not refit: from random starts and with weights in flux, their
 // failures are as often TD's as the drive's.
 bool SubtaskTrainer::Refit(const TrialResult& failed) {
-  if (!config_.model_refit || failed.end == sim::RolloutEnd::kReached) return false;
+  if (!config_.trainer.model_refit || failed.end == sim::RolloutEnd::kReached) return false;
   const double scale = RefitInputScale(failed.response, value_.automaton().InputLimits(), value_.InputScale());
   if (!(scale < value_.InputScale())) return false;
   value_.SetInputScale(scale);
@@ -130,14 +130,14 @@ void SubtaskTrainer::ValidateRefitting() {
 }
 
 void SubtaskTrainer::Batch() {
-  if (config_.parallel_batches)
+  if ((config_.trainer.batches == "parallel"))
     ParallelBatch();
   else
     SequentialBatch();
 }
 
 void SubtaskTrainer::SequentialBatch() {
-  for (int j = 0; j < config_.trials && !Halted(); ++j, ++out_.trials) {
+  for (int j = 0; j < config_.trainer.trials && !Halted(); ++j, ++out_.trials) {
     // The first trial of each batch, and every other one, from the entry itself.
     const bool from_entry = starts_.empty() || out_.trials % 2 == 0;
     const Vector& x0 = from_entry ? entry_ : starts_[out_.trials % starts_.size()];
@@ -150,7 +150,7 @@ void SubtaskTrainer::SequentialBatch() {
 void SubtaskTrainer::ParallelBatch() {
   if (Halted()) return;
   std::vector<Vector> x0s;
-  for (int j = 0; j < config_.trials; ++j) {
+  for (int j = 0; j < config_.trainer.trials; ++j) {
     const int k = out_.trials + j;
     x0s.push_back(starts_.empty() || k % 2 == 0 ? entry_ : starts_[k % starts_.size()]);
   }
@@ -160,7 +160,7 @@ void SubtaskTrainer::ParallelBatch() {
   // In trial order, whatever order the trials finished in: the same sums for any
   // thread count. The budget ends the batch where the sequential loop would.
   const Vector w0 = value_.weights();
-  for (int j = 0; j < config_.trials && !Halted(); ++j, ++out_.trials) {
+  for (int j = 0; j < config_.trainer.trials && !Halted(); ++j, ++out_.trials) {
     const TrialResult& r = batch[j].result;
     value_.weights() += batch[j].weights - w0;
     Learned(r);
@@ -176,7 +176,7 @@ void SubtaskTrainer::ParallelBatch() {
 // Only a reaching rollout is restored over a missing one: among misses the nearer end
 // is too noisy a measure to throw TD progress away for.
 TrainingResult SubtaskTrainer::Restore() {
-  if (config_.keep_best && have_best_ && best_.reached && !out_.curve.back().reached) {
+  if (config_.trainer.keep_best && have_best_ && best_.reached && !out_.curve.back().reached) {
     value_.weights() = best_weights_;
     value_.SetInputScale(best_scale_);
     out_.rollout = best_rollout_;
@@ -188,21 +188,21 @@ TrainingResult SubtaskTrainer::Restore() {
 }
 
 TrainingResult SubtaskTrainer::Train() {
-  if (!config_.td_learning) {  // the ablation: no TD, V as it stands (refit where switched on)
+  if (!config_.trainer.td_learning) {  // the ablation: no TD, V as it stands (refit where switched on)
     ValidateRefitting();
     return Restore();
   }
-  if (config_.early_stopping || config_.keep_best) {
+  if (config_.trainer.early_stopping || config_.trainer.keep_best) {
     // Early stopping: where the value function already reaches (its model part, or
     // what an earlier iteration learned), training could only make it worse.
     ValidateRefitting();
-    if ((out_.reached && config_.early_stopping) || out_.non_finite) return Restore();
+    if ((out_.reached && config_.trainer.early_stopping) || out_.non_finite) return Restore();
   }
   for (;;) {
     Batch();
     if (out_.non_finite) return Restore();
     ValidateRefitting();
-    if (out_.reached || !config_.train_until_reached || out_.trials + config_.trials > config_.max_trials || Halted())
+    if (out_.reached || !config_.trainer.until_reached || out_.trials + config_.trainer.trials > config_.trainer.max_trials || Halted())
       return Restore();
   }
 }
@@ -211,6 +211,20 @@ TrainingResult TrainSubtask(sim::Plant& plant, ValueFunction& value, const Subta
                             const LearnerConfig& config, sim::Rng& rng, SimBudget& budget,
                             const TrialObserver& on_trial, int threads, const TrainingWatch& watch) {
   return SubtaskTrainer(plant, value, goal, entry, config, rng, budget, on_trial, threads, watch).Train();
+}
+
+const std::vector<std::string>& BatchStrategyNames() {
+  static const std::vector<std::string> names = {"sequential", "parallel"};
+  return names;
+}
+
+void TrainerSettings::Validate() const {
+  auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
+  RequireSetting(trials >= 1 && trials <= 1000000, "trainer.trials", trials, "1..1e6");
+  RequireSetting(in(trial_seconds, 1e-3, 1e5), "trainer.trial_seconds", trial_seconds, "1e-3..1e5 s");
+  RequireSetting(in(reach_tolerance, 1e-9, 1e6), "trainer.reach_tolerance", reach_tolerance, "1e-9..1e6 state units");
+  RequireSetting(max_trials >= trials && max_trials <= 1000000, "trainer.max_trials", max_trials, "trainer.trials..1e6");
+  RequireChoice("trainer.batches", batches, BatchStrategyNames());
 }
 
 }  // namespace anticipate::learning

@@ -8,7 +8,7 @@
 //              (RefitInputScale); ValidateRefitting reruns the rollout at once with
 //              the cut bound (up to kRefitRollouts times) and undoes a cut after which
 //              the rerun got no further;
-//   Batch      config.trials TD trials, one after another, or with parallel_batches
+//   Batch      config.trainer.trials TD trials, one after another, or with parallel_batches
 //              all from the batch's starting weights on plants of their own;
 //   Restore    keep_best: where the last rollout missed and an earlier one reached,
 //              the weights (and bound) of the best reaching one.

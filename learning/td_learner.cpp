@@ -54,8 +54,8 @@ class SparseUpdate {
 TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
                      const LearnerConfig& config, const TrialOptions& options) {
   const int z = value.location();
-  const double dt = config.time_step;
-  const double keep = 1.0 - dt / config.tau;
+  const double dt = config.td.time_step;
+  const double keep = 1.0 - dt / config.td.tau;
   const sim::Polytope invariant = value.automaton().locations[z].InvariantSet();
   SparseUpdate update(value.RbfSize());
   RbfFeatures prev_features, features;
@@ -73,7 +73,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     if (HeldConstant(basis, constraints[k].a)) constant.push_back(static_cast<int>(k));
   bool started = false;  // measured from the first state the law sees (a plant may settle x0)
   std::optional<InputResponseFit> fit;
-  if (config.model_refit)
+  if (config.trainer.model_refit)
     fit.emplace(value.automaton().locations[z], value.automaton().InputLimits(), value.InputScale(), goal.target,
                 goal.tolerance);
 
@@ -94,7 +94,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     double v_next = 0;  // V = 0 at the subgoal
     if (left) {
       // Stuck at the boundary: the discounted cost of staying there.
-      v_next = config.tau * value.LearnedReward(next, Vector::Zero(u.size()));
+      v_next = config.td.tau * value.LearnedReward(next, Vector::Zero(u.size()));
     } else if (!at_goal) {
       v_next = value.LearnedValue(next, want);
     }
@@ -102,7 +102,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     td_sum += std::abs(delta);
     if (options.learn) {
       const bool terminal = at_goal || left;
-      update.Apply(value.weights(), delta, config.eta, terminal ? 0.0 : keep / dt, terminal ? nullptr : &features,
+      update.Apply(value.weights(), delta, config.td.eta, terminal ? 0.0 : keep / dt, terminal ? nullptr : &features,
                    -1.0 / dt, prev_features);  // Eq. 6
     }
   };

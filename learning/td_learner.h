@@ -36,7 +36,7 @@ struct TrialResult {
   // largest |a.x(t) - a.x(0)| over the trial where the linear model says a.x stays
   // constant (a carried object's lag, in a.x's units); 0 for the others.
   std::vector<double> constant_drift;
-  // With config.model_refit: the least-squares fit of the trial's transitions
+  // With config.trainer.model_refit: the least-squares fit of the trial's transitions
   // (learning/model_refit.h); empty otherwise.
   InputResponse response;
 };
@@ -74,10 +74,10 @@ struct TrainingResult {
   double sample_seconds = 0;  // of `seconds`, those of learning trials (the samples')
   TrialResult rollout;    // the final greedy rollout (no learning) from the entry (or the kept one)
   std::vector<LearningPoint> curve;  // one point per greedy rollout, in order
-  bool restored = false;  // config.keep_best put back weights of an earlier, better rollout
-  double input_scale = 1;  // config.model_refit: the input-bound scale V ended with (ValueFunction::InputScale)
+  bool restored = false;  // config.trainer.keep_best put back weights of an earlier, better rollout
+  double input_scale = 1;  // config.trainer.model_refit: the input-bound scale V ended with (ValueFunction::InputScale)
   int refits = 0;         // greedy rollouts whose refit cut the bound
-  // Of `steps`, those taken on plants of their own (config.parallel_batches), which the
+  // Of `steps`, those taken on plants of their own (config.trainer.batches = parallel), which the
   // caller's plant does not count; and their fixed physics steps (0 without physics).
   long other_plant_steps = 0;
   long other_plant_physics_steps = 0;
@@ -91,7 +91,7 @@ struct TrainingResult {
 // Alg. 2's schedule around these trials (validation, refit, batches, restore) is
 // learning/subtask_trainer.h.
 
-// One batch of config.parallel_batches: trial j of `starts` learns from `value`'s
+// One batch of config.trainer.batches = parallel: trial j of `starts` learns from `value`'s
 // weights on a plant of its own (plant.Fresh(), or `plant` itself where that is null,
 // in order), `threads` at a time. Returns each trial's result and final weights, in the
 // order of `starts`; `value` is not changed. `records`, where not null, receives each

@@ -1,4 +1,5 @@
 #include "learning/upper_layer.h"
+#include "learning/upper_layer_settings.h"
 
 #include <cmath>
 #include <functional>
@@ -119,6 +120,23 @@ std::vector<std::string> UpperLayerNames() {
   std::vector<std::string> names;
   for (const auto& entry : Registry()) names.push_back(entry.first);
   return names;
+}
+
+const std::vector<std::string>& PlannerNames() {
+  static const std::vector<std::string> names = UpperLayerNames();  // what the registry makes
+  return names;
+}
+
+const std::vector<std::string>& RouteFilterNames() {
+  static const std::vector<std::string> names = {"all", "model_feasible"};
+  return names;
+}
+
+void UpperLayerSettings::Validate() const {
+  RequireChoice("upper.planner", planner, PlannerNames());
+  RequireSetting(initial_reward >= -1e6 && initial_reward < 0, "upper.initial_reward", initial_reward, "-1e6 <= r < 0");
+  RequireSetting(failure_penalty >= 0 && failure_penalty <= 1e6, "upper.failure_penalty", failure_penalty, "0..1e6");
+  RequireChoice("upper.routes", routes, RouteFilterNames());
 }
 
 }  // namespace anticipate::learning

@@ -24,7 +24,7 @@ class UpperLayer {
   // only randomness a planner may use (not kept).
   virtual std::vector<int> Plan(const SubgoalAutomaton& sga, const std::vector<double>& rewards, sim::Rng& rng) = 0;
   // Like Plan, but choosing among `routes` only (SGA sequences the linear model can
-  // realise, config.model_routes; not empty); `penalties` per route (its repeated
+  // realise, config.upper.routes = model_feasible; not empty); `penalties` per route (its repeated
   // failures). The default is value iteration's objective restricted to the routes:
   // the route with the largest sum of rewards less its penalty; ties to the shorter,
   // then to the earlier route.

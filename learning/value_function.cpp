@@ -12,7 +12,7 @@ namespace anticipate::learning {
 namespace {
 
 std::vector<int> RbfDimensions(const sim::Location& z, const LearnerConfig& config, int n) {
-  if (config.model_prior) {
+  if (config.value.model_prior.enabled) {
     std::vector<int> dims = MovableCoordinates(z);
     if (!dims.empty()) return dims;
   }
@@ -21,7 +21,7 @@ std::vector<int> RbfDimensions(const sim::Location& z, const LearnerConfig& conf
   return all;
 }
 
-RbfGridConfig GridOf(const LearnerConfig& c) { return {c.rbf_centres, c.rbf_width, c.rbf_cutoff, c.rbf_normalised}; }
+RbfGridConfig GridOf(const LearnerConfig& c) { return {c.value.rbf.centres, c.value.rbf.width, c.value.rbf.cutoff, c.value.rbf.normalised}; }
 
 }  // namespace
 
@@ -33,7 +33,7 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
                GridOf(config)),
       weights_(Vector::Zero(network_.Size())),
       limits_(ha.InputLimits()),
-      constant_cost_(!config.model_prior && config.rbf_layout == "subtask") {
+      constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask") {
   const int n = ha.StateDimension();
   prior_ = Matrix::Zero(n, n);
   prior_stuck_ = Matrix::Zero(n, n);
@@ -41,17 +41,17 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
     const Matrix basis = ReachableBasis(ha.locations[location]);
     stuck_ = Matrix::Identity(n, n) - basis * basis.transpose();
   }
-  if (config.model_prior) {
+  if (config.value.model_prior.enabled) {
     const sim::Location& z = ha.locations[location];
     // The control cost's quadratic part: int_0^u nu tan(pi v / (2 umax)) dv ~ nu pi u^2 / (4 umax).
     Matrix R = Matrix::Zero(ha.InputDimension(), ha.InputDimension());
-    for (int i = 0; i < ha.InputDimension(); ++i) R(i, i) = config.nu * std::numbers::pi / (4.0 * limits_[i]);
-    prior_ = DiscountedLqr(z.A, z.B, Matrix::Identity(n, n), R, config.tau);
+    for (int i = 0; i < ha.InputDimension(); ++i) R(i, i) = config.td.nu * std::numbers::pi / (4.0 * limits_[i]);
+    prior_ = DiscountedLqr(z.A, z.B, Matrix::Identity(n, n), R, config.td.tau);
     // Split off (and weight) the cost of error outside the reachable directions; the
     // split is exact where A = 0, as in every paper location.
     prior_stuck_ = stuck_ * prior_ * stuck_;
     prior_ -= prior_stuck_;
-    prior_stuck_ *= config.unremovable_weight;
+    prior_stuck_ *= config.value.model_prior.unremovable_weight;
   }
   prior_total_ = prior_ + prior_stuck_;
 }
@@ -63,7 +63,7 @@ void ValueFunction::SetTarget(const Vector& target) {
   feedforward_ = Vector::Zero(m);
   drive_offset_ = Vector::Zero(m);
   orbit_.clear();
-  if (!config_.model_prior || !config_.moving_targets) return;
+  if (!config_.value.model_prior.enabled || !config_.value.model_prior.moving_targets) return;
   const sim::Location& z = automaton_.locations[location_];
   feedforward_ = HoldingInput(z, target, limits_);
   UpdateDriveOffset();
@@ -74,7 +74,7 @@ void ValueFunction::SetTarget(const Vector& target) {
   // the invariant: arriving from outside the location is no way to reach x_s.
   const sim::Polytope invariant = z.InvariantSet();
   const int points = 200;
-  const double h = config_.trial_seconds / points;
+  const double h = config_.trainer.trial_seconds / points;
   Vector y = target;
   orbit_.push_back(y);
   for (int k = 0; k < points; ++k) {
@@ -90,7 +90,7 @@ void ValueFunction::SetTarget(const Vector& target) {
 }
 
 void ValueFunction::LayOver(const Vector& entry) {
-  if (config_.rbf_layout != "subtask" || !has_target_) return;
+  if (config_.value.rbf.layout != "subtask" || !has_target_) return;
   const sim::Location& z = automaton_.locations[location_];
   const sim::Box& invariant = z.invariant;
   std::vector<int> moved = MovableCoordinates(z);
@@ -99,13 +99,13 @@ void ValueFunction::LayOver(const Vector& entry) {
   // against what the other inputs do to it.
   double widest = 0;
   for (int k : moved) widest = std::max(widest, std::abs(target_[k] - entry[k]));
-  const int n = config_.rbf_centres;
+  const int n = config_.value.rbf.centres;
   std::vector<int> dims, count;
   std::vector<double> origin, spacing;
   for (int k : moved) {
     const double a = std::min(entry[k], target_[k]), b = std::max(entry[k], target_[k]);
-    const double span = std::max({b - a, 0.25 * widest, 10 * config_.reach_tolerance});
-    const double pad = 0.5 * (span - (b - a)) + config_.rbf_margin * span;
+    const double span = std::max({b - a, 0.25 * widest, 10 * config_.trainer.reach_tolerance});
+    const double pad = 0.5 * (span - (b - a)) + config_.value.rbf.margin * span;
     const double lo = std::max(invariant.lo[k], a - pad), hi = std::min(invariant.hi[k], b + pad);
     if (!(hi > lo)) continue;
     dims.push_back(k);
@@ -152,7 +152,7 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
   const double rbf = network_.Evaluate(weights_, x, gradient, features);
   double value = rbf;
   if (learned) *learned = rbf;
-  if (config_.model_prior && has_target_) {
+  if (config_.value.model_prior.enabled && has_target_) {
     // The gradient below is exact for a moving target too: the aim point minimises
     // the cost over the trajectory (envelope theorem).
     const Vector e = x - AimPoint(x);
@@ -163,15 +163,15 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
     if (learned) *learned -= e.dot(removable);
   } else if (ConstantCost() && has_target_) {
     const Vector stuck = stuck_ * (x - target_);
-    value -= config_.tau * stuck.squaredNorm();
-    if (gradient) *gradient -= 2.0 * config_.tau * stuck;
+    value -= config_.td.tau * stuck.squaredNorm();
+    if (gradient) *gradient -= 2.0 * config_.td.tau * stuck;
   }
   return value;
 }
 
 double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const {
   double value = network_.Evaluate(weights_, x, nullptr, features);
-  if (config_.model_prior && has_target_) {
+  if (config_.value.model_prior.enabled && has_target_) {
     const Vector e = x - AimPoint(x);
     value -= e.dot(prior_ * e);
   }
@@ -179,7 +179,7 @@ double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const
 }
 
 double ValueFunction::LearnedReward(const Vector& x, const Vector& u) const {
-  if (!config_.model_prior && !ConstantCost()) return Reward(x, u);
+  if (!config_.value.model_prior.enabled && !ConstantCost()) return Reward(x, u);
   return Reward(x, u) + (stuck_ * (x - target_)).squaredNorm();
 }
 
@@ -194,7 +194,7 @@ Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {
   Vector u(drive.size());
   for (int i = 0; i < u.size(); ++i) {
     const double offset = drive_offset_.size() ? drive_offset_[i] : 0.0;  // u = u_ff where dV/dx = 0
-    u[i] = (2.0 / std::numbers::pi) * input_scale_ * limits_[i] * std::atan(drive[i] / config_.nu + offset);
+    u[i] = (2.0 / std::numbers::pi) * input_scale_ * limits_[i] * std::atan(drive[i] / config_.td.nu + offset);
   }
   return u;
 }
@@ -228,7 +228,23 @@ double Reward(const Vector& x, const Vector& u, const Vector& target, const Vect
 }
 
 double ValueFunction::Reward(const Vector& x, const Vector& u) const {
-  return learning::Reward(x, u, target_, limits_, config_.nu);
+  return learning::Reward(x, u, target_, limits_, config_.td.nu);
+}
+
+const std::vector<std::string>& RbfLayoutNames() {
+  static const std::vector<std::string> names = {"invariant", "subtask"};
+  return names;
+}
+
+void ValueSettings::Validate() const {
+  auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
+  RequireSetting(rbf.centres >= 2 && rbf.centres <= RbfNetwork::kMaxCentres, "value.rbf.centres", rbf.centres, "2..64");
+  RequireSetting(in(rbf.width, 1e-3, 1e3), "value.rbf.width", rbf.width, "1e-3..1e3 centre spacings");
+  RequireSetting(in(rbf.cutoff, 1, 1e3), "value.rbf.cutoff", rbf.cutoff, "1..1e3 sigma");
+  RequireChoice("value.rbf.layout", rbf.layout, RbfLayoutNames());
+  RequireSetting(in(rbf.margin, 0, 10), "value.rbf.margin", rbf.margin, "0..10 spans");
+  RequireSetting(in(model_prior.unremovable_weight, 0, 1e6) && model_prior.unremovable_weight > 0,
+                 "value.model_prior.unremovable_weight", model_prior.unremovable_weight, "0 < w <= 1e6");
 }
 
 }  // namespace anticipate::learning

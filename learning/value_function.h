@@ -3,13 +3,13 @@
 // paper's reward (Sec. 5) and its value-gradient control law (Eq. 7):
 //   r(x, u) = -|x - x_s|^2 - sum_i int_0^{u_i} nu tan(pi/2 v/umax_i) dv
 //   u_i     = (2/pi) umax_i arctan((1/nu) (B^T dV/dx)_i)
-// V = V_model + RBF. V_model (only with config.model_prior) is the discounted LQR
+// V = V_model + RBF. V_model (only with config.value.model_prior.enabled) is the discounted LQR
 // value of the location's linear model, -(x - x_s)' P (x - x_s), with the cost of
-// error the location cannot remove scaled by config.unremovable_weight; the RBF is
+// error the location cannot remove scaled by config.value.model_prior.unremovable_weight; the RBF is
 // then laid over the movable coordinates only (the others are constant in a trial).
 // Without the prior, V is the RBF over all coordinates, as in the paper.
 //
-// With config.moving_targets, a target the model cannot hold at rest (its drift
+// With config.value.model_prior.moving_targets, a target the model cannot hold at rest (its drift
 // A x_s + B u + c stays non-zero for every admissible u, as for a subgoal with a
 // velocity) is a moving target: V_model measures the error to the nearest point of
 // the target's own upstream trajectory (the model's motion under the input u_ff that
@@ -33,7 +33,7 @@ class ValueFunction {
   ValueFunction(const sim::HybridAutomaton& automaton, int location, const LearnerConfig& config);
 
   void SetTarget(const Vector& target);  // x_s; V_model follows at once, weights are kept
-  // config.rbf_layout == "subtask": lays the grid over the box the subtask spans from
+  // config.value.rbf.layout == "subtask": lays the grid over the box the subtask spans from
   // `entry` to the target (widened by rbf_margin of its span per side, within the
   // invariant), on the coordinates the location moves, so that the grid's resolution
   // follows the subtask rather than the location. What was learned carries over: each
@@ -63,7 +63,7 @@ class ValueFunction {
   bool MovingTarget() const { return !orbit_.empty(); }
   const Vector& feedforward() const { return feedforward_; }  // u_ff, input units
   Vector ControlFromGradient(const Vector& gradient) const;  // Eq. 7 given dV/dx
-  // config.model_refit: Eq. 7's bound times `scale` in (0, 1], the bound the refit
+  // config.trainer.model_refit: Eq. 7's bound times `scale` in (0, 1], the bound the refit
   // model leaves the location (learning/model_refit.h); 1 until a refit cuts it. The
   // holding input u_ff stays Eq. 7's output where dV/dx = 0 (clamped to 0.99 of the
   // cut bound); the reward keeps the scene's bounds, so V's meaning does not change.
@@ -95,7 +95,7 @@ class ValueFunction {
   void UpdateDriveOffset();  // drive_offset_ from feedforward_ at the scaled bound
   Vector target_;
   bool has_target_ = false;
-  Vector feedforward_;          // u_ff: zero unless config.moving_targets
+  Vector feedforward_;          // u_ff: zero unless config.value.model_prior.moving_targets
   Vector drive_offset_;         // tan(pi u_ff / (2 umax)): u_ff inside Eq. 7's saturation
   std::vector<Vector> orbit_;   // moving target: x_s and the states upstream of it, in order
 };

@@ -3,7 +3,7 @@
 namespace anticipate::learning {
 
 ValueStore::ValueStore(const sim::HybridAutomaton& automaton, const SubgoalAutomaton& sga, const LearnerConfig& config)
-    : automaton_(automaton), sga_(sga), config_(config), per_edge_(config.per_edge) {}
+    : automaton_(automaton), sga_(sga), config_(config), per_edge_(config.value.per_edge) {}
 
 ValueFunction& ValueStore::ValueFor(int edge) {
   auto& slot = values_[KeyOf(edge)];

@@ -1,5 +1,5 @@
 #pragma once
-// The value functions of a run, one per key: per SGA edge with config.per_edge, else
+// The value functions of a run, one per key: per SGA edge with config.value.per_edge, else
 // per SGA state the edge leads to (so subtasks ending at one subgoal share V).
 // Created on first use; weights persist across iterations (warm starts).
 #include <map>

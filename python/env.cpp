@@ -35,8 +35,8 @@ Env::Env(std::shared_ptr<const scenes::Scene> scene, const EnvOptions& options)
   model_exit_ = options_.invariant_exit == "model";
   plant_ = sim::MakePlant(options_.backend, ha, scene_->world);
   limits_ = ha.InputLimits();
-  nu_ = config.nu;
-  dt_ = options_.time_step > 0 ? options_.time_step : config.time_step;
+  nu_ = config.td.nu;
+  dt_ = options_.time_step > 0 ? options_.time_step : config.td.time_step;
   if (!(options_.time_step >= 0) || !std::isfinite(options_.time_step))
     throw std::invalid_argument("Env: time_step must be > 0 s, got " + std::to_string(options_.time_step));
   if (!(options_.time_limit >= 0) || !std::isfinite(options_.time_limit))
@@ -71,7 +71,7 @@ Env::Env(std::shared_ptr<const scenes::Scene> scene, const EnvOptions& options)
     if (!random_start_ && z != ha.task.initial_location)
       throw std::invalid_argument("Env: random_start=False starts at the task's initial state, which is not in location " +
                                   ha.locations[z].name + " (pass a state to reset instead)");
-    time_limit_ = options_.time_limit > 0 ? options_.time_limit : config.trial_seconds;
+    time_limit_ = options_.time_limit > 0 ? options_.time_limit : config.trainer.trial_seconds;
   } else {
     if (options_.transition >= 0) throw std::invalid_argument("Env: transition needs a location (the subtask variant)");
     state_lo_ = ha.locations[0].invariant.lo;
@@ -81,7 +81,7 @@ Env::Env(std::shared_ptr<const scenes::Scene> scene, const EnvOptions& options)
       state_hi_ = state_hi_.cwiseMax(z.invariant.hi);
     }
     random_start_ = options_.random_start.value_or(false);
-    time_limit_ = options_.time_limit > 0 ? options_.time_limit : config.trial_seconds * locations;
+    time_limit_ = options_.time_limit > 0 ? options_.time_limit : config.trainer.trial_seconds * locations;
   }
   max_steps_ = std::max<long>(1, std::lround(std::ceil(time_limit_ / dt_ - 1e-9)));
   if (options_.target) {
@@ -97,7 +97,7 @@ Env::Env(std::shared_ptr<const scenes::Scene> scene, const EnvOptions& options)
     sim::Rng rng = learning::MakeStream(options_.seed, learning::RngPurpose::kSubgoals);
     const learning::SubgoalChoice choice = learning::SelectSubgoal(
         guard, Vector::Zero(n), sim::Matrix::Identity(n, n), [&](const Vector& x) { return -(x - centre).squaredNorm(); },
-        config.subgoal_samples, config.subgoal_refine_steps, rng);
+        config.subgoals.samples, config.subgoals.refine_steps, rng);
     if (!choice.found) throw std::invalid_argument("Env: the guard of transition " + ha.TransitionLabel(transition_) + " is empty");
     target_ = choice.state;
   } else {
@@ -236,7 +236,7 @@ double PlantStepRate(const scenes::Scene& scene, const std::string& backend, dou
   if (steps <= 0) throw std::invalid_argument("steps must be > 0, got " + std::to_string(steps));
   const sim::HybridAutomaton& ha = scene.automaton;
   auto plant = sim::MakePlant(backend, ha, scene.world);
-  const double dt = time_step > 0 ? time_step : scene.Config("default").time_step;
+  const double dt = time_step > 0 ? time_step : scene.Config("default").td.time_step;
   const Vector u = Vector::Zero(ha.InputDimension());
   plant->SetState(ha.task.initial_location, ha.task.initial_state);
   const auto start = std::chrono::steady_clock::now();

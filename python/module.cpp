@@ -235,7 +235,7 @@ PYBIND11_MODULE(_anticipate, m) {
       .def_property_readonly("config_names", [](const SceneHandle& h) { return h.scene->ConfigNames(); })
       .def("settings", [](const SceneHandle& h, const std::string& config) {
         return JsonToPython(experiment::SettingsJson(h.scene->Config(config)));
-      }, py::arg("config") = "default", "the learner settings of a named configuration, as a dict")
+      }, py::arg("config") = "default", "the learner settings of a named configuration, as the settings' tree of dicts (settings()[\"td\"][\"nu\"]; docs/deviations.md)")
       .def("__repr__", [](const SceneHandle& h) {
         return "<anticipate.Scene '" + h.scene->name + "' from '" + h.scene->path + "': " +
                std::to_string(h.scene->automaton.locations.size()) + " locations, " +

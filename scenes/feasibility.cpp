@@ -9,7 +9,7 @@ namespace anticipate::scenes {
 ModelFeasibility CheckFeasibility(const Scene& scene, const learning::LearnerConfig& config,
                                   const std::atomic<bool>* stop) {
   learning::SequenceLpOptions options;
-  options.horizon = config.trial_seconds;
+  options.horizon = config.trainer.trial_seconds;
   options.stop = stop;
   auto shared = std::make_shared<const learning::FeasibilityReport>(
       learning::CheckRoutes(scene.automaton, scene.sga, options));

@@ -2,6 +2,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -156,20 +157,37 @@ class Writer {
     out_ << "}\n";
   }
 
-  // Only what differs from the presets: a file states its scene's own choices.
+  // Only what differs from the presets: a file states its scene's own choices, each
+  // at its place in the settings' tree (`default: {trainer: {trials: 30}}`).
   void Learning() {
     std::ostringstream section;
     for (const auto& [name, config] : spec_.configs) {
       const learning::LearnerConfig preset = learning::PresetConfig(name);  // throws for a name no file can hold
       const auto mine = learning::Settings(config), theirs = learning::Settings(preset);
-      std::string entries;
+      std::vector<std::pair<std::string, std::string>> entries;  // path, YAML value
       for (std::size_t i = 0; i < mine.size(); ++i)
         if (mine[i].value != theirs[i].value)
-          entries += std::string(entries.empty() ? "" : ", ") + mine[i].name + ": " +
-                     (mine[i].type == "string" ? Quote(mine[i].value) : mine[i].value);
-      if (!entries.empty()) section << "  " << name << ": {" << entries << "}\n";
+          entries.emplace_back(mine[i].name, mine[i].type == "string" ? Quote(mine[i].value) : mine[i].value);
+      if (!entries.empty()) section << "  " << name << ": " << FlowMap(entries, "") << "\n";
     }
     if (!section.str().empty()) out_ << "learning:\n" << section.str();
+  }
+
+  // `{a: {b: 1, c: 2}, d: 3}` of the entries whose paths start with `prefix`, in order.
+  static std::string FlowMap(const std::vector<std::pair<std::string, std::string>>& entries, const std::string& prefix) {
+    std::string out;
+    std::vector<std::string> done;
+    for (const auto& [path, value] : entries) {
+      if (path.compare(0, prefix.size(), prefix) != 0) continue;
+      const std::string rest = path.substr(prefix.size());
+      const std::size_t dot = rest.find('.');
+      const std::string key = rest.substr(0, dot);
+      if (std::find(done.begin(), done.end(), key) != done.end()) continue;
+      done.push_back(key);
+      out += std::string(out.empty() ? "" : ", ") + key + ": " +
+             (dot == std::string::npos ? value : FlowMap(entries, prefix + key + "."));
+    }
+    return "{" + out + "}";
   }
 
   void World() {

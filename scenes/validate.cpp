@@ -367,9 +367,9 @@ void CheckLearning(const SceneSpec& spec, Issues& out) {
 
 std::string PhysicsBudgetIssue(const sim::WorldSpec& world, const learning::LearnerConfig& config) {
   if (!world.present || !(world.time_step > 0)) return "";
-  const double ratio = config.time_step / world.time_step;
+  const double ratio = config.td.time_step / world.time_step;
   if (ratio <= SceneLimits::kPhysicsStepsPerControl) return "";
-  return "time_step = " + Str(config.time_step) + " s is " + Str(ratio) + " physics steps of world.time_step = " +
+  return "time_step = " + Str(config.td.time_step) + " s is " + Str(ratio) + " physics steps of world.time_step = " +
          Str(world.time_step) + " s per control step, more than the " + Str(SceneLimits::kPhysicsStepsPerControl) +
          " allowed";
 }

@@ -49,7 +49,7 @@ class FlatEnv:
         self.env = anticipate.make(env_id, backend=backend, config=config)
         env = self.env
         settings = env.scene.settings(config)
-        self.tau = float(settings["tau"])
+        self.tau = float(settings["td"]["tau"])
         self.time_step = float(env.time_step)
         self.action_repeat = int(action_repeat)
         self.gamma = math.exp(-self.action_repeat * self.time_step / self.tau)

@@ -48,7 +48,7 @@ def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=Fal
     trajectory): summary.json as a dict, and the final execution as numpy arrays
     {"t": (N,), "location": (N,), "x": (N, n), "u": (N, m)}. With trace=True a third
     item, trace.jsonl's text. Releases the GIL while it runs. `set`: learner settings
-    over the configuration ({"trials": 20, "model_prior": False}); bad names or values
+    over the configuration, by path or flat name ({"trainer.trials": 20, "model_prior": False}); bad names or values
     raise ValueError. `threads`: learning trials of a batch run at once where the setting
     parallel_batches is on (as `solve --threads`; the result is the same for any number).
     `progress`: called after every trial and rollout with a dict (iteration, max_iterations,

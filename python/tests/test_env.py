@@ -80,7 +80,7 @@ def test_reward_is_eq4(arm2dof):
     """r(x, u) = -|x - x_s|^2 - sum_i int_0^u_i nu tan(pi v / (2 umax_i)) dv, times dt."""
     env = anticipate.Env(arm2dof, backend="analytic")
     obs, info = env.reset()
-    nu = arm2dof.settings()["nu"]
+    nu = arm2dof.settings()["td"]["nu"]
     umax = np.array([u["max"] for u in arm2dof.inputs])
     u = np.array([0.6, -0.3])
     x = obs["x"]

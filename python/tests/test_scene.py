@@ -45,7 +45,7 @@ def test_embedded_name_and_text_round_trip(arm2dof):
     for a, b in zip(again.locations, arm2dof.locations):
         np.testing.assert_array_equal(a["A"], b["A"])
         np.testing.assert_array_equal(a["invariant"]["hi"], b["invariant"]["hi"])
-    assert arm2dof.settings()["nu"] == arm2dof.settings("default")["nu"]
+    assert arm2dof.settings()["td"]["nu"] == arm2dof.settings("default")["td"]["nu"]
     assert set(arm2dof.config_names) >= {"default", "paper"}
 
 

@@ -40,8 +40,22 @@ def test_solve_settings_match_the_cli(cli, tmp_path):
     summary, _ = anticipate.solve("paper_arm1dof", seed=4, backend="analytic", set={"model_routes": False, "trials": 12})
     cli_summary = run_cli(cli, tmp_path, str(SOURCE_DIR / "scenes" / "paper_arm1dof.yaml"), "--seed", "4",
                           "--backend", "analytic", "--set", "model_routes=false", "--set", "trials=12")
-    assert summary["settings"]["trials"] == 12 and summary["settings"]["model_routes"] is False
+    assert summary["settings"]["trainer"]["trials"] == 12 and summary["settings"]["upper"]["routes"] == "all"
     assert summary["trace_hash"] == cli_summary["trace_hash"]
+
+
+def test_solve_takes_the_settings_paths_and_their_flat_aliases_alike():
+    # The flat names of the settings before they nested keep working, each the same run.
+    by_path, _ = anticipate.solve("paper_arm1dof", seed=2, backend="analytic",
+                                  set={"upper.routes": "all", "trainer.trials": 12, "td.eta": 0.05})
+    by_alias, _ = anticipate.solve("paper_arm1dof", seed=2, backend="analytic",
+                                   set={"model_routes": False, "trials": 12, "eta": 0.05})
+    assert by_path["settings"] == by_alias["settings"]
+    assert by_path["settings"]["td"]["eta"] == 0.05
+    assert by_path["trace_hash"] == by_alias["trace_hash"]
+    with pytest.raises(ValueError, match="measured_margins"):
+        anticipate.solve("paper_arm1dof", seed=2, backend="analytic",
+                         set={"sequence_subgoals": False, "measured_margins": True})
 
 
 def test_solve_bad_input_raises_value_error(arm2dof):

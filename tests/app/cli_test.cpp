@@ -52,8 +52,17 @@ TEST(Cli, AnInvalidCombinationOfSettingsIsRefusedWithExit2) {
   // measured_margins acts only under sequence_subgoals (off in the paper's preset).
   const CommandRun run = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --config paper --set measured_margins=true -q");
   EXPECT_EQ(run.code, 2) << run.output;
-  EXPECT_NE(run.output.find("'measured_margins' = true needs 'sequence_subgoals' = true"), std::string::npos)
+  EXPECT_NE(run.output.find("'measured_margins' (subgoals.sequence.measured_margins) acts only where "
+                            "'subgoals.policy' = sequence"),
+            std::string::npos)
       << run.output;
+  // By its path, and with the policy named: the same refusal, and the named choice lifts it.
+  const CommandRun path = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --config paper --set "
+                                     "subgoals.sequence.measured_margins=true -q");
+  EXPECT_EQ(path.code, 2) << path.output;
+  EXPECT_NE(path.output.find("'subgoals.sequence.measured_margins' acts only where 'subgoals.policy' = sequence"),
+            std::string::npos)
+      << path.output;
   // Turning the switch off takes what is nested under it along (a solve, not a refusal).
   const CommandRun off = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --backend analytic --set model_prior=false "
                                     "--set max_iterations=1 --set trials=1 --set max_trials=1 -q");

@@ -33,7 +33,8 @@ TEST(SetOption, UnknownNameOrBadValueExitsTwoNamingIt) {
   EXPECT_NE(unknown.output.find("warp_drive"), std::string::npos) << unknown.output;
   const CommandRun range = Anticipate("solve " + kScene + " --backend analytic --set eta=50");
   EXPECT_EQ(range.code, 2) << range.output;
-  EXPECT_NE(range.output.find("'eta' = 50"), std::string::npos) << range.output;
+  EXPECT_NE(range.output.find("'td.eta' = 50"), std::string::npos) << range.output;
+  EXPECT_NE(range.output.find("(written as 'eta')"), std::string::npos) << range.output;
   const CommandRun nan = Anticipate("solve " + kScene + " --backend analytic --set tau=nan");
   EXPECT_EQ(nan.code, 2) << nan.output;
   EXPECT_NE(nan.output.find("tau"), std::string::npos) << nan.output;
@@ -51,11 +52,14 @@ TEST(SetOption, TheResolvedConfigurationIsRecordedAndChangesTheRun) {
                                     "early_stopping=false --out " + dir);
   ASSERT_EQ(run.code, 0) << run.output;
   const auto summary = nlohmann::json::parse(ReadFile(dir + "/summary.json"));
-  EXPECT_EQ(summary["settings"]["max_iterations"], 7);
-  EXPECT_EQ(summary["settings"]["early_stopping"], false);
-  EXPECT_EQ(summary["settings"]["planner"], "value_iteration");
+  // summary.json records the settings' tree.
+  EXPECT_EQ(summary["settings"]["budget"]["max_iterations"], 7);
+  EXPECT_EQ(summary["settings"]["trainer"]["early_stopping"], false);
+  EXPECT_EQ(summary["settings"]["upper"]["planner"], "value_iteration");
+  EXPECT_EQ(summary["settings"]["subgoals"]["sequence"]["candidates"], 16);
+  EXPECT_EQ(summary["settings"]["value"]["model_prior"]["enabled"], true);
   const auto header = nlohmann::json::parse(Lines(ReadFile(dir + "/trace.jsonl")).at(0));
-  EXPECT_EQ(header["run"]["settings"]["max_iterations"], 7);
+  EXPECT_EQ(header["run"]["settings"]["budget"]["max_iterations"], 7);
   // Training was forced: the run took TD trials, unlike the default.
   const auto first = nlohmann::json::parse(Lines(ReadFile(dir + "/trace.jsonl")).at(1));
   EXPECT_GT(first["subtasks"][0]["trials"].get<int>(), 0);
@@ -91,7 +95,7 @@ TEST(Sweep, GridGroupsAndAggregateRecomputesTheTablesFromRecords) {
     const auto r = nlohmann::json::parse(records[i]);
     EXPECT_EQ(r["index"], static_cast<int>(i));
     EXPECT_EQ(r["spec"]["seed"], static_cast<int>(i % 3) + 1);
-    EXPECT_EQ(r["config"]["rbf_centres"], i < 3 ? 5 : 8);
+    EXPECT_EQ(r["config"]["value"]["rbf"]["centres"], i < 3 ? 5 : 8);
     EXPECT_EQ(r["trace_hash"].get<std::string>().size(), 16u);
     EXPECT_EQ(r["td_samples"], 0);  // the default solves the paper task on the model alone
   }
@@ -169,7 +173,7 @@ TEST(Family, AblationRunsTheSameRunsThreeWaysAndTabulatesThem) {
   int model_only = 0, learning_only = 0, both = 0;
   for (const auto& line : records) {
     const auto r = nlohmann::json::parse(line);
-    const bool prior = r["config"]["model_prior"], td = r["config"]["td_learning"];
+    const bool prior = r["config"]["value"]["model_prior"]["enabled"], td = r["config"]["trainer"]["td_learning"];
     const std::string variant = r["spec"]["variant"];
     if (prior && !td) {
       ++model_only;

@@ -28,7 +28,7 @@ TEST(SolveThreads, TheRunsFilesAreTheSameForOneAndThreeThreads) {
     EXPECT_FALSE(a.empty()) << file;
     EXPECT_EQ(a, ReadFile(dir + "3" + file)) << file;
   }
-  EXPECT_NE(ReadFile(dir + "1/trace.jsonl").find("\"parallel_batches\":true"), std::string::npos);
+  EXPECT_NE(ReadFile(dir + "1/trace.jsonl").find("\"batches\":\"parallel\""), std::string::npos);
   const auto hash_of = [](const std::string& s) { return s.substr(s.find("trace "), 22); };
   EXPECT_EQ(hash_of(one.output), hash_of(three.output));
 }

@@ -49,10 +49,10 @@ TEST(UntrustedNumbers, SettingsOutOfRangeAndRepeatedSettingsExit2) {
   const std::string scene = kScenes + "paper_arm1dof.yaml";
   CommandRun run = Anticipate("solve " + scene + " --backend analytic -q --set trial_seconds=1e17");
   EXPECT_EQ(run.code, 2) << run.output;
-  EXPECT_HAS(run, "learner setting 'trial_seconds' = 1e+17 is out of range");
+  EXPECT_HAS(run, "learner setting 'trainer.trial_seconds' = 1e+17 is out of range");
   run = Anticipate("solve " + scene + " --backend analytic -q --set rbf_width=1e-300");
   EXPECT_EQ(run.code, 2) << run.output;
-  EXPECT_HAS(run, "'rbf_width' = 1e-300 is out of range");
+  EXPECT_HAS(run, "'value.rbf.width' = 1e-300 is out of range");
   run = Anticipate("solve " + scene + " --backend analytic -q --set time_step=1e-7");
   EXPECT_EQ(run.code, 2) << run.output;
   // Silently last-wins before; a repeated --seed was already refused.

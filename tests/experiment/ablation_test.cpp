@@ -48,6 +48,12 @@ TEST(Ablation, ModeComesFromTheResolvedSettings) {
   EXPECT_EQ(LearningMode({{"model_prior", false}, {"td_learning", true}}), "learning only");
   EXPECT_EQ(LearningMode({{"model_prior", false}, {"td_learning", true}, {"model_refit", true}}), "learning + refit");
   EXPECT_EQ(LearningMode({{"model_prior", false}, {"td_learning", false}}), "neither");
+  // Records since the settings nested hold the tree; the flat keys above are older records'.
+  const nlohmann::json tree = {{"value", {{"model_prior", {{"enabled", true}}}}},
+                               {"trainer", {{"td_learning", false}, {"model_refit", true}}}};
+  EXPECT_EQ(LearningMode(tree), "model + refit");
+  EXPECT_EQ(LearningMode({{"value", {{"model_prior", {{"enabled", false}}}}}, {"trainer", {{"td_learning", true}}}}),
+            "learning only");
   // A record from before td_learning existed learned whenever it trained, and one
   // from before model_refit never refit.
   EXPECT_EQ(LearningMode({{"model_prior", true}}), "model + TD");

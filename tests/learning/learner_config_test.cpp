@@ -34,29 +34,98 @@ TEST(LearnerSettings, EverySettingOnceWithTypeAndDoc) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
     EXPECT_TRUE(s.type == "bool" || s.type == "int" || s.type == "double" || s.type == "string") << s.name;
   }
-  EXPECT_EQ(settings.size(), 39u);
-  EXPECT_TRUE(names.count("eta") && names.count("planner") && names.count("early_stopping"));
+  EXPECT_EQ(settings.size(), 38u);
+  EXPECT_TRUE(names.count("td.eta") && names.count("upper.planner") && names.count("trainer.early_stopping"));
+  // Every leaf sits in one of the components' groups, and every flat name is one leaf's.
+  std::set<std::string> aliases;
+  for (const Setting& s : settings) {
+    const std::string group = s.name.substr(0, s.name.find('.'));
+    EXPECT_TRUE(group == "budget" || group == "upper" || group == "subgoals" || group == "value" || group == "trainer" ||
+                group == "td")
+        << s.name;
+    if (!s.alias.empty()) EXPECT_TRUE(aliases.insert(s.alias).second) << s.alias;
+  }
+}
+
+TEST(LearnerSettings, EveryFlatNameSetsWhatItsPathSets) {
+  for (const Setting& s : Settings(DefaultConfig())) {
+    if (s.alias.empty()) continue;
+    EXPECT_EQ(SettingPath(s.alias), s.name);
+    EXPECT_EQ(SettingPath(s.name), s.name);
+    // The other preset's value, through either name: the same config.
+    const Setting* other = nullptr;
+    const auto paper = Settings(PaperConfig());
+    for (const Setting& p : paper)
+      if (p.name == s.name) other = &p;
+    ASSERT_NE(other, nullptr);
+    LearnerConfig by_alias = DefaultConfig(), by_path = DefaultConfig();
+    if (s.name == "trainer.max_trials" && std::stoi(other->value) < by_alias.trainer.trials) continue;  // < trials
+    SetSetting(by_alias, s.alias, other->value);
+    SetSetting(by_path, s.name, other->value);
+    EXPECT_TRUE(Same(Settings(by_alias), Settings(by_path))) << s.alias;
+  }
+  EXPECT_EQ(SettingPath("model_routes"), "upper.routes");
+  EXPECT_EQ(SettingPath("parallel_batches"), "trainer.batches");
+  EXPECT_EQ(SettingPath("sequence_subgoals"), "subgoals.policy");
+  EXPECT_EQ(SettingPath("reachable_candidates"), "subgoals.policy");
+  EXPECT_EQ(SettingPath("no_such_thing"), "");
+}
+
+// The old pairs of booleans still mean what they meant, in either order of writing.
+TEST(LearnerSettings, OldBooleansSpellTheNamedChoices) {
+  struct Case {
+    const char* preset;
+    const char* sequence;   // sequence_subgoals, or nullptr: not written
+    const char* reachable;  // reachable_candidates, or nullptr
+    const char* policy;
+  };
+  const Case cases[] = {
+      {"default", "false", "false", "whole_guard"}, {"default", "false", nullptr, "reachable"},
+      {"default", nullptr, "false", "sequence"},     {"paper_literal", "false", "true", "reachable"},
+      {"paper_literal", "true", "false", "sequence"}, {"paper", nullptr, "false", "whole_guard"},
+      {"paper", "true", nullptr, "sequence"},
+  };
+  for (const Case& k : cases)
+    for (bool reachable_first : {false, true}) {
+      std::vector<std::pair<std::string, std::string>> set;
+      if (k.sequence) set.emplace_back("sequence_subgoals", k.sequence);
+      if (k.reachable) set.emplace(reachable_first ? set.begin() : set.end(), "reachable_candidates", k.reachable);
+      LearnerConfig c = PresetConfig(k.preset);
+      SetSettings(c, set);
+      EXPECT_EQ(c.subgoals.policy, k.policy) << k.preset << " " << (k.sequence ? k.sequence : "-") << " "
+                                             << (k.reachable ? k.reachable : "-") << (reachable_first ? " (reachable first)" : "");
+    }
+  LearnerConfig c = PaperConfig();
+  SetSetting(c, "model_routes", "true");
+  EXPECT_EQ(c.upper.routes, "model_feasible");
+  SetSetting(c, "parallel_batches", "1");
+  EXPECT_EQ(c.trainer.batches, "parallel");
+  SetSetting(c, "parallel_batches", "false");
+  EXPECT_EQ(c.trainer.batches, "sequential");
+  EXPECT_NE(ErrorOf(c, "model_routes", "model_feasible").find("cannot read 'model_feasible' as bool"), std::string::npos);
+  EXPECT_NE(ErrorOf(c, "upper.routes", "sometimes").find("'upper.routes' = 'sometimes' is unknown (all, model_feasible)"),
+            std::string::npos);
 }
 
 TEST(LearnerSettings, ValuesAsText) {
   const LearnerConfig c = DefaultConfig();
   for (const Setting& s : Settings(c)) {
-    if (s.name == "eta") {
+    if (s.name == "td.eta") {
       EXPECT_EQ(s.value, "0.02");
     }
-    if (s.name == "trials") {
+    if (s.name == "trainer.trials") {
       EXPECT_EQ(s.value, "20");
     }
-    if (s.name == "early_stopping") {
+    if (s.name == "trainer.early_stopping") {
       EXPECT_EQ(s.value, "true");
     }
-    if (s.name == "rbf_normalised") {
+    if (s.name == "value.rbf.normalised") {
       EXPECT_EQ(s.type, "bool");
     }
-    if (s.name == "planner") {
+    if (s.name == "upper.planner") {
       EXPECT_EQ(s.value, "value_iteration");
     }
-    if (s.name == "max_sim_seconds") {
+    if (s.name == "budget.max_sim_seconds") {
       EXPECT_EQ(s.value, "20000");
     }
   }
@@ -71,29 +140,29 @@ TEST(LearnerSettings, SettingsThenSetSettingRoundTrips) {
   }
   // Doubles that need all 17 digits survive too.
   LearnerConfig c = DefaultConfig();
-  c.time_step = 1.0 / 120.0;
-  c.eta = 0.1 + 0.2;
+  c.td.time_step = 1.0 / 120.0;
+  c.td.eta = 0.1 + 0.2;
   LearnerConfig d = DefaultConfig();
   for (const Setting& s : Settings(c)) SetSetting(d, s.name, s.value);
-  EXPECT_EQ(d.time_step, 1.0 / 120.0);
-  EXPECT_EQ(d.eta, 0.1 + 0.2);
+  EXPECT_EQ(d.td.time_step, 1.0 / 120.0);
+  EXPECT_EQ(d.td.eta, 0.1 + 0.2);
 }
 
 TEST(LearnerSettings, SetSettingParsesTheWholeValue) {
   LearnerConfig c = PaperConfig();
   SetSetting(c, "eta", "0.5");
-  EXPECT_EQ(c.eta, 0.5);
+  EXPECT_EQ(c.td.eta, 0.5);
   SetSetting(c, "rbf_centres", "12");
-  EXPECT_EQ(c.rbf_centres, 12);
+  EXPECT_EQ(c.value.rbf.centres, 12);
   SetSetting(c, "model_prior", "1");
-  EXPECT_TRUE(c.model_prior);
+  EXPECT_TRUE(c.value.model_prior.enabled);
   SetSetting(c, "model_prior", "false");
-  EXPECT_FALSE(c.model_prior);
+  EXPECT_FALSE(c.value.model_prior.enabled);
   SetSetting(c, "planner", "dirl");
-  EXPECT_EQ(c.planner, "dirl");
+  EXPECT_EQ(c.upper.planner, "dirl");
   SetSetting(c, "trials", "50");  // raises max_trials with it, as a scene file does
-  EXPECT_EQ(c.trials, 50);
-  EXPECT_EQ(c.max_trials, 50);
+  EXPECT_EQ(c.trainer.trials, 50);
+  EXPECT_EQ(c.trainer.max_trials, 50);
 }
 
 TEST(LearnerSettings, SetSettingErrorsNameTheSettingAndTheValue) {
@@ -102,7 +171,8 @@ TEST(LearnerSettings, SetSettingErrorsNameTheSettingAndTheValue) {
   const std::string unknown = ErrorOf(c, "etta", "0.1");
   EXPECT_NE(unknown.find("unknown learner setting 'etta'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("0.1"), std::string::npos) << unknown;
-  EXPECT_NE(unknown.find("eta, nu"), std::string::npos) << unknown;  // lists the known ones
+  EXPECT_NE(unknown.find("td.eta, td.nu"), std::string::npos) << unknown;  // lists the known ones
+  EXPECT_NE(unknown.find("did you mean 'eta'"), std::string::npos) << unknown;
   for (const auto& [name, value] : {std::pair<std::string, std::string>{"eta", "fast"}, {"eta", "0.1x"}, {"eta", ""},
                                     {"trials", "2.5"}, {"trials", "20 "}, {"model_prior", "maybe"}, {"model_prior", "yes"}}) {
     const std::string e = ErrorOf(c, name, value);
@@ -110,11 +180,11 @@ TEST(LearnerSettings, SetSettingErrorsNameTheSettingAndTheValue) {
     EXPECT_NE(e.find("cannot read '" + value + "'"), std::string::npos) << e;
   }
   const std::string range = ErrorOf(c, "eta", "-1");
-  EXPECT_NE(range.find("learner setting 'eta' = -1 is out of range"), std::string::npos) << range;
+  EXPECT_NE(range.find("learner setting 'td.eta' = -1 is out of range"), std::string::npos) << range;
   const std::string planner = ErrorOf(c, "planner", "astar");
-  EXPECT_NE(planner.find("'planner' = 'astar' is unknown (value_iteration, random, dirl)"), std::string::npos) << planner;
-  const std::string max_trials = ErrorOf(c, "max_trials", "5");
-  EXPECT_NE(max_trials.find("'max_trials' = 5"), std::string::npos) << max_trials;
+  EXPECT_NE(planner.find("'upper.planner' = 'astar' is unknown (value_iteration, random, dirl)"), std::string::npos) << planner;
+  const std::string max_trials = ErrorOf(c, "trainer.max_trials", "5");
+  EXPECT_NE(max_trials.find("'trainer.max_trials' = 5"), std::string::npos) << max_trials;
   EXPECT_TRUE(Same(Settings(c), before));  // unchanged by every failed set
 }
 
@@ -123,11 +193,11 @@ TEST(LearnerSettings, PlannerNamesAreWhatValidateAccepts) {
   ASSERT_EQ(names.size(), 3u);
   for (const auto& n : names) {
     LearnerConfig c = DefaultConfig();
-    c.planner = n;
+    c.upper.planner = n;
     EXPECT_NO_THROW(c.Validate()) << n;
   }
   LearnerConfig c = DefaultConfig();
-  c.planner = "astar";
+  c.upper.planner = "astar";
   EXPECT_THROW(c.Validate(), std::invalid_argument);
 }
 
@@ -139,13 +209,16 @@ TEST(LearnerSettings, MarkdownTableHasOneRowPerSetting) {
   while (std::getline(in, line)) lines.push_back(line);
   const auto settings = Settings(PaperConfig());
   ASSERT_EQ(lines.size(), settings.size() + 2);
-  EXPECT_EQ(lines[0], "| setting | paper | paper_literal | default | what |");
-  EXPECT_EQ(lines[1], "| --- | --- | --- | --- | --- |");
+  EXPECT_EQ(lines[0], "| setting | flat name | paper | paper_literal | default | what |");
+  EXPECT_EQ(lines[1], "| --- | --- | --- | --- | --- | --- |");
   for (std::size_t i = 0; i < settings.size(); ++i)
     EXPECT_EQ(lines[i + 2].rfind("| `" + settings[i].name + "` | ", 0), 0u) << lines[i + 2];
-  EXPECT_NE(table.find("| `trials` | 10 | 10 | 20 | "), std::string::npos) << table;
-  EXPECT_NE(table.find("| `early_stopping` | false | false | true | "), std::string::npos) << table;
-  EXPECT_NE(table.find("| `rbf_layout` | subtask | invariant | invariant | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| `trainer.trials` | `trials` | 10 | 10 | 20 | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| `trainer.early_stopping` | `early_stopping` | false | false | true | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| `value.rbf.layout` | `rbf_layout` | subtask | invariant | invariant | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| `subgoals.policy` | `sequence_subgoals`, `reachable_candidates` | reachable | whole_guard | sequence | "),
+            std::string::npos) << table;
+  EXPECT_NE(table.find("(only where subgoals.policy = sequence) |"), std::string::npos) << table;
 }
 
 }  // namespace
@@ -159,33 +232,52 @@ TEST(SettingDependencies, ADependentSwitchFollowsTheSwitchItNeeds) {
   SetSetting(c, "model_prior", "false");
   SetSetting(c, "sequence_subgoals", "false");
   ApplyDependencies(c, {"model_prior", "sequence_subgoals"});
-  EXPECT_FALSE(c.moving_targets);    // nested under model_prior: off with it
-  EXPECT_FALSE(c.measured_margins);  // nested under sequence_subgoals
+  EXPECT_FALSE(c.value.model_prior.moving_targets);    // nested under model_prior: off with it
+  EXPECT_FALSE(c.subgoals.sequence.measured_margins);  // nested under sequence_subgoals
   LearnerConfig on = DefaultConfig();
   ApplyDependencies(on, {});
-  EXPECT_TRUE(on.moving_targets);
-  EXPECT_TRUE(on.measured_margins);
+  EXPECT_TRUE(on.value.model_prior.moving_targets);
+  EXPECT_TRUE(on.subgoals.sequence.measured_margins);
 }
 
 TEST(SettingDependencies, WritingAnInvalidCombinationIsRefusedNamingBoth) {
-  LearnerConfig c = PaperConfig();  // sequence_subgoals off
+  LearnerConfig c = PaperConfig();  // the reachable policy
   SetSetting(c, "measured_margins", "true");
-  try {
-    ApplyDependencies(c, {"measured_margins"});
-    FAIL() << "measured_margins without sequence_subgoals was accepted";
-  } catch (const SettingError& e) {
-    EXPECT_EQ(e.setting(), "measured_margins");
-    const std::string what = e.what();
-    EXPECT_NE(what.find("'measured_margins' = true needs 'sequence_subgoals' = true"), std::string::npos) << what;
-  }
-  for (const SettingDependency& d : SettingDependencies()) {  // every pair names two real bools
-    bool found_setting = false, found_needs = false;
-    for (const Setting& s : Settings(c)) {
-      found_setting |= s.name == d.setting && s.type == "bool";
-      found_needs |= s.name == d.needs && s.type == "bool";
+  for (const std::string& written : {"measured_margins", "subgoals.sequence.measured_margins"}) {
+    try {
+      ApplyDependencies(c, {written});
+      FAIL() << "measured_margins without the sequence policy was accepted";
+    } catch (const SettingError& e) {
+      EXPECT_EQ(e.setting(), "subgoals.sequence.measured_margins");
+      const std::string what = e.what();
+      EXPECT_NE(what.find("'" + written + "'"), std::string::npos) << what;
+      EXPECT_NE(what.find("acts only where 'subgoals.policy' = sequence"), std::string::npos) << what;
     }
-    EXPECT_TRUE(found_setting && found_needs) << d.setting << " / " << d.needs;
   }
+  // A number nested under a switch is refused too, where written; not where only the
+  // preset holds it.
+  LearnerConfig d = DefaultConfig();
+  SetSetting(d, "model_prior", "false");
+  EXPECT_THROW(ApplyDependencies(d, {"unremovable_weight"}), SettingError);
+  EXPECT_NO_THROW(ApplyDependencies(d, {"model_prior"}));
+  EXPECT_EQ(d.value.model_prior.unremovable_weight, 100.0);
+  // skip_unreachable acts only under the Eq. 9 policies.
+  LearnerConfig e = DefaultConfig();
+  SetSetting(e, "skip_unreachable", "true");
+  EXPECT_THROW(ApplyDependencies(e, {"skip_unreachable"}), SettingError);
+  // Every dependency is a leaf of a group, conditional on a leaf that exists.
+  const auto all = Settings(c);
+  for (const SettingDependency& dep : SettingDependencies()) {
+    bool found_setting = false, found_needs = false;
+    for (const Setting& s : all) {
+      found_setting |= s.name == dep.setting && !s.when.empty();
+      found_needs |= s.name == dep.needs;
+    }
+    EXPECT_TRUE(found_setting && found_needs) << dep.setting << " / " << dep.needs;
+    EXPECT_EQ(dep.setting.rfind(dep.needs.substr(0, dep.needs.rfind('.') + 1), 0), 0u)
+        << dep.setting << " does not live inside " << dep.needs << "'s group";
+  }
+  EXPECT_EQ(SettingDependencies().size(), 5u);  // eq9: 1, sequence: 2, model_prior: 2
 }
 
 }  // namespace

@@ -170,8 +170,8 @@ TEST(ModelRefit, TheRefitBoundCarriesWhereTheModelsBoundLosesTheObject) {
   const auto truth = Carry(2.0, 0.01);
   for (const bool refit : {false, true}) {
     LearnerConfig config = DefaultConfig();
-    config.td_learning = false;
-    config.model_refit = refit;
+    config.trainer.td_learning = false;
+    config.trainer.model_refit = refit;
     ValueFunction v(model, 0, config);
     v.SetTarget((Vector(2) << 1.5, 1.5).finished());
     sim::AnalyticPlant plant(truth);
@@ -215,8 +215,8 @@ TEST(ModelRefit, ACutThatDoesNotHelpIsUndone) {
   auto truth = model;
   truth.locations[0].c = (Vector(2) << 0, 0.05).finished();
   LearnerConfig config = DefaultConfig();
-  config.td_learning = false;
-  config.trial_seconds = 3.0;
+  config.trainer.td_learning = false;
+  config.trainer.trial_seconds = 3.0;
   ValueFunction v(model, 0, config);
   v.SetTarget((Vector(2) << 0.8, 0.5).finished());
   const SubtaskGoal goal{(Vector(2) << 0.8, 0.5).finished(), model.locations[0].InvariantSet(), Vector::Constant(2, 0.01)};

@@ -86,7 +86,7 @@ TEST(RecedingPlan, RestsNoLongerThanTheWindowAreTheWholeLpExactly) {
   for (const scenes::Scene* scene : {&testing::CachedArm2dof(), &testing::CachedArm1dof()}) {
     const auto& ha = scene->automaton;
     SequenceLpOptions options;
-    options.horizon = scene->Config("default").trial_seconds;
+    options.horizon = scene->Config("default").trainer.trial_seconds;
     const std::vector<SequenceStep> steps = LongestRoute(ha, options);
     ASSERT_LE(static_cast<int>(steps.size()), RecedingPlan::kWholeUpTo);
     RecedingPlan receding(SolverFor(ha, options));
@@ -116,7 +116,7 @@ TEST(RecedingPlan, WindowsOnThePaperScenesGiveTheWholeLpsSubgoals) {
   // subgoal by 0.002 (the default reach tolerance).
   for (const scenes::Scene* scene : {&testing::CachedArm2dof(), &testing::CachedArm1dof()}) {
     SequenceLpOptions options;
-    options.horizon = scene->Config("default").trial_seconds;
+    options.horizon = scene->Config("default").trainer.trial_seconds;
     const std::vector<SequenceStep> steps = LongestRoute(scene->automaton, options);
     RecedingPlan used(SolverFor(scene->automaton, options));
     EXPECT_EQ(CompareAlong(scene->automaton, steps, options, 2, 2, 0.002, true, &used), static_cast<int>(steps.size()));

@@ -26,9 +26,9 @@ class Arm2dof : public ::testing::TestWithParam<int> {};
 // The default without the whole-sequence switches: the course the paper's Table 1
 // starts with (first s0 s14 sF, which fails), then the four-subtask route.
 LearnerConfig WithoutAnticipation(LearnerConfig c) {
-  c.model_routes = false;
-  c.sequence_subgoals = false;
-  c.repeated_failures = false;
+  c.upper.routes = "all";
+  c.subgoals.policy = "reachable";  // the sequence policy's own fallback rule
+  c.upper.repeated_failures = false;
   return c;
 }
 
@@ -52,7 +52,7 @@ TEST_P(Arm2dof, DefaultConfigurationSolvesWithThePapersSequenceAndSubgoals) {
   EXPECT_NEAR((s34 - (Vector(4) << 0.8, third, 0.8, third).finished()).lpNorm<Eigen::Infinity>(), 0, 0.01);
   EXPECT_TRUE(scene.automaton.task.final_set.Contains(r.final_state));
   EXPECT_EQ(r.final_location, 3);
-  EXPECT_LE(r.iterations, scene.Config("default").max_iterations);
+  EXPECT_LE(r.iterations, scene.Config("default").budget.max_iterations);
 }
 
 TEST_P(Arm2dof, WithoutAnticipationTheFirstPlanIsTable1s) {
@@ -77,14 +77,14 @@ sim::HybridAutomaton HandoverAtSpeed() {
 TEST(Run, AGuardThatDemandsASpeedIsMetByTrackingTheMovingTarget) {
   const auto ha = HandoverAtSpeed();
   LearnerConfig config = DefaultConfig();
-  config.max_iterations = 2;
-  config.max_trials = 20;
+  config.budget.max_iterations = 2;
+  config.trainer.max_trials = 20;
   const SolveResult tracked = MakeRun(ha, config, 1).Solve();
   EXPECT_TRUE(tracked.solved) << ToString(tracked.status);
   EXPECT_EQ(tracked.iterations, 1);
   // As a resting point the same subgoal is swept through at the wrong speed, and the
   // little training allowed does not make up for it.
-  config.moving_targets = false;
+  config.value.model_prior.moving_targets = false;
   const SolveResult resting = MakeRun(ha, config, 1).Solve();
   EXPECT_FALSE(resting.solved);
 }
@@ -98,8 +98,8 @@ TEST_P(PaperPreset, SolvesThePapersTaskByTdAloneOnTable1sCourse) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   LearnerConfig config = scene.Config("paper");
-  ASSERT_FALSE(config.model_prior);
-  config.max_iterations = 10;
+  ASSERT_FALSE(config.value.model_prior.enabled);
+  config.budget.max_iterations = 10;
   const SolveResult r = MakeRun(scene.automaton, config, GetParam()).Solve();
   ASSERT_TRUE(r.solved) << ToString(r.status);
   EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");  // all rewards equal: the shortest path
@@ -107,7 +107,7 @@ TEST_P(PaperPreset, SolvesThePapersTaskByTdAloneOnTable1sCourse) {
   EXPECT_GT(r.iterations, 1);
   ASSERT_FALSE(r.trace.empty());
   for (const SubtaskRecord& sub : r.trace.back().subtasks) {
-    EXPECT_EQ(sub.trials, config.trials) << sga.states[sga.edges[sub.edge].to].name;
+    EXPECT_EQ(sub.trials, config.trainer.trials) << sga.states[sga.edges[sub.edge].to].name;
     EXPECT_GT(sub.samples, 0) << sga.states[sga.edges[sub.edge].to].name;
   }
   EXPECT_TRUE(scene.automaton.task.final_set.Contains(r.final_state));
@@ -122,9 +122,9 @@ TEST(Run, PaperLiteralPresetKeepsTheFirstPlanAndEndsHonestly) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   LearnerConfig config = scene.Config("paper_literal");
-  EXPECT_EQ(config.rbf_layout, "invariant");
-  EXPECT_FALSE(config.reachable_candidates);
-  config.max_iterations = 3;
+  EXPECT_EQ(config.value.rbf.layout, "invariant");
+  EXPECT_FALSE((config.subgoals.policy == "reachable"));
+  config.budget.max_iterations = 3;
   const SolveResult r = MakeRun(scene.automaton, config, 1).Solve();
   EXPECT_FALSE(r.solved);
   EXPECT_EQ(r.status, SolveStatus::kIterationBudget);
@@ -135,7 +135,7 @@ TEST(Run, PaperConfigurationEndsWithAnHonestStatusWithinBudget) {
   const auto scene = testing::PaperArm2dof();
   const auto sga = BuildSubgoalAutomaton(scene.automaton);
   LearnerConfig config = scene.Config("paper");
-  config.max_iterations = 3;
+  config.budget.max_iterations = 3;
   learning::Run run = MakeRun(scene.automaton, config, 1);
   const SolveResult r = run.Solve();
   EXPECT_EQ(sga.SequenceNames(r.first_sequence), "s0 s14 sF");
@@ -153,7 +153,7 @@ TEST(Run, UnreachableGoalIsReportedNotSolved) {
   ts.erase(ts.begin() + 7);  // 43
   ts.erase(ts.begin());      // 12
   LearnerConfig config = WithoutAnticipation(scene.Config("default"));
-  config.max_iterations = 4;
+  config.budget.max_iterations = 4;
   learning::Run run = MakeRun(scene.automaton, config, 1);
   const SolveResult r = run.Solve();
   EXPECT_FALSE(r.solved);
@@ -202,7 +202,7 @@ TEST(Run, SameSeedSameTraceDifferentSeedDifferentTrace) {
   const auto scene = testing::PaperArm2dof();
   // Training forced, so that random starts and Eq. 9 draws decide the course.
   LearnerConfig config = scene.Config("default");
-  config.early_stopping = false;
+  config.trainer.early_stopping = false;
   auto run = [&](std::uint64_t seed) { return MakeRun(scene.automaton, config, seed).Solve(); };
   const SolveResult a = run(3), b = run(3), c = run(4);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
@@ -244,7 +244,7 @@ TEST(Run, RejectsAMissingPlantOrAnUnknownPlanner) {
   auto sga = std::make_shared<const SubgoalAutomaton>(BuildSubgoalAutomaton(*ha));
   EXPECT_THROW(learning::Run(ha, sga, scene.Config("default"), 1, nullptr), std::invalid_argument);
   LearnerConfig config = scene.Config("default");
-  config.planner = "nonsense";
+  config.upper.planner = "nonsense";
   EXPECT_THROW(learning::Run(ha, sga, config, 1, std::make_unique<sim::AnalyticPlant>(*ha)), std::invalid_argument);
 }
 

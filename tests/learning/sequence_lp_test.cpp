@@ -178,7 +178,7 @@ TEST(RouteFeasibility, SharedPrefixVerdictsGiveEveryRouteItsOwnPlanOrBlock) {
     const auto& ha = scene->automaton;
     const auto sga = BuildSubgoalAutomaton(ha);
     SequenceLpOptions options;
-    options.horizon = scene->Config("default").trial_seconds;
+    options.horizon = scene->Config("default").trainer.trial_seconds;
     std::vector<std::vector<int>> routes;
     std::vector<int> path = {sga.start()};
     std::function<void()> walk = [&] {

@@ -40,8 +40,8 @@ Problem MakeProblem(const std::string& automaton) {
     s.config = scene.Config("default");
     sequence = "s0 s12 s23 s34 sF";
   }
-  s.config.subgoal_samples = 300;  // enough for the contract, quick
-  s.config.skip_unreachable = true;
+  s.config.subgoals.samples = 300;  // enough for the contract, quick
+  s.config.subgoals.eq9.skip_unreachable = true;
   s.sga = BuildSubgoalAutomaton(s.ha);
   std::vector<int> states;
   for (std::size_t at = 0, next; at < sequence.size(); at = next + 1) {
@@ -155,13 +155,19 @@ TEST(SubgoalPolicy, ReachableBackwardPassSetsEveryTargetBeforeExecution) {
 TEST(SubgoalPolicy, RegistryAndConfigSelection) {
   EXPECT_EQ(SubgoalPolicyNames(), (std::vector<std::string>{"whole_guard", "reachable", "sequence"}));
   LearnerConfig c = PaperLiteralConfig();
-  EXPECT_EQ(SubgoalPolicyName(c), "whole_guard");
-  EXPECT_EQ(SubgoalPolicyName(PaperConfig()), "reachable");  // the paper preset's reading of Eq. 9
-  c.reachable_candidates = true;
-  EXPECT_EQ(SubgoalPolicyName(c), "reachable");
-  c.sequence_subgoals = true;
-  EXPECT_EQ(SubgoalPolicyName(c), "sequence");
-  EXPECT_EQ(SubgoalPolicyName(DefaultConfig()), "sequence");
+  EXPECT_EQ(c.subgoals.policy, "whole_guard");
+  EXPECT_EQ(PaperConfig().subgoals.policy, "reachable");  // the paper preset's reading of Eq. 9
+  EXPECT_EQ(DefaultConfig().subgoals.policy, "sequence");
+  // The old pair of booleans still spells the choice.
+  SetSetting(c, "reachable_candidates", "true");
+  EXPECT_EQ(c.subgoals.policy, "reachable");
+  SetSetting(c, "sequence_subgoals", "true");
+  EXPECT_EQ(c.subgoals.policy, "sequence");
+  SetSetting(c, "reachable_candidates", "false");  // ignored under the sequence policy, as before
+  EXPECT_EQ(c.subgoals.policy, "sequence");
+  SetSetting(c, "sequence_subgoals", "false");  // the sequence policy's own fallback rule
+  EXPECT_EQ(c.subgoals.policy, "reachable");
+  EXPECT_THROW(SetSetting(c, "subgoals.policy", "nonsense"), SettingError);
   const auto ha = testing::Chain(2);
   const auto sga = BuildSubgoalAutomaton(ha);
   EXPECT_THROW(MakeSubgoalPolicy("nonsense", ha, sga, c), std::invalid_argument);

@@ -1,4 +1,4 @@
-// config.parallel_batches: a batch's trials learn from the batch's starting weights on
+// config.trainer.batches = parallel: a batch's trials learn from the batch's starting weights on
 // plants of their own, so the result must not depend on how many threads ran them,
 // nor on what the plants ran before.
 #include <gtest/gtest.h>
@@ -76,14 +76,14 @@ Subtask MakeSubtask(int location) {
 
 LearnerConfig BatchConfig(bool parallel) {
   LearnerConfig config = CachedArm2dof().Config("default");
-  config.parallel_batches = parallel;
-  config.trials = 4;
-  config.max_trials = 8;
-  config.trial_seconds = 1.5;
-  config.early_stopping = false;
-  config.train_until_reached = true;
-  config.random_starts = true;
-  config.keep_best = true;
+  config.trainer.batches = (parallel) ? "parallel" : "sequential";
+  config.trainer.trials = 4;
+  config.trainer.max_trials = 8;
+  config.trainer.trial_seconds = 1.5;
+  config.trainer.early_stopping = false;
+  config.trainer.until_reached = true;
+  config.trainer.random_starts = true;
+  config.trainer.keep_best = true;
   return config;
 }
 
@@ -125,7 +125,7 @@ TEST_P(ParallelBatches, SameResultForOneTwoAndThreeThreads) {
   const auto& [backend, location] = GetParam();
   const Subtask s = MakeSubtask(location);
   LearnerConfig config = BatchConfig(true);
-  config.keep_best = false;  // it may put the initial weights back, leaving nothing learned to compare
+  config.trainer.keep_best = false;  // it may put the initial weights back, leaving nothing learned to compare
   const Trained one = Train(backend, s, config, 1);
   ASSERT_GT(one.result.trials, 0);
   EXPECT_GT(one.weights.norm(), 0.0);  // the trials learned something to compare
@@ -150,7 +150,7 @@ TEST_P(ParallelBatches, ABudgetEndingInsideABatchEndsItAtTheSameTrialForAnyThrea
   const auto& [backend, location] = GetParam();
   const Subtask s = MakeSubtask(location);
   LearnerConfig config = BatchConfig(true);
-  config.keep_best = false;
+  config.trainer.keep_best = false;
   const Trained whole = Train(backend, s, config, 1);
   ASSERT_GE(whole.result.trials, 2) << "needs a batch of at least two trials to cut";
   // Enough for the first trial of the first batch (and a little), not for the second.
@@ -178,7 +178,7 @@ TEST_P(ParallelBatches, BatchTrialsIgnoreWhatThePlantRanBefore) {
   ValueFunction value(scene.automaton, s.location, config);
   value.SetTarget(s.target);
   TrialOptions learn;
-  learn.max_seconds = config.trial_seconds;
+  learn.max_seconds = config.trainer.trial_seconds;
   const std::vector<Vector> starts = {s.entry, s.entry, s.entry + 0.3 * (s.target - s.entry)};
 
   auto fresh = sim::MakePlant(backend, scene.automaton, scene.world);
@@ -216,8 +216,8 @@ TEST_P(ParallelBatches, TrainingIgnoresTheMainPlantsHistoryInItsTrials) {
   const auto& [backend, location] = GetParam();
   const Subtask s = MakeSubtask(location);
   LearnerConfig config = BatchConfig(true);
-  config.train_until_reached = false;
-  config.keep_best = false;
+  config.trainer.until_reached = false;
+  config.trainer.keep_best = false;
   const Trained clean = Train(backend, s, config, 2);
   const Trained used = Train(backend, s, config, 2, /*warmup=*/true);
   EXPECT_TRUE(Same(clean.weights, used.weights));
@@ -230,19 +230,19 @@ TEST_P(ParallelBatches, BatchEndsWithTheSumOfTheTrialsChangesInOrder) {
   const auto& scene = CachedArm2dof();
   const Subtask s = MakeSubtask(location);
   LearnerConfig config = BatchConfig(true);
-  config.train_until_reached = false;
-  config.keep_best = false;
-  config.random_starts = false;  // every trial from the entry: the starts are known here
+  config.trainer.until_reached = false;
+  config.trainer.keep_best = false;
+  config.trainer.random_starts = false;  // every trial from the entry: the starts are known here
   const Trained trained = Train(backend, s, config, 3);
-  ASSERT_EQ(trained.result.trials, config.trials);
+  ASSERT_EQ(trained.result.trials, config.trainer.trials);
 
   ValueFunction value(scene.automaton, s.location, config);
   value.SetTarget(s.target);
   TrialOptions learn;
-  learn.max_seconds = config.trial_seconds;
+  learn.max_seconds = config.trainer.trial_seconds;
   auto plant = sim::MakePlant(backend, scene.automaton, scene.world);
   const std::vector<BatchTrial> batch =
-      RunBatch(*plant, value, s.goal, std::vector<Vector>(config.trials, s.entry), config, learn, 1);
+      RunBatch(*plant, value, s.goal, std::vector<Vector>(config.trainer.trials, s.entry), config, learn, 1);
   Vector w = value.weights();
   const Vector w0 = w;
   for (const BatchTrial& t : batch) w += t.weights - w0;
@@ -257,9 +257,9 @@ TEST_P(ParallelBatches, OffIsTheSequentialLoopWhateverTheThreads) {
   const auto& scene = CachedArm2dof();
   const Subtask s = MakeSubtask(location);
   LearnerConfig config = BatchConfig(false);
-  config.train_until_reached = false;
-  config.keep_best = false;
-  config.random_starts = false;
+  config.trainer.until_reached = false;
+  config.trainer.keep_best = false;
+  config.trainer.random_starts = false;
   const Trained one = Train(backend, s, config, 1);
   const Trained three = Train(backend, s, config, 3);
   ExpectSameTraining(one.result, three.result);
@@ -269,11 +269,11 @@ TEST_P(ParallelBatches, OffIsTheSequentialLoopWhateverTheThreads) {
   ValueFunction value(scene.automaton, s.location, config);
   value.SetTarget(s.target);
   TrialOptions learn;
-  learn.max_seconds = config.trial_seconds;
-  for (int j = 0; j < config.trials; ++j) RunTrial(*plant, value, s.goal, s.entry, config, learn);
+  learn.max_seconds = config.trainer.trial_seconds;
+  for (int j = 0; j < config.trainer.trials; ++j) RunTrial(*plant, value, s.goal, s.entry, config, learn);
   EXPECT_TRUE(Same(one.weights, value.weights()));
   // And the parallel batch is a different rule (trials from the same weights).
-  config.parallel_batches = true;
+  config.trainer.batches = "parallel";
   EXPECT_FALSE(Same(one.weights, Train(backend, s, config, 1).weights));
 }
 

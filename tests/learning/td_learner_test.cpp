@@ -36,7 +36,7 @@ TEST(ControlLaw, MatchesEq7AndSaturates) {
   // With a given gradient g: u = (2/pi) umax atan(B' g / nu).
   for (double g : {-3.0, -0.004, 0.0, 0.001, 0.02, 50.0}) {
     const double u = v.ControlFromGradient(Vector::Constant(1, g))[0];
-    EXPECT_NEAR(u, (2 / std::numbers::pi) * 0.5 * std::atan(g / config.nu), 1e-15);
+    EXPECT_NEAR(u, (2 / std::numbers::pi) * 0.5 * std::atan(g / config.td.nu), 1e-15);
     EXPECT_LT(std::abs(u), 0.5);
   }
   EXPECT_NEAR(v.ControlFromGradient(Vector::Constant(1, 1e9))[0], 0.5, 1e-9);
@@ -85,8 +85,8 @@ class SingleLocation : public ::testing::TestWithParam<bool> {};
 TEST_P(SingleLocation, ReachingTaskIsLearned) {
   const auto ha = Line();
   LearnerConfig config = GetParam() ? DefaultConfig() : PaperConfig();
-  config.trials = 30;
-  config.max_trials = std::max(config.max_trials, config.trials);
+  config.trainer.trials = 30;
+  config.trainer.max_trials = std::max(config.trainer.max_trials, config.trainer.trials);
   ValueFunction v(ha, 0, config);
   v.SetTarget(Vector::Constant(1, 0.8));
   sim::AnalyticPlant plant(ha);
@@ -161,7 +161,7 @@ TEST(SubtaskLayout, GridFollowsTheSubtaskKeepsWhatWasLearnedAndCostsWhatCannotMo
   ha.task = {0, (Vector(2) << 0.2, 0.5).finished(), 0, {(Vector(2) << 0.79, 0).finished(), (Vector(2) << 0.81, 1).finished()}};
   sim::Validate(ha);
   const LearnerConfig config = PaperConfig();
-  ASSERT_EQ(config.rbf_layout, "subtask");
+  ASSERT_EQ(config.value.rbf.layout, "subtask");
   ValueFunction v(ha, 0, config);
   EXPECT_EQ(v.RbfSize(), 64);  // 8 x 8 over the invariant until a subtask lays it
   // A smooth learned V: each weight the value at its centre of V(x, y) = -(x - 0.8)^2.
@@ -193,8 +193,8 @@ TEST(SubtaskLayout, GridFollowsTheSubtaskKeepsWhatWasLearnedAndCostsWhatCannotMo
   const Vector off = (Vector(2) << 0.5, 0.7).finished();
   const Vector on = (Vector(2) << 0.5, 0.5).finished();
   Vector g_off, g_on;
-  EXPECT_NEAR(v.Value(off, &g_off) - v.Value(on, &g_on), -config.tau * 0.04, 1e-12);
-  EXPECT_NEAR(g_off[1], -2 * config.tau * 0.2, 1e-12);
+  EXPECT_NEAR(v.Value(off, &g_off) - v.Value(on, &g_on), -config.td.tau * 0.04, 1e-12);
+  EXPECT_NEAR(g_off[1], -2 * config.td.tau * 0.2, 1e-12);
   EXPECT_DOUBLE_EQ(v.LearnedValue(off), v.LearnedValue(on));
   const Vector u = Vector::Zero(1);
   EXPECT_DOUBLE_EQ(v.LearnedReward(off, u), v.LearnedReward(on, u));
@@ -221,12 +221,12 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
     for (double eta : {0.02, 1.0}) {
       for (std::uint64_t seed = 1; seed <= 8; ++seed) {
         LearnerConfig config = DefaultConfig();
-        config.parallel_batches = seed > 4;
-        config.early_stopping = false;
-        config.train_until_reached = false;
-        config.eta = eta;
-        config.trials = 8;
-        config.trial_seconds = 3.0;
+        config.trainer.batches = (seed > 4) ? "parallel" : "sequential";
+        config.trainer.early_stopping = false;
+        config.trainer.until_reached = false;
+        config.td.eta = eta;
+        config.trainer.trials = 8;
+        config.trainer.trial_seconds = 3.0;
         ValueFunction v(model, 0, config);
         v.SetTarget(Vector::Constant(1, 0.8));
         sim::AnalyticPlant plant(truth);
@@ -248,7 +248,7 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
         const LearningPoint& best = r.restored ? r.curve.front() : r.curve.back();
         TrialOptions greedy;
         greedy.learn = false;
-        greedy.max_seconds = config.trial_seconds;
+        greedy.max_seconds = config.trainer.trial_seconds;
         sim::AnalyticPlant fresh(truth);
         const TrialResult again = RunTrial(fresh, v, goal, Vector::Constant(1, 0.1), config, greedy);
         EXPECT_EQ(again.end == sim::RolloutEnd::kReached, best.reached);
@@ -271,8 +271,8 @@ TEST(TdLearning, OffRunsTheGreedyLawAloneAndOnClosesTheModelsGap) {
   const SubtaskGoal goal = GoalAt(0.8, 0.01);
   for (bool learning : {false, true}) {
     LearnerConfig config = DefaultConfig();
-    config.td_learning = learning;
-    config.trial_seconds = 3.0;
+    config.trainer.td_learning = learning;
+    config.trainer.trial_seconds = 3.0;
     ValueFunction v(model, 0, config);
     v.SetTarget(Vector::Constant(1, 0.8));
     sim::AnalyticPlant plant(truth);
@@ -302,7 +302,7 @@ TEST(MovingTarget, IsReachedAtSpeedWhereARestingPointLawStopsShort) {
   greedy.max_seconds = 10.0;
   for (bool moving : {true, false}) {
     LearnerConfig config = DefaultConfig();
-    config.moving_targets = moving;
+    config.value.model_prior.moving_targets = moving;
     ValueFunction v(ha, 0, config);
     v.SetTarget(target);
     EXPECT_EQ(v.MovingTarget(), moving);

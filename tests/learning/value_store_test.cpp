@@ -37,12 +37,12 @@ TEST(ValueStore, SharesPerStateUnlessPerEdge) {
   const auto [a, b] = TwoEdgesIntoOneState(sga);
   ASSERT_GE(a, 0);
   LearnerConfig config = scene.Config("default");
-  config.per_edge = false;
+  config.value.per_edge = false;
   ValueStore shared(scene.automaton, sga, config);
   EXPECT_EQ(&shared.ValueFor(a), &shared.ValueFor(b));
   EXPECT_EQ(shared.KeyOf(a), sga.edges[a].to);
   EXPECT_EQ(shared.Size(), 1);
-  config.per_edge = true;
+  config.value.per_edge = true;
   ValueStore separate(scene.automaton, sga, config);
   EXPECT_NE(&separate.ValueFor(a), &separate.ValueFor(b));
   EXPECT_EQ(separate.KeyOf(a), a);

@@ -53,7 +53,7 @@ std::vector<int> Sequence(const Scene& scene, const std::vector<std::string>& na
 
 learning::SequenceLpResult Plan(const Scene& scene, const std::vector<std::string>& names) {
   learning::SequenceLpOptions options;
-  options.horizon = scene.Config("default").trial_seconds;
+  options.horizon = scene.Config("default").trainer.trial_seconds;
   return learning::PlanSequenceLp(scene.automaton, learning::StepsOf(scene.sga, Sequence(scene, names)),
                                   scene.automaton.task.initial_state, options);
 }

@@ -149,7 +149,7 @@ TEST(TwoBalls2dof, HandWorkedOrderedExample) {
   const auto& task = scene->automaton.task;
   const auto& sga = scene->sga;
   learning::SequenceLpOptions options;
-  options.horizon = scene->Config("default").trial_seconds;
+  options.horizon = scene->Config("default").trainer.trial_seconds;
   auto feasible = [&](const std::string& route) {
     std::vector<int> seq;
     for (const std::string& s : Words(route)) {

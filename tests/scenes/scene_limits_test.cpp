@@ -275,12 +275,12 @@ TEST(SceneLimits2, LearnerSettingsHaveBothEndsAtTheirOwnLine) {
   const std::string arm = testing::ReadFile(kArm1);
   const std::string at = "  time_step: 1/120";
   // trial_seconds 1e17 overflowed the step count: 0 steps and "budget spent".
-  ExpectRefused(arm, at, at + "\n  trial_seconds: 1e17", "learning.trial_seconds", "'trial_seconds' = 1e+17 is out of range");
-  ExpectRefused(arm, at, "  time_step: 1e-300", "learning.time_step", "'time_step' = 1e-300 is out of range");
-  ExpectRefused(arm, at, "  time_step: 1e-7", "learning.time_step", "'time_step' = 1e-07 is out of range");
+  ExpectRefused(arm, at, at + "\n  trial_seconds: 1e17", "learning.trial_seconds", "'trainer.trial_seconds' = 1e+17 is out of range");
+  ExpectRefused(arm, at, "  time_step: 1e-300", "learning.time_step", "'td.time_step' = 1e-300 is out of range");
+  ExpectRefused(arm, at, "  time_step: 1e-7", "learning.time_step", "'td.time_step' = 1e-07 is out of range");
   // rbf_width 1e-300 failed later as "value iteration: non-finite reward" with no field.
-  ExpectRefused(arm, at, at + "\n  rbf_width: 1e-300", "learning.rbf_width", "'rbf_width' = 1e-300 is out of range");
-  ExpectRefused(arm, at, at + "\n  tau: 1e300", "learning.tau", "'tau' = 1e+300 is out of range");
+  ExpectRefused(arm, at, at + "\n  rbf_width: 1e-300", "learning.rbf_width", "'value.rbf.width' = 1e-300 is out of range");
+  ExpectRefused(arm, at, at + "\n  tau: 1e300", "learning.tau", "'td.tau' = 1e+300 is out of range");
   ExpectRefused(arm, at, at + "\n  reach_tolerance: 1e-300", "learning.reach_tolerance", "out of range");
   // A trial of more than 1e6 control steps, even with both ends in range.
   ExpectRefused(arm, at, "  time_step: 1e-4\n  trial_seconds: 1000", "learning.trial_seconds", "at most 1e6 control steps");

@@ -70,15 +70,15 @@ task:
   final: {location: a, state: [1], tolerance: 0.1}
 )";
   const auto scene = LoadSceneFromString(base + "learning: {trials: 7, paper: {tau: 2}}\n");
-  EXPECT_EQ(scene->Config("paper").trials, 7);
-  EXPECT_EQ(scene->Config("default").trials, 7);
-  EXPECT_DOUBLE_EQ(scene->Config("paper").tau, 2.0);
-  EXPECT_DOUBLE_EQ(scene->Config("default").tau, learning::DefaultConfig().tau);
+  EXPECT_EQ(scene->Config("paper").trainer.trials, 7);
+  EXPECT_EQ(scene->Config("default").trainer.trials, 7);
+  EXPECT_DOUBLE_EQ(scene->Config("paper").td.tau, 2.0);
+  EXPECT_DOUBLE_EQ(scene->Config("default").td.tau, learning::DefaultConfig().td.tau);
   try {
     LoadSceneFromString(base + "learning: {eta: -1}\n", "x.yaml");
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("x.yaml:10: learning.eta: learner setting 'eta' = -1 is out of range"),
+    EXPECT_NE(std::string(e.what()).find("x.yaml:10: learning.eta: learner setting 'td.eta' = -1 is out of range"),
               std::string::npos)
         << e.what();
   }
@@ -90,11 +90,51 @@ task:
     FAIL();
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("m.yaml:13: learning.default.measured_margins: default configuration: "
-                                         "learner setting 'measured_margins' = true needs 'sequence_subgoals' = true"),
+                                         "learner setting 'measured_margins' (subgoals.sequence.measured_margins) acts "
+                                         "only where 'subgoals.policy' = sequence"),
               std::string::npos)
         << e.what();
   }
-  EXPECT_FALSE(LoadSceneFromString(base + "learning: {default: {model_prior: false}}\n")->Config("default").moving_targets);
+  // The same by the settings' tree, and a setting written twice (path and flat name).
+  try {
+    LoadSceneFromString(base + "learning:\n  default:\n    subgoals: {policy: reachable, sequence: {candidates: 4}}\n",
+                        "t.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.yaml:12: learning.default.subgoals.sequence.candidates: default configuration: "
+                                         "learner setting 'subgoals.sequence.candidates' acts only where "
+                                         "'subgoals.policy' = sequence"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    LoadSceneFromString(base + "learning:\n  trainer: {trials: 4}\n  trials: 5\n", "d.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("d.yaml:12: learning.trials: sets learner setting 'trainer.trials' a second time"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    LoadSceneFromString(base + "learning:\n  trainer: {trails: 4}\n", "k.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("k.yaml:11: learning.trainer.trails: unknown key 'trails'"), std::string::npos)
+        << e.what();
+  }
+  // Paths and flat names, nested or not, mean the same configuration.
+  const auto tree = LoadSceneFromString(base + "learning:\n  default: {trainer: {trials: 30}, value: {rbf: {centres: 6}}, "
+                                               "subgoals: {policy: reachable}, upper: {routes: all}}\n");
+  const auto flat = LoadSceneFromString(base + "learning:\n  default: {trials: 30, rbf_centres: 6, sequence_subgoals: false, "
+                                               "model_routes: false}\n");
+  EXPECT_EQ(learning::Settings(tree->Config("default")).size(), learning::Settings(flat->Config("default")).size());
+  for (std::size_t i = 0; i < learning::Settings(tree->Config("default")).size(); ++i)
+    EXPECT_EQ(learning::Settings(tree->Config("default"))[i].value, learning::Settings(flat->Config("default"))[i].value)
+        << learning::Settings(tree->Config("default"))[i].name;
+  EXPECT_EQ(tree->Config("default").trainer.trials, 30);
+  EXPECT_EQ(tree->Config("default").subgoals.policy, "reachable");
+  EXPECT_FALSE(tree->Config("default").subgoals.sequence.measured_margins);  // off with the policy it lives in
+  EXPECT_FALSE(LoadSceneFromString(base + "learning: {default: {model_prior: false}}\n")->Config("default").value.model_prior.moving_targets);
   EXPECT_THROW(LoadSceneFromString(base + "learning: {trials: 2.5}\n"), SceneError);
   EXPECT_THROW(LoadSceneFromString(base + "learning: {model_prior: maybe}\n"), SceneError);
   EXPECT_THROW(LoadSceneFromString(""), SceneError);

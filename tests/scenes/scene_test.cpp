@@ -25,7 +25,7 @@ TEST(Scene, CompileKeepsTheSpecAndBuildsTheSgaOnce) {
 TEST(Scene, ConfigByNameAndUnknownNames) {
   const auto scene = Compile(ChainSceneSpec(2), "chain2");
   EXPECT_EQ(scene->Config("paper").name, "paper");
-  EXPECT_EQ(scene->Config("default").trials, learning::DefaultConfig().trials);
+  EXPECT_EQ(scene->Config("default").trainer.trials, learning::DefaultConfig().trainer.trials);
   EXPECT_EQ(scene->ConfigNames(), (std::vector<std::string>{"default", "paper", "paper_literal"}));
   try {
     scene->Config("fancy");

@@ -156,9 +156,9 @@ TEST(WriteSceneYaml, KeepsLearnerSettingsThatDifferFromThePresets) {
   const std::string text = WriteSceneYaml(spec);
   EXPECT_NE(text.find("planner: dirl"), std::string::npos) << text;
   const SceneSpec back = LoadSceneSpecFromString(text);
-  EXPECT_EQ(back.configs.at("paper").trials, 7);
-  EXPECT_EQ(back.configs.at("default").time_step, 1.0 / 120.0);
-  EXPECT_EQ(back.configs.at("paper").planner, "dirl");
+  EXPECT_EQ(back.configs.at("paper").trainer.trials, 7);
+  EXPECT_EQ(back.configs.at("default").td.time_step, 1.0 / 120.0);
+  EXPECT_EQ(back.configs.at("paper").upper.planner, "dirl");
   ExpectSameSpec(spec, back);
 }
 

@@ -102,10 +102,14 @@ TEST(Validate, ActionOnAnUnknownBodyAsInTheFile) {
 
 TEST(Validate, LearnerSettingOutOfRangeAsInTheFile) {
   SceneSpec spec = Tiny();
-  spec.configs.at("default").eta = -1;
-  const std::string file = FileError("x.yaml", Text(kDir + "good_tiny.yaml") + "learning: {default: {eta: -1}}\n");
-  EXPECT_EQ(file, "learning.default.eta: learner setting 'eta' = -1 is out of range (0 < eta <= 10)");
+  spec.configs.at("default").td.eta = -1;
+  // Written at its place in the tree, the file's message is the spec's.
+  const std::string file = FileError("x.yaml", Text(kDir + "good_tiny.yaml") + "learning: {default: {td: {eta: -1}}}\n");
+  EXPECT_EQ(file, "learning.default.td.eta: learner setting 'td.eta' = -1 is out of range (0 < eta <= 10)");
   EXPECT_EQ(SpecError(spec), file);
+  // By its flat name, at that key, saying how it was written.
+  EXPECT_EQ(FileError("x.yaml", Text(kDir + "good_tiny.yaml") + "learning: {default: {eta: -1}}\n"),
+            "learning.default.eta: learner setting 'td.eta' = -1 is out of range (0 < eta <= 10) (written as 'eta')");
 }
 
 TEST(Validate, InvertedIntervalAndJointRulesAsInTheFile) {
