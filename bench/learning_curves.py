@@ -21,10 +21,21 @@ BUDGETS = [0, 1_000, 10_000, 30_000, 100_000, 300_000, 1_000_000, 3_000_000]
 ORDER = ["model only", "model + refit", "model + TD", "learning only", "both"]
 
 
+def _flag(config, path, flat, default):
+    """A recorded switch: at its place in the settings' tree, or (records from before
+    the settings nested) under its flat name."""
+    node = config
+    for key in path:
+        if not isinstance(node, dict) or key not in node:
+            return config.get(flat, default) in (True, "true")
+        node = node[key]
+    return node in (True, "true")
+
+
 def mode_of(config):
-    prior = config.get("model_prior", True) in (True, "true")
-    td = config.get("td_learning", True) in (True, "true")
-    refit = config.get("model_refit", False) in (True, "true")
+    prior = _flag(config, ("value", "model_prior", "enabled"), "model_prior", True)
+    td = _flag(config, ("trainer", "td_learning"), "td_learning", True)
+    refit = _flag(config, ("trainer", "model_refit"), "model_refit", False)
     if not prior:
         return "learning only" if td else "neither"
     if td and refit:

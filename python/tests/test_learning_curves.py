@@ -7,17 +7,21 @@ import sys
 from conftest import SOURCE_DIR
 
 
-def record(instance, solved, samples, prior=True, td=True, refit=True, variant="learning=both", feasible=True):
+def record(instance, solved, samples, prior=True, td=True, refit=True, variant="learning=both", feasible=True,
+           tree=True):
+    # Records hold the settings' tree; older ones the flat names (both are read).
+    config = ({"value": {"model_prior": {"enabled": prior}}, "trainer": {"td_learning": td, "model_refit": refit}}
+              if tree else {"model_prior": prior, "td_learning": td, "model_refit": refit})
     return {"family": {"name": "fam", "feasible": feasible, "instance": instance},
             "spec": {"backend": "bullet", "config": "default", "variant": variant},
             "planner": "value_iteration", "solved": solved, "td_samples": samples, "status": "solved" if solved else "x",
-            "config": {"model_prior": prior, "td_learning": td, "model_refit": refit}}
+            "config": config}
 
 
 def test_counts_runs_solved_within_each_budget_per_mode(tmp_path):
     runs = tmp_path / "runs.jsonl"
-    rows = [record(0, True, 0), record(1, True, 50_000), record(2, False, 2_000_000),
-            record(3, True, 0, td=False, refit=False, variant="learning=model-only"),
+    rows = [record(0, True, 0), record(1, True, 50_000, tree=False), record(2, False, 2_000_000),
+            record(3, True, 0, td=False, refit=False, variant="learning=model-only", tree=False),
             record(4, False, 0, td=False, refit=False, variant="learning=model-only"),
             record(5, True, 10, feasible=False)]  # infeasible: left out
     runs.write_text("".join(json.dumps(r) + "\n" for r in rows))
