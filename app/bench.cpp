@@ -31,6 +31,7 @@
 #include "experiment/execute.h"
 #include "experiment/executor.h"
 #include "experiment/family_report.h"
+#include "experiment/sweep.h"
 #ifdef ANTICIPATE_HAVE_MPI
 #include "experiment/mpi_executor.h"
 #endif
@@ -58,12 +59,6 @@ std::vector<int> SplitInts(const std::string& option, const std::string& list, i
   return out;
 }
 
-std::string Shortest(double v) {
-  std::ostringstream o;
-  o << std::setprecision(17) << v;
-  return o.str();
-}
-
 // `v` with `digits` significant digits, leaving std::cout's precision alone.
 std::string FormatG(double v, int digits) {
   std::ostringstream o;
@@ -71,79 +66,14 @@ std::string FormatG(double v, int digits) {
   return o.str();
 }
 
-// --grid a=1,2 --grid b=x,y: every combination, as overrides and a variant label.
-std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> GridCombinations(
-    const std::vector<std::pair<std::string, std::string>>& grid) {
-  std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> combos = {{{}, ""}};
-  for (const auto& [name, list] : grid) {
-    const auto values = SplitList(list);
-    if (values.empty()) throw po::error("--grid " + name + "=: no values");
-    std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> next;
-    for (const auto& [overrides, label] : combos)
-      for (const auto& v : values) {
-        auto o = overrides;
-        o.emplace_back(name, v);
-        next.emplace_back(o, label + (label.empty() ? "" : ",") + name + "=" + v);
-      }
-    combos = std::move(next);
-  }
-  return combos;
-}
-
-// --ablation: each combination three times, both switches set in every mode so that
-// a configuration's own values (paper: no model prior) do not decide the mode.
-std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> WithAblation(
-    const std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>>& grid,
-    const std::vector<std::string>& wanted) {
-  struct Mode {
-    const char* label;
-    const char* model_prior;
-    const char* td_learning;
-    const char* model_refit;
-  };
-  static const Mode kModes[] = {{"model-only", "true", "false", "false"},
-                                {"model+refit", "true", "false", "true"},
-                                {"model+td", "true", "true", "false"},
-                                {"learning-only", "false", "true", "false"},
-                                {"both", "true", "true", "true"}};
-  std::string mode_list;  // "model-only, ..., both", for the errors
-  for (const auto& m : kModes) mode_list += (mode_list.empty() ? "" : ", ") + std::string(m.label);
-  std::vector<Mode> modes;
-  for (const auto& m : kModes)
-    if (std::ranges::find(wanted, m.label) != wanted.end()) modes.push_back(m);
-  for (const auto& w : wanted)
-    if (std::ranges::none_of(kModes, [&](const Mode& m) { return w == m.label; }))
-      throw po::error("--ablation: unknown mode '" + w + "' (" + mode_list + ")");
-  if (modes.size() < 2) throw po::error(std::string("--ablation needs at least two modes of ") + mode_list);
-  std::vector<std::pair<std::vector<std::pair<std::string, std::string>>, std::string>> out;
-  for (const auto& [overrides, label] : grid)
-    for (const auto& m : modes) {
-      auto o = overrides;
-      o.emplace_back("value.model_prior.enabled", m.model_prior);
-      o.emplace_back("trainer.td_learning", m.td_learning);
-      o.emplace_back("trainer.model_refit", m.model_refit);
-      out.emplace_back(o, label + (label.empty() ? "" : ",") + experiment::kAblationLabelPrefix + m.label);
-    }
-  return out;
-}
-
-// --shard I/N: 0 <= I < N.
-std::pair<int, int> ParseShard(const std::string& text) {
-  const std::size_t slash = text.find('/');
-  int i = -1, n = -1;
+// A sweep option the experiment refuses is a command-line error (exit 2).
+template <class F>
+auto Checked(F&& f) {
   try {
-    std::size_t used_i = 0, used_n = 0;
-    if (slash != std::string::npos) {
-      i = std::stoi(text.substr(0, slash), &used_i);
-      n = std::stoi(text.substr(slash + 1), &used_n);
-      if (used_i != slash || used_n != text.size() - slash - 1) i = n = -1;
-    }
-  } catch (const std::exception&) {
-    i = n = -1;
+    return f();
+  } catch (const experiment::SweepError& e) {
+    throw po::error(e.what());
   }
-  if (i < 0 || n < 1 || i >= n || n > 100000)
-    throw po::error("--shard '" + text + "': expected I/N with 0 <= I < N <= 100000 (e.g. 0/4)");
-  return {i, n};
 }
 
 // Runs a batch of specs: the thread executor, or the MPI executor on rank 0.
@@ -264,15 +194,7 @@ class Bench {
   std::size_t size() const { return specs_.size(); }
   experiment::SceneCache& scenes() { return scenes_; }
 
-  experiment::RunRecord RunOne(const experiment::RunSpec& spec) {
-    const experiment::SceneEntry& entry = scenes_.Get(spec.scene);
-    experiment::ExecuteOptions options;
-    options.routes = entry.routes;  // one route check per scene, not per run
-    options.stop = StopFlag();      // every run ends within a control step of a signal
-    experiment::RunOutput out = experiment::Execute(entry.scene, spec, options);
-    experiment::Tag(out.record, entry);
-    return out.record;
-  }
+  experiment::RunRecord RunOne(const experiment::RunSpec& spec) { return experiment::RunCached(scenes_, spec, StopFlag()); }
 
   // Called once all groups are added.
   void Seal() {
@@ -300,15 +222,6 @@ class Bench {
   std::vector<experiment::RunRecord> records_;
   experiment::SceneCache scenes_;
 };
-
-std::vector<experiment::RunSpec> Seeds(experiment::RunSpec base, int seeds) {
-  std::vector<experiment::RunSpec> specs;
-  for (int s = 1; s <= seeds; ++s) {
-    base.seed = static_cast<std::uint64_t>(s);
-    specs.push_back(base);
-  }
-  return specs;
-}
 
 }  // namespace
 
@@ -355,12 +268,8 @@ int RunBench(const std::vector<std::string>& args) {
               << options;
     return 0;
   }
-  const bool quick = vm.count("quick") > 0;
-  int seeds = vm["seeds"].as<int>();
-  const int threads = vm["threads"].as<int>();
-  if (seeds < 1 || seeds > 10000) throw po::error("--seeds must be in 1..10000");
-  if (threads < 1 || threads > 256) throw po::error("--threads must be in 1..256");
-  const auto [shard_i, shard_n] = vm.count("shard") ? ParseShard(vm["shard"].as<std::string>()) : std::pair{0, 1};
+  const auto [shard_i, shard_n] = vm.count("shard") ? Checked([&] { return experiment::ParseShard(vm["shard"].as<std::string>()); })
+                                                     : std::pair{0, 1};
   const bool resume = vm.count("resume") > 0;
   if (resume && !vm.count("out")) throw po::error("--resume needs --out DIR (it reads DIR/runs.jsonl)");
   // Started by mpirun: rank 0 leads (files, tables), the other ranks only run specs.
@@ -375,56 +284,40 @@ int RunBench(const std::vector<std::string>& args) {
   const bool use_mpi = false;
 #endif
   const bool lead = !use_mpi || experiment::MpirunRank() == 0;
-  auto configs = SplitList(vm["configs"].as<std::string>());
-  auto planners = SplitList(vm["planners"].as<std::string>());
-  const auto backends = SplitList(vm["backends"].as<std::string>());
-  for (const auto& b : backends)
-    if (std::ranges::find(sim::PlantNames(), b) == sim::PlantNames().end())
-      throw po::error("--backends: unknown backend '" + b + "'" + sim::DidYouMean(b, sim::PlantNames()) +
-                      " (available: " + sim::PlantNameList() + ")");
-  for (const auto& p : planners)
-    if (std::ranges::find(learning::PlannerNames(), p) == learning::PlannerNames().end())
-      throw po::error("--planners: unknown planner '" + p + "'" + sim::DidYouMean(p, learning::PlannerNames()));
-  auto centres = SplitInts("--rbf-centres", vm["rbf-centres"].as<std::string>(), 2, 64);
-  auto chains = SplitInts("--chains", vm["chains"].as<std::string>(), 2, 1000);
-  auto rates = SplitInts("--time-steps", vm["time-steps"].as<std::string>(), 10, 10000);
-  const auto sets = ParseSettingList(vm, "set");
-  auto grid = GridCombinations(ParseSettingList(vm, "grid"));
-  if (vm.count("ablation")) {
-    // The modes set these two; a --set or --grid of them would be silently overridden.
-    for (const char* option : {"set", "grid"})
-      for (const auto& [name, value] : ParseSettingList(vm, option))
-        if (const std::string path = learning::SettingPath(name);
-            path == "value.model_prior.enabled" || path == "trainer.td_learning" || path == "trainer.model_refit")
-          throw po::error("--ablation sets value.model_prior.enabled, trainer.td_learning and trainer.model_refit "
-                          "itself; drop --" +
-                          std::string(option) + " " +
-                          name + "=" + value);
-    grid = WithAblation(grid, SplitList(vm["ablation"].as<std::string>()));
-  }
-  const bool family_mode = vm.count("family") > 0;
-  std::vector<std::string> scene_refs;
-  if (family_mode) {
-    const std::string family = vm["family"].as<std::string>();
-    const int instances = vm["instances"].as<int>();
-    if (instances < 1 || instances > 100000) throw po::error("--instances must be in 1..100000");
-    try {  // NAME or NAME(option=value,...), as in an instance reference
-      scenes::ParseFamilyRef(family + ":" + vm["split"].as<std::string>() + ":0");
-    } catch (const std::invalid_argument& e) {
-      throw po::error(e.what());
-    }
-    for (int k = 0; k < instances; ++k)
-      scene_refs.push_back(family + ":" + vm["split"].as<std::string>() + ":" + std::to_string(k));
-  } else {
-    scene_refs = SplitList(vm["scenes"].as<std::string>());
-  }
-  if (quick) {
-    seeds = std::min(seeds, 2);
-    configs = {"default"};
-    centres = {5, 8};
-    chains = {2, 4};
-    rates = {120};
-  }
+
+  // The sweep as data (experiment/sweep.h): the same model Python's anticipate.sweep uses.
+  experiment::SweepSpec sweep;
+  sweep.quick = vm.count("quick") > 0;
+  sweep.seeds = vm["seeds"].as<int>();
+  sweep.threads = vm["threads"].as<int>();
+  sweep.configs = SplitList(vm["configs"].as<std::string>());
+  sweep.planners = SplitList(vm["planners"].as<std::string>());
+  sweep.backends = SplitList(vm["backends"].as<std::string>());
+  sweep.rbf_centres = SplitInts("--rbf-centres", vm["rbf-centres"].as<std::string>(), 2, 64);
+  sweep.chains = SplitInts("--chains", vm["chains"].as<std::string>(), 2, 1000);
+  sweep.time_steps = SplitInts("--time-steps", vm["time-steps"].as<std::string>(), 10, 10000);
+  sweep.set = ParseSettingList(vm, "set");
+  sweep.grid = ParseSettingList(vm, "grid");
+  if (vm.count("ablation")) sweep.ablation = SplitList(vm["ablation"].as<std::string>());
+  if (vm.count("variant")) sweep.variant = vm["variant"].as<std::string>();
+  sweep.family = vm.count("family") > 0;
+  sweep.scenes = sweep.family ? Checked([&] {
+    return experiment::FamilyInstances(vm["family"].as<std::string>(), vm["split"].as<std::string>(),
+                                       vm["instances"].as<int>());
+  })
+                              : SplitList(vm["scenes"].as<std::string>());
+  // A wall-time ratio means nothing across shards or ranks: only where one process
+  // runs the whole sweep.
+  sweep.thread_scaling = !use_mpi && shard_n == 1;
+  sweep.scaling = !vm.count("no-scaling");
+  if (vm.count("ablation") && sweep.ablation.empty()) throw po::error("--ablation: no modes");
+  Checked([&] {  // the options alone, before any folder or scene (a typo costs nothing)
+    experiment::SweepSpec bare = sweep;
+    bare.scenes.clear();
+    experiment::SceneCache none;
+    return experiment::ExpandSweep(bare, none);
+  });
+
   std::filesystem::path out_dir;
   if (vm.count("out")) {  // checked before any work: a bad folder must not cost a whole benchmark
     out_dir = vm["out"].as<std::string>();
@@ -438,95 +331,12 @@ int RunBench(const std::vector<std::string>& args) {
 
   Bench bench;
   bench.scenes().SetStopFlag(StopFlag());  // a family's route checks take seconds each
-  // Load (and check) every scene first: a bad file or setting fails before any run.
-  for (const auto& ref : scene_refs) {
-    ThrowIfStopped();  // loading a family instance checks its routes: a stop must not wait for all
-    const auto& scene = *bench.scenes().Get(ref).scene;
-    for (const auto& c : configs) {
-      experiment::RunSpec probe;
-      probe.scene = ref;
-      probe.config = c;
-      probe.overrides = sets;
-      for (const auto& [overrides, label] : grid) {
-        auto p = probe;
-        p.overrides.insert(p.overrides.end(), overrides.begin(), overrides.end());
-        try {
-          experiment::ResolveConfig(scene, p);
-        } catch (const std::invalid_argument& e) {
-          throw po::error(e.what());
-        }
-      }
-    }
-  }
-
-  for (const auto& ref : scene_refs) {
-    const auto& scene = *bench.scenes().Get(ref).scene;
-    for (const auto& backend : backends) {
-      if (sim::PlantNeedsWorld(backend) && !scene.world.present) continue;
-      for (const auto& config : configs)
-        for (const auto& planner : planners)
-          for (const auto& [overrides, label] : grid) {
-            experiment::RunSpec base;
-            base.scene = ref;
-            base.backend = backend;
-            base.config = config;
-            base.overrides = sets;
-            base.overrides.emplace_back("planner", planner);
-            base.overrides.insert(base.overrides.end(), overrides.begin(), overrides.end());
-            if (quick) base.overrides.emplace_back("max_iterations", "4");
-            const std::string name = vm.count("variant") ? vm["variant"].as<std::string>() : "";
-            base.variant = name.empty() && label.empty() ? "-" : name + (name.empty() || label.empty() ? "" : ",") + label;
-            bench.Add(Seeds(base, seeds), threads, scene.name + " " + backend + " " + config + " " + planner);
-          }
-    }
-  }
-
-  // The same seeds on one thread and on `threads`: only where one process runs the
-  // whole sweep (a wall-time ratio means nothing across shards or ranks).
-  const bool thread_scaling = !family_mode && threads > 1 && !scene_refs.empty() && !use_mpi && shard_n == 1;
-  if (thread_scaling) {
-    const auto& scene = *bench.scenes().Get(scene_refs.front()).scene;
-    experiment::RunSpec base;
-    base.scene = scene_refs.front();
-    base.backend = scene.world.present ? "bullet" : "analytic";
-    base.overrides = sets;
-    const int n = std::max(seeds, 2 * threads);
-    base.variant = "threads=1";
-    bench.Add(Seeds(base, n), 1, "threads=1", true);
-    base.variant = "threads=" + std::to_string(threads);
-    bench.Add(Seeds(base, n), threads, base.variant, true);
-  }
-  if (!family_mode && !vm.count("no-scaling") && !scene_refs.empty()) {
-    // How time per solved task grows. For centres and time steps TD trials are forced
-    // (early_stopping off) so that the learner's own cost shows.
-    experiment::RunSpec base;
-    base.scene = scene_refs.front();
-    base.backend = "analytic";
-    base.overrides = sets;
-    base.overrides.emplace_back("early_stopping", "false");
-    if (quick) base.overrides.emplace_back("max_iterations", "4");
-    for (int c : centres) {
-      auto spec = base;
-      spec.overrides.emplace_back("rbf_centres", std::to_string(c));
-      spec.variant = "centres=" + std::to_string(c);
-      bench.Add(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
-    }
-    for (int r : rates) {
-      auto spec = base;
-      spec.overrides.emplace_back("time_step", Shortest(1.0 / r));
-      spec.variant = "dt=1/" + std::to_string(r);
-      bench.Add(Seeds(spec, std::min(seeds, 5)), threads, spec.variant);
-    }
-    for (int n : chains) {
-      experiment::RunSpec spec;
-      spec.scene = "chain" + std::to_string(n);  // as shipped: the chain's cost, not TD's
-      spec.backend = "analytic";
-      spec.overrides = sets;
-      spec.overrides.emplace_back("max_iterations", "3");
-      spec.variant = "locations=" + std::to_string(n);
-      bench.Add(Seeds(spec, std::min(seeds, 3)), threads, spec.variant);
-    }
-  }
+  // Loads (and checks) every scene first: a bad file or setting fails before any run.
+  for (auto& group : Checked([&] { return experiment::ExpandSweep(sweep, bench.scenes(), ThrowIfStopped); }))
+    bench.Add(group.specs, group.threads, group.label, group.alone);
+  const bool family_mode = sweep.family;
+  const int threads = sweep.threads;
+  const bool thread_scaling = !family_mode && threads > 1 && !sweep.scenes.empty() && sweep.thread_scaling;
   bench.Seal();
   bench.Shard(shard_i, shard_n);
 

@@ -16,7 +16,16 @@ namespace anticipate::experiment {
 
 namespace {
 
-const char* const kModes[] = {"model only", "model + refit", "model + TD", "learning only", "both"};
+// The modes' titles, in table order (AblationModes: each mode spelt once).
+const std::vector<const char*>& Titles() {
+  static const std::vector<const char*> titles = [] {
+    std::vector<const char*> out;
+    for (const AblationMode& m : AblationModes()) out.push_back(m.title);
+    return out;
+  }();
+  return titles;
+}
+
 
 // A setting as recorded: a JSON bool, or the text of one, at its place in the tree
 // (`path`, "/value/model_prior/enabled") or, in records from before the settings
@@ -75,14 +84,29 @@ std::string PairCell(const json& row, const char* name) {
 
 }  // namespace
 
+const std::vector<AblationMode>& AblationModes() {
+  static const std::vector<AblationMode> modes = {{"model-only", "model only", "true", "false", "false"},
+                                                  {"model+refit", "model + refit", "true", "false", "true"},
+                                                  {"model+td", "model + TD", "true", "true", "false"},
+                                                  {"learning-only", "learning only", "false", "true", "false"},
+                                                  {"both", "both", "true", "true", "true"}};
+  return modes;
+}
+
+const std::vector<std::string>& DefaultAblationModes() {
+  static const std::vector<std::string> modes = {"model-only", "learning-only", "both"};
+  return modes;
+}
+
 std::string LearningMode(const json& config) {
   const bool prior = Flag(config, "/value/model_prior/enabled", "model_prior", false),
              td = Flag(config, "/trainer/td_learning", "td_learning", true),
              refit = Flag(config, "/trainer/model_refit", "model_refit", false);  // records before model_refit: none
-  if (prior && td) return refit ? "both" : "model + TD";
-  if (prior) return refit ? "model + refit" : "model only";
-  if (td) return refit ? "learning + refit" : "learning only";
-  return "neither";
+  const auto on = [](const char* text) { return std::string(text) == "true"; };
+  for (const AblationMode& m : AblationModes())
+    if (on(m.model_prior) == prior && on(m.td_learning) == td && on(m.model_refit) == refit) return m.title;
+  // Left out of the table: learning with the refit, and neither.
+  return td ? "learning + refit" : "neither";
 }
 
 std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
@@ -121,13 +145,13 @@ std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
   for (const auto& key : order) {
     const Group& g = groups[key];
     int present = 0;
-    for (const char* m : kModes) present += g.modes.count(m) ? 1 : 0;
+    for (const char* m : Titles()) present += g.modes.count(m) ? 1 : 0;
     if (present < 2) continue;
     const auto& [name, split, backend, config, planner, variant] = key;
     json row = {{"name", name}, {"split", split},     {"backend", backend},
                 {"config", config}, {"planner", planner}, {"variant", variant}};
     json modes = json::object();
-    for (const char* m : kModes) {
+    for (const char* m : Titles()) {
       const auto it = g.modes.find(m);
       if (it == g.modes.end()) {
         modes[m] = nullptr;
@@ -160,7 +184,7 @@ std::vector<json> AblationRows(const std::vector<RunRecord>& records) {
     // "both" against each other mode, run by run: what adding the other half gains.
     json paired = json::object();
     const auto both = g.solved.find("both");
-    for (const char* other : kModes) {
+    for (const char* other : Titles()) {
       if (std::string(other) == "both") continue;
       int pairs = 0, gained = 0, lost = 0;
       const auto o = g.solved.find(other);
@@ -189,20 +213,20 @@ void PrintAblation(std::ostream& out, const std::vector<json>& rows) {
     if (row["variant"] != "-") out << ", " << row["variant"].get<std::string>();
     out << ":";
     const char* sep = " ";
-    for (const char* m : kModes)
+    for (const char* m : Titles())
       if (!row["modes"][m].is_null()) {
         out << sep << m << " " << ModeCell(row["modes"][m]);
         sep = ", ";
       }
     out << "; both vs";
     sep = " ";
-    for (const char* m : kModes)
+    for (const char* m : Titles())
       if (std::string(m) != "both" && !row["modes"][m].is_null()) {
         out << sep << m << " " << PairCell(row, m);
         sep = ", ";
       }
     out << " runs (gained, lost)\n";
-    for (const char* m : kModes) {
+    for (const char* m : Titles()) {
       const json& mode = row["modes"][m];
       if (mode.is_null()) continue;
       if (mode["errors"].get<int>() > 0)
@@ -226,11 +250,11 @@ std::string AblationMarkdown(const std::vector<json>& rows) {
       << row["backend"].get<std::string>() << " | " << row["config"].get<std::string>() << " | "
       << row["planner"].get<std::string>() << (row["variant"] != "-" ? " " + row["variant"].get<std::string>() : "")
       << " |";
-    for (const char* mode : kModes) o << " " << ModeCell(m[mode]) << " |";
-    for (const char* mode : kModes)
+    for (const char* mode : Titles()) o << " " << ModeCell(m[mode]) << " |";
+    for (const char* mode : Titles())
       if (std::string(mode) != "both") o << " " << PairCell(row, mode) << " |";
     const char* sep = " ";
-    for (const char* mode : kModes) {
+    for (const char* mode : Titles()) {
       o << sep << CostCell(m[mode]);
       sep = "; ";
     }

@@ -17,6 +17,21 @@
 
 namespace anticipate::experiment {
 
+// One way of learning, for `--ablation`: `id` is how a sweep names it (bench
+// --ablation model-only,...), `title` how the tables and LearningMode() name it, and
+// the three switches what every run of the mode sets.
+struct AblationMode {
+  const char* id;
+  const char* title;
+  const char* model_prior;  // value.model_prior.enabled
+  const char* td_learning;  // trainer.td_learning
+  const char* model_refit;  // trainer.model_refit
+};
+// In table order: model only, model + refit, model + TD, learning only, both.
+const std::vector<AblationMode>& AblationModes();
+// The modes `--ablation` runs when it names none.
+const std::vector<std::string>& DefaultAblationModes();
+
 // The learning mode, as the resolved settings say: in table order "model only",
 // "model + refit", "model + TD", "learning only", "both"; or, left out of the table,
 // "learning + refit" and "neither" (no model prior and no TD learning).

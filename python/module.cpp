@@ -12,11 +12,17 @@
 #include <condition_variable>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <filesystem>
 #include <mutex>
 #include <thread>
 
+#include "experiment/ablation.h"
+#include "experiment/aggregate.h"
 #include "experiment/execute.h"
+#include "experiment/executor.h"
+#include "experiment/family_report.h"
+#include "experiment/sweep.h"
 #include "python/env.h"
 #include "python/vector_env.h"
 #include "render/png.h"
@@ -194,6 +200,55 @@ EnvOptions MakeEnvOptions(const std::string& backend, int location, int transiti
   o.width = width;
   o.height = height;
   return o;
+}
+
+
+// Runs `work` on a thread of its own while this one (Python runs signal handlers on
+// the main thread only) takes the GIL every 50 ms for PyErr_CheckSignals and sets
+// `stop` on a KeyboardInterrupt, which stays set on this thread. Called with the GIL
+// held; other Python threads run meanwhile. Returns what `work` threw.
+std::exception_ptr RunStoppable(std::atomic<bool>& stop, const std::function<void()>& work) {
+  std::exception_ptr failure;
+  py::gil_scoped_release release;
+  std::mutex mutex;
+  std::condition_variable finished_changed;
+  bool finished = false;
+  std::thread worker([&] {
+    try {
+      work();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    finished = true;
+    finished_changed.notify_all();
+  });
+  for (;;) {
+    std::unique_lock<std::mutex> lock(mutex);
+    if (finished_changed.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) break;
+    lock.unlock();
+    if (stop) continue;
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) stop = true;
+  }
+  worker.join();
+  return failure;
+}
+
+// Rethrows what RunStoppable's work threw: a stop as the callback's exception (when
+// one stopped it) or KeyboardInterrupt; anything else as itself. A signal that came as
+// the work finished is raised too.
+void RaiseFailure(const std::exception_ptr& failure, const std::exception_ptr& callback_error) {
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const sim::Stopped&) {
+      if (callback_error) std::rethrow_exception(callback_error);
+      if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
+      throw py::error_already_set();
+    }
+  }
+  if (PyErr_Occurred()) throw py::error_already_set();
 }
 
 }  // namespace
@@ -424,68 +479,37 @@ PYBIND11_MODULE(_anticipate, m) {
           // PyErr_CheckSignals and sets the run's stop flag on a KeyboardInterrupt.
           // `progress` is called after each trial; an exception from it stops the run too.
           std::atomic<bool> stop{false};
-          std::exception_ptr failure, callback_error;
+          std::exception_ptr callback_error;
           const auto& sga = scene.scene->sga;
-          {
-            py::gil_scoped_release release;  // other Python threads run while this one solves
-            std::mutex mutex;
-            std::condition_variable finished_changed;
-            bool finished = false;
-            std::thread worker([&] {
-              try {
-                experiment::ResolveConfig(*scene.scene, spec);  // a bad config or setting: ValueError before any work
-                const auto start = std::chrono::steady_clock::now();
-                experiment::ExecuteOptions options;
-                options.trial_threads = threads;  // a resource: the same result for any number
-                options.stop = &stop;
-                if (!progress.is_none())
-                  options.on_progress = [&](const learning::RunProgress& p) {
-                    if (stop) return;
-                    py::gil_scoped_acquire acquire;
-                    try {
-                      progress(py::dict(py::arg("iteration") = p.iteration, py::arg("max_iterations") = p.max_iterations,
-                                        py::arg("subtask") = p.subtask, py::arg("subtasks") = p.subtasks,
-                                        py::arg("edge") = sga.states[sga.edges[p.edge].from].name + " -> " +
-                                                          sga.states[sga.edges[p.edge].to].name,
-                                        py::arg("trials") = p.trials, py::arg("steps") = p.steps,
-                                        py::arg("sim_seconds") = p.sim_seconds));
-                    } catch (py::error_already_set&) {
-                      callback_error = std::current_exception();
-                      stop = true;
-                    }
-                  };
-                experiment::RunOutput output = experiment::Execute(scene.scene, spec, options);
-                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                summary = experiment::SummaryJson(output, wall).dump();
-                trajectory = output.result().trajectory;
-                trace = std::move(output.trace_text);
-              } catch (...) {
-                failure = std::current_exception();
-              }
-              std::lock_guard<std::mutex> lock(mutex);
-              finished = true;
-              finished_changed.notify_all();
-            });
-            for (;;) {
-              std::unique_lock<std::mutex> lock(mutex);
-              if (finished_changed.wait_for(lock, std::chrono::milliseconds(50), [&] { return finished; })) break;
-              lock.unlock();
-              if (stop) continue;
-              py::gil_scoped_acquire acquire;
-              if (PyErr_CheckSignals() != 0) stop = true;  // the KeyboardInterrupt stays set on this thread
-            }
-            worker.join();
-          }
-          if (failure) {
-            try {
-              std::rethrow_exception(failure);
-            } catch (const sim::Stopped&) {
-              if (callback_error) std::rethrow_exception(callback_error);
-              if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
-              throw py::error_already_set();
-            }
-          }
-          if (PyErr_Occurred()) throw py::error_already_set();  // a signal as the run finished
+          const std::exception_ptr failure = RunStoppable(stop, [&] {
+            experiment::ResolveConfig(*scene.scene, spec);  // a bad config or setting: ValueError before any work
+            const auto start = std::chrono::steady_clock::now();
+            experiment::ExecuteOptions options;
+            options.trial_threads = threads;  // a resource: the same result for any number
+            options.stop = &stop;
+            if (!progress.is_none())
+              options.on_progress = [&](const learning::RunProgress& p) {
+                if (stop) return;
+                py::gil_scoped_acquire acquire;
+                try {
+                  progress(py::dict(py::arg("iteration") = p.iteration, py::arg("max_iterations") = p.max_iterations,
+                                    py::arg("subtask") = p.subtask, py::arg("subtasks") = p.subtasks,
+                                    py::arg("edge") = sga.states[sga.edges[p.edge].from].name + " -> " +
+                                                      sga.states[sga.edges[p.edge].to].name,
+                                    py::arg("trials") = p.trials, py::arg("steps") = p.steps,
+                                    py::arg("sim_seconds") = p.sim_seconds));
+                } catch (py::error_already_set&) {
+                  callback_error = std::current_exception();
+                  stop = true;
+                }
+              };
+            experiment::RunOutput output = experiment::Execute(scene.scene, spec, options);
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            summary = experiment::SummaryJson(output, wall).dump();
+            trajectory = output.result().trajectory;
+            trace = std::move(output.trace_text);
+          });
+          RaiseFailure(failure, callback_error);
           const auto& ha = scene.scene->automaton;
           py::array_t<double> t(static_cast<py::ssize_t>(trajectory.size()));
           py::array_t<std::int64_t> location(static_cast<py::ssize_t>(trajectory.size()));
@@ -500,6 +524,47 @@ PYBIND11_MODULE(_anticipate, m) {
         },
         py::arg("scene"), py::arg("seed"), py::arg("backend"), py::arg("config"), py::arg("overrides"),
         py::arg("threads") = 1, py::arg("progress") = py::none());
+
+  m.def("_sweep", [](const std::string& spec_text, bool run) {
+          // SweepError (an invalid_argument) and SceneError become ValueError.
+          const experiment::SweepSpec spec = experiment::SweepSpecFromJson(nlohmann::json::parse(spec_text));
+          std::atomic<bool> stop{false};
+          experiment::SceneCache scenes;
+          scenes.SetStopFlag(&stop);  // a family's route checks take seconds each
+          nlohmann::json out;
+          RaiseFailure(RunStoppable(stop, [&] {
+                         const auto groups = experiment::ExpandSweep(spec, scenes, [&] {
+                           if (stop) throw sim::Stopped();
+                         });
+                         out["groups"] = nlohmann::json::array();
+                         for (const auto& g : groups) {
+                           nlohmann::json specs = nlohmann::json::array();
+                           for (const auto& s : g.specs) specs.push_back(experiment::ToJson(s));
+                           out["groups"].push_back({{"label", g.label}, {"threads", g.threads}, {"alone", g.alone},
+                                                    {"specs", specs}});
+                         }
+                         if (!run) return;
+                         std::vector<experiment::RunRecord> records;
+                         for (const auto& g : groups) {  // each group a batch, as bench runs a group alone
+                           std::vector<experiment::RunRecord> batch(g.specs.size());
+                           experiment::ThreadExecutor(g.threads).Run(
+                               g.specs, [&](const experiment::RunSpec& s) { return experiment::RunCached(scenes, s, &stop); },
+                               [&](const experiment::RunRecord& r) { batch.at(static_cast<std::size_t>(r.index)) = r; });
+                           for (auto& r : batch) {
+                             r.index = static_cast<int>(records.size());
+                             records.push_back(std::move(r));
+                           }
+                         }
+                         out["records"] = nlohmann::json::array();
+                         for (const auto& r : records) out["records"].push_back(experiment::ToJson(r));
+                         out["rows"] = experiment::AggregateRows(records);
+                         out["ablation"] = experiment::AblationRows(records);
+                         if (spec.family) out["families"] = experiment::FamilyRows(records);
+                       }),
+                       nullptr);
+          return out.dump();
+        },
+        py::arg("spec"), py::arg("run") = true);
 
   m.def("_plant_step_rate", [](const SceneHandle& scene, const std::string& backend, double time_step, long steps) {
           py::gil_scoped_release release;

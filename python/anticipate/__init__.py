@@ -66,3 +66,34 @@ def solve(scene, seed=1, backend="bullet", set=None, config="default", trace=Fal
                                                        progress)
     summary = _json.loads(summary)
     return (summary, trajectory, trace_text) if trace else (summary, trajectory)
+
+
+def sweep(scenes=None, family=None, split="test", instances=50, backends=("bullet", "analytic"),
+          configs=("default", "paper"), planners=("value_iteration", "random", "dirl"), set=None, grid=None,
+          ablation=None, variant="", seeds=20, threads=1, quick=False, scaling=False, run=True):
+    """Runs a sweep as `anticipate bench` does, from the same model (experiment/sweep.h):
+    scenes (paths, shipped names, family instances) or family=NAME with `split` and
+    `instances`, x backends x configs x planners x every combination of `grid`
+    ({"rbf_centres": [5, 8]}) x the `ablation` modes (True: model-only, learning-only,
+    both; or a list of model-only, model+refit, model+td, learning-only, both), seeds
+    1..N each, `set` ({"trials": 20}) on every run. `scaling`: the scaling groups too
+    (off by default, unlike the CLI). Returns a dict: "groups" (each group's label and
+    run specs, in sweep order) and, with run=True, "records" (one per run, as in
+    runs.jsonl), "rows" (the bench table), "ablation" (its table's rows) and, for a
+    family, "families". The same spec gives the same specs and trace hashes as the CLI.
+    Bad options raise ValueError; Ctrl-C raises KeyboardInterrupt within a control step."""
+    spec = {"backends": list(backends), "configs": list(configs), "planners": list(planners), "seeds": int(seeds),
+            "threads": int(threads), "quick": bool(quick), "scaling": bool(scaling),
+            "thread_scaling": bool(scaling), "variant": str(variant)}
+    if family is not None:
+        spec["family"] = {"name": str(family), "split": str(split), "instances": int(instances)}
+    if scenes is not None:
+        spec["scenes"] = [str(s) for s in ([scenes] if isinstance(scenes, str) else scenes)]
+    if set:
+        spec["set"] = [[str(k), _setting_text(k, v)] for k, v in dict(set).items()]
+    if grid:
+        spec["grid"] = [[str(k), ",".join(_setting_text(k, v) for v in (vs if isinstance(vs, (list, tuple)) else [vs]))]
+                        for k, vs in dict(grid).items()]
+    if ablation:
+        spec["ablation"] = True if ablation is True else [str(m) for m in ablation]
+    return _json.loads(_anticipate._sweep(_json.dumps(spec), bool(run)))
