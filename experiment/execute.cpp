@@ -72,6 +72,7 @@ std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning
       subtasks.back()["restored"] = sub.restored;
       subtasks.back()["input_scale"] = sub.input_scale;
       subtasks.back()["refits"] = sub.refits;
+      subtasks.back()["held_drift"] = sub.held_drift;
       subtasks.back()["curve"] = curve;
     }
     line["subtasks"] = subtasks;

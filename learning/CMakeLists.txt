@@ -19,6 +19,7 @@ add_library(anticipate_learning
   sequence_lp.cpp
   receding_plan.cpp
   route_feasibility.cpp
+  location_models.cpp
   run.cpp)
 find_package(Threads REQUIRED)  # parallel_batches: a batch's trials on std::threads
 target_link_libraries(anticipate_learning PUBLIC anticipate_sim PRIVATE Threads::Threads)

@@ -10,40 +10,20 @@
 namespace anticipate::learning {
 
 InputResponseFit::InputResponseFit(const sim::Location& location, const Vector& limits, double scale,
-                                   const Vector& target, const Vector& tolerance)
+                                   const WatchedRows& rows)
     : location_(location),
       limits_(limits),
+      rows_(rows.a),
+      held_(rows.held),
       threshold_(0.2 * scale * limits),
       pinv_b_(location.B.completeOrthogonalDecomposition().pseudoInverse()),
       gain_(Vector::Zero(location.B.cols())),
       vv_(Matrix::Zero(location.B.cols(), location.B.cols())) {
-  for (const auto& c : location.invariant_constraints) {
-    rows_.push_back(c.a);
-    lo_.push_back(c.lo);
-    hi_.push_back(c.hi);
-  }
-  const int n = static_cast<int>(location.A.rows());
-  if (target.size() == n && tolerance.size() == n)
-    for (int d = 0; d < n; ++d) {
-      rows_.push_back(Vector::Unit(n, d));
-      lo_.push_back(target[d] - tolerance[d]);
-      hi_.push_back(target[d] + tolerance[d]);
-    }
-  const Matrix basis = ReachableBasis(location);
-  for (std::size_t k = 0; k < rows_.size(); ++k)
-    if (HeldConstant(basis, rows_[k])) held_.push_back(static_cast<int>(k));
   y_.assign(rows_.size(), 0.0);
-  moved_.assign(rows_.size(), 0.0);
-  toward_.assign(rows_.size(), 0.0);
   vy_.assign(rows_.size(), Vector::Zero(location.B.cols()));
 }
 
 void InputResponseFit::Add(const Vector& x, const Vector& u, const Vector& next, double dt) {
-  if (!started_) {
-    start_.resize(rows_.size());
-    for (std::size_t k = 0; k < rows_.size(); ++k) start_[k] = rows_[k].dot(x);
-    started_ = true;
-  }
   const Vector step = next - x;
   const Vector v = pinv_b_ * (step / dt - location_.A * x - location_.c);
   if (!v.allFinite() || !step.allFinite()) return;  // a diverged plant teaches nothing about its drive
@@ -59,25 +39,24 @@ void InputResponseFit::Add(const Vector& x, const Vector& u, const Vector& next,
   for (int k : held_) {
     const double y = y_[k] += rows_[k].dot(step);
     vy_[k] += v * y;
-    if (std::abs(y) > moved_[k]) {
-      moved_[k] = std::abs(y);
-      toward_[k] = y;
-    }
   }
   ++samples_;
 }
 
-InputResponse InputResponseFit::Result() const {
+InputResponse InputResponseFit::Result(const HeldRowMeter& meter) const {
   InputResponse r;
   r.gain = gain_;
-  r.moved = moved_;
+  // How far each held row moved: the trial's one measurement (HeldRowMeter's rule).
+  r.moved = meter.Moved();
   r.sensitivity.assign(rows_.size(), Vector());
   r.room.assign(rows_.size(), 0.0);
   // The room on the side the row moved toward (either side's nearer one if it did
   // not move): an entry off the slab's centre has more room one way than the other.
-  for (std::size_t k = 0; k < rows_.size() && started_; ++k) {
-    const double up = hi_[k] - start_[k], down = start_[k] - lo_[k];
-    r.room[k] = std::max(0.0, toward_[k] > 0 ? up : toward_[k] < 0 ? down : std::min(up, down));
+  const WatchedRows& rows = meter.rows();
+  for (std::size_t k = 0; k < rows_.size() && meter.Started(); ++k) {
+    const double start = meter.Start()[k], toward = meter.Toward()[k];
+    const double up = rows.hi[k] - start, down = start - rows.lo[k];
+    r.room[k] = std::max(0.0, toward > 0 ? up : toward < 0 ? down : std::min(up, down));
   }
   if (samples_ == 0) return r;
   // Least squares K = pinv(sum v v') sum v y: an input the trial never used gets no

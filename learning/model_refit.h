@@ -20,6 +20,7 @@
 // combination's room in its invariant slab (the same factor 2 as measured_margins).
 #include <vector>
 
+#include "learning/location_models.h"
 #include "sim/hybrid_automaton.h"
 
 namespace anticipate::learning {
@@ -39,10 +40,10 @@ struct InputResponse {
   // side the row moved toward (hi - a.x(0) or a.x(0) - lo); for a coordinate the slab
   // is the goal's window, target +- tolerance (a.x's units).
   std::vector<double> room;
-  // Per row: the largest |a.x - a.x(0)| over the trial's accepted steps (a.x's units). Only a row that
-  // moved past its room is refit from: a held row that stayed inside did not fail the
-  // trial, and what it moved may have nothing to do with the drive (a released ball
-  // rolling on).
+  // Per row: how far it moved, by the trial's one measurement (HeldRowMeter: the
+  // largest |a.x - a.x(0)|; a.x's units). Only a row that moved past its room is refit
+  // from: a held row that stayed inside did not fail the trial, and what it moved may
+  // have nothing to do with the drive (a released ball rolling on).
   std::vector<double> moved;
 };
 
@@ -51,32 +52,27 @@ struct InputResponse {
 inline constexpr double kMaxRealisedGain = 20;
 
 // Accumulates one trial's transitions in `location` (the model's A, B, c; inputs
-// bounded by `limits` times `scale`) into the fit above; the coordinate rows only with
-// a `target` and `tolerance` (state units; empty: none).
+// bounded by `limits` times `scale`) into the fit above, for the `rows` the trial's
+// HeldRowMeter watches (location_models.h; the coordinate rows only with a goal).
 class InputResponseFit {
  public:
-  InputResponseFit(const sim::Location& location, const Vector& limits, double scale, const Vector& target = {},
-                   const Vector& tolerance = {});
+  InputResponseFit(const sim::Location& location, const Vector& limits, double scale, const WatchedRows& rows);
   // One control step of dt seconds from x with input u to next.
   void Add(const Vector& x, const Vector& u, const Vector& next, double dt);
-  InputResponse Result() const;
+  // The fit, with how far each row moved and its room from `meter` (the same trial's).
+  InputResponse Result(const HeldRowMeter& meter) const;
 
  private:
   const sim::Location& location_;
   Vector limits_;
   std::vector<Vector> rows_;  // a of every row: constraints, then coordinates
-  std::vector<double> lo_, hi_;  // a constraint row's slab; a coordinate row's goal window
+  std::vector<int> held_;     // rows a.x the model holds constant
   Vector threshold_;  // |u_j| at least this to measure G_j
   Matrix pinv_b_;
-  std::vector<int> held_;  // rows a.x the model holds constant
-  std::vector<double> start_;   // a.x at the first step
-  std::vector<double> y_;       // a.x - a.x(0), summed over accepted steps
-  std::vector<double> toward_;  // y where |y| was largest (its sign: the side moved toward)
-  bool started_ = false;
+  std::vector<double> y_;  // a.x - a.x(0), summed over accepted steps (the regression's data)
   Vector gain_;
   Matrix vv_;               // sum v v'
   std::vector<Vector> vy_;  // per held row: sum v (a.x - a.x(0))
-  std::vector<double> moved_;
   long samples_ = 0;
 };
 

@@ -62,10 +62,11 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
   if (!plant_) throw std::invalid_argument("Run: no plant");
   upper_ = MakeUpperLayer(config_.upper.planner);
   subgoals_ = MakeSubgoalPolicy(config_.subgoals.policy, *automaton_, *sga_, config_);
+  models_ = std::make_unique<LocationModels>(*automaton_);
+  subgoals_->UseLocationModels(models_.get());
   steps_before_ = plant_->Steps();
   done_ = config_.budget.max_iterations <= 0;
   failures_.assign(sga_->edges.size(), 0);
-  input_scales_.assign(automaton_->locations.size(), 1.0);
   if ((config_.upper.routes == "model_feasible")) {
     // Which routes the model can realise at all, before any trial: a task none of
     // whose routes it can ends here, honestly, instead of spending its budget.
@@ -187,8 +188,7 @@ const IterationRecord& Run::Iterate() {
     }
     // What any subtask in this location refit of the drive holds for every one there
     // (TrainSubtask refits from its greedy rollouts, the last of which the execution repeats).
-    double& location_scale = input_scales_[e.location];
-    value.SetInputScale(std::min(value.InputScale(), location_scale));
+    value.SetInputScale(std::min(value.InputScale(), models_->InputScale(e.location)));
     int trial_index = 0;
     TrialObserver observer;
     if (on_trial_)
@@ -251,9 +251,10 @@ const IterationRecord& Run::Iterate() {
     }
     sub.input_scale = value.InputScale();
     sub.refits = training.refits;
-    location_scale = std::min(location_scale, value.InputScale());
-    subgoals_->Observe(e.location, training.rollout.constant_drift);
-    subgoals_->Observe(e.location, run.constant_drift);
+    models_->CutInputScale(e.location, value.InputScale());
+    models_->ObserveDrift(e.location, training.rollout.constant_drift);
+    models_->ObserveDrift(e.location, run.constant_drift);
+    sub.held_drift = models_->HeldDrift()[e.location];
     budget_.Charge(run.seconds);
     t += run.seconds;
     sub.trials = training.trials;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "learning/learner_config.h"
+#include "learning/location_models.h"
 #include "learning/outcomes.h"
 #include "learning/route_feasibility.h"
 #include "learning/subgoal_automaton.h"
@@ -55,6 +56,9 @@ struct SubtaskRecord {
   bool restored = false;             // keep_best put back earlier weights
   double input_scale = 1;            // model_refit: Eq. 7's bound scale the execution ran with
   int refits = 0;                    // model_refit: greedy rollouts and the execution of this subtask that cut it
+  // The location's held-row drift measured so far, this subtask's included
+  // (LocationModels::HeldDrift: per invariant constraint, its units; empty: none yet).
+  std::vector<double> held_drift;
 };
 
 struct IterationRecord {
@@ -189,7 +193,9 @@ class Run {
   std::vector<bool> tried_;      // executed at least once
   std::vector<bool> failed_;     // the last execution missed its subgoal
   std::vector<int> failures_;    // consecutive failed executions (config.upper.repeated_failures)
-  std::vector<double> input_scales_;  // per location: the bound scale model_refit left it (1: none)
+  // What the run learned of each location's plant (the refit's bound scale, the held-row
+  // drift): one owner, consulted by each new subtask's V and by the subgoal policy.
+  std::unique_ptr<LocationModels> models_;
   std::vector<Vector> entries_;  // entry state of the last execution
   // config.upper.routes = model_feasible: the SGA sequences the linear model can realise, how often
   // each failed, and the rewards it last failed under (not planned again unchanged).

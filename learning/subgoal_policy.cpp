@@ -161,6 +161,7 @@ class SequencePolicy : public ReachablePolicy {
   // The whole sequence's plan from the task's entry: every target set ahead, so that
   // Eq. 9's V_next below already aims at this sequence.
   void BeginSequence(const std::vector<int>& edges, const Vector& entry, ValueStore& values, sim::Rng& rng) override {
+    SyncMeasured();
     edges_ = edges;
     const SequenceLpResult* known = KnownPlan(edges, entry);
     if (known) plan_.Adopt(StepsOf(edges), entry, *known);
@@ -171,6 +172,7 @@ class SequencePolicy : public ReachablePolicy {
 
   SubgoalDecision Choose(const std::vector<int>& edges, int index, const Vector& entry, ValueStore& values,
                          sim::Rng& rng) override {
+    SyncMeasured();
     SubgoalDecision d;
     if (edges != edges_) {  // no BeginSequence for these edges: nothing planned yet
       edges_ = edges;
@@ -238,20 +240,18 @@ class SequencePolicy : public ReachablePolicy {
       route_of_.emplace(routes_->feasible_routes[r].sequence, static_cast<int>(r));
   }
 
-  void Observe(int location, const std::vector<double>& constant_drift) override {
-    if (!config_.subgoals.sequence.measured_margins) return;
-    auto& measured = options_.invariant_deviation;
-    if (measured.size() < ha_.locations.size()) measured.resize(ha_.locations.size());
-    auto& here = measured[location];
-    if (here.size() < constant_drift.size()) here.resize(constant_drift.size(), 0.0);
-    for (std::size_t k = 0; k < constant_drift.size(); ++k)
-      if (constant_drift[k] > here[k]) {
-        here[k] = constant_drift[k];
-        plan_.OptionsChanged();
-      }
-  }
+  void UseLocationModels(const LocationModels* models) override { models_ = models; }
 
  private:
+  // The LP's margins from what the run measured (measured_margins), and no plan solved
+  // before reused as it stands once they grew.
+  void SyncMeasured() {
+    if (!models_ || !config_.subgoals.sequence.measured_margins || models_->DriftVersion() == drift_seen_) return;
+    drift_seen_ = models_->DriftVersion();
+    options_.invariant_deviation = models_->HeldDrift();
+    plan_.OptionsChanged();
+  }
+
   // The LP with the measured margins; where they leave no plan, without them (a margin
   // the guard cannot give is a preference, not a reason to give up the route).
   SequenceLpResult Plan(const std::vector<SequenceStep>& steps, const Vector& entry,
@@ -285,6 +285,8 @@ class SequencePolicy : public ReachablePolicy {
   }
 
   SequenceLpOptions options_;
+  const LocationModels* models_ = nullptr;  // the run's (UseLocationModels)
+  long drift_seen_ = 0;                     // models_->DriftVersion() options_ holds
   RecedingPlan plan_;       // the sequence LP of edges_, from each actual entry
   std::vector<int> edges_;  // the sequence plan_ plans
   std::shared_ptr<const FeasibilityReport> routes_;  // the run's route check, if any

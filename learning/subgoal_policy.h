@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "learning/learner_config.h"
+#include "learning/location_models.h"
 #include "learning/route_feasibility.h"
 #include "learning/subgoal_automaton.h"
 #include "learning/td_learner.h"
@@ -55,9 +56,9 @@ class SubgoalPolicy {
   // run's route check found them (config.upper.routes = model_feasible). A policy may take a route's
   // plan from there rather than solve the same LP again.
   virtual void KnowRoutes(std::shared_ptr<const FeasibilityReport> /*routes*/) {}
-  // What a subtask in `location` measured (TrialResult::constant_drift: how far the
-  // plant moved what the model holds constant). A policy may size margins by it.
-  virtual void Observe(int /*location*/, const std::vector<double>& /*constant_drift*/) {}
+  // What the run has learned of each location's plant (not owned; the Run's, which
+  // outlives the policy): a policy may size margins by the measured held-row drift.
+  virtual void UseLocationModels(const LocationModels* /*models*/) {}
   // A stop request (not owned; Run::SetStopFlag): a policy that solves LPs passes it to
   // them (SequenceLpOptions::stop), so that a choice taking seconds ends at a stop.
   virtual void SetStopFlag(const std::atomic<bool>* /*stop*/) {}

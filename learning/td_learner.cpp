@@ -63,27 +63,19 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   double td_sum = 0;
   double v_prev = 0;  // the learned part of V at the state before the step
   Vector gradient;
-  // Constraints the model holds constant here (a orthogonal to what the location can
-  // move): how far the plant moves them is the model's error, measured per step.
-  const auto& constraints = value.automaton().locations[z].invariant_constraints;
-  const Matrix basis = ReachableBasis(value.automaton().locations[z]);
-  std::vector<int> constant;
-  std::vector<double> start(constraints.size(), 0.0), drift(constraints.size(), 0.0);
-  for (std::size_t k = 0; k < constraints.size(); ++k)
-    if (HeldConstant(basis, constraints[k].a)) constant.push_back(static_cast<int>(k));
-  bool started = false;  // measured from the first state the law sees (a plant may settle x0)
+  // What the model holds constant here (a orthogonal to what the location can move):
+  // how far the plant moves it is the model's error, measured by one rule
+  // (HeldRowMeter) for the margins (the invariant's rows) and the refit (and the goal's
+  // coordinates).
+  const sim::Location& location = value.automaton().locations[z];
+  const bool refit = config.trainer.model_refit;
+  HeldRowMeter meter(refit ? WatchRows(location, goal.target, goal.tolerance) : WatchRows(location));
   std::optional<InputResponseFit> fit;
-  if (config.trainer.model_refit)
-    fit.emplace(value.automaton().locations[z], value.automaton().InputLimits(), value.InputScale(), goal.target,
-                goal.tolerance);
+  if (refit) fit.emplace(location, value.automaton().InputLimits(), value.InputScale(), meter.rows());
 
   // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
   const auto control = [&](const Vector& x) {
-    if (!started) {
-      for (int k : constant) start[k] = constraints[k].a.dot(x);
-      started = true;
-    }
-    for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(x) - start[k]));
+    meter.See(x);
     value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
     return value.ControlFromGradient(gradient);  // Eq. 7
   };
@@ -120,10 +112,9 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   result.steps = run.steps;
   result.state = run.state;
   result.mean_abs_td = result.steps ? td_sum / result.steps : 0.0;
-  if (started)
-    for (int k : constant) drift[k] = std::max(drift[k], std::abs(constraints[k].a.dot(run.state) - start[k]));
-  result.constant_drift = std::move(drift);
-  if (fit) result.response = fit->Result();
+  if (meter.Started()) meter.See(run.state);
+  result.constant_drift = meter.ConstraintDrift();
+  if (fit) result.response = fit->Result(meter);
   return result;
 }
 

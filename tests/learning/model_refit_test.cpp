@@ -44,18 +44,22 @@ TEST(ModelRefit, FitsTheRealisedGainAndHowFarTheCarriedObjectTrails) {
   // Transitions of the truth with gain 2 and a 6 ms lag, at inputs ramping up: the
   // realised input is twice the command, and x - y grows 6 mm per m/s of it, to 12 mm.
   const auto model = Carry();
-  InputResponseFit fit(model.locations[0], model.InputLimits(), 1.0);
+  HeldRowMeter meter(WatchRows(model.locations[0]));
+  InputResponseFit fit(model.locations[0], model.InputLimits(), 1.0, meter.rows());
   const double dt = 0.01, gain = 2, lag = 0.006;
   Vector x = (Vector(2) << 0.2, 0.2).finished();
+  meter.See(x);
   for (int k = 1; k <= 20; ++k) {
     const Vector u = Vector::Constant(1, 0.05 * k);
     const double w = gain * u[0];
     Vector next(2);
     next << x[0] + w * dt, x[0] + w * dt - lag * w;  // the object at its steady trail
     fit.Add(x, u, next, dt);
+    meter.See(next);
     x = next;
   }
-  const InputResponse r = fit.Result();
+  const InputResponse r = fit.Result(meter);
+  EXPECT_EQ(meter.ConstraintDrift(), r.moved);  // the margins' measure is the refit's: one rule
   ASSERT_EQ(r.gain.size(), 1);
   // v = pinv(B) x' averages x' and y': the first step's y' includes the trail building up.
   EXPECT_GT(r.gain[0], 1.9);
@@ -85,18 +89,23 @@ TEST(ModelRefit, ACoordinateTheLocationCannotMoveHasTheGoalsToleranceAsItsRoom) 
   ha.task = {0, (Vector(2) << 0, 0.8).finished(), 0, {(Vector(2) << 0.9, 0.7).finished(), (Vector(2) << 1.1, 0.9).finished()}};
   sim::Validate(ha);
   const Vector target = (Vector(2) << 1.0, 0.801).finished(), tolerance = Vector::Constant(2, 0.005);
-  InputResponseFit fit(ha.locations[0], ha.InputLimits(), 1.0, target, tolerance);
-  InputResponseFit without(ha.locations[0], ha.InputLimits(), 1.0);
+  HeldRowMeter meter(WatchRows(ha.locations[0], target, tolerance)), plain(WatchRows(ha.locations[0]));
+  InputResponseFit fit(ha.locations[0], ha.InputLimits(), 1.0, meter.rows());
+  InputResponseFit without(ha.locations[0], ha.InputLimits(), 1.0, plain.rows());
   Vector x = ha.task.initial_state;
+  meter.See(x);
+  plain.See(x);
   for (int k = 1; k <= 10; ++k) {
     const double w = 0.1 * k;
     Vector next(2);
     next << x[0] + w * 0.01, 0.8 + 0.02 * w;
     fit.Add(x, Vector::Constant(1, w), next, 0.01);
     without.Add(x, Vector::Constant(1, w), next, 0.01);
+    meter.See(next);
+    plain.See(next);
     x = next;
   }
-  const InputResponse r = fit.Result();
+  const InputResponse r = fit.Result(meter);
   ASSERT_EQ(r.sensitivity.size(), 2u);  // no invariant constraints: phi's row, then l's
   EXPECT_EQ(r.sensitivity[0].size(), 0);  // phi moves: not held
   ASSERT_EQ(r.sensitivity[1].size(), 1);
@@ -104,7 +113,7 @@ TEST(ModelRefit, ACoordinateTheLocationCannotMoveHasTheGoalsToleranceAsItsRoom) 
   EXPECT_NEAR(r.room[1], 0.006, 1e-12);
   EXPECT_NEAR(r.moved[1], 0.02, 1e-12);  // past its room: refit from
   EXPECT_NEAR(RefitInputScale(r, ha.InputLimits(), 1.0), 0.5 * 0.006 / (0.02 * r.gain[0]), 1e-9);
-  EXPECT_TRUE(without.Result().sensitivity.empty());  // no goal, no coordinate rows
+  EXPECT_TRUE(without.Result(plain).sensitivity.empty());  // no goal, no coordinate rows
 }
 
 TEST(ModelRefit, AnAngleWrappingRoundIsNoDataAndLeavesNoOffset) {
@@ -119,9 +128,11 @@ TEST(ModelRefit, AnAngleWrappingRoundIsNoDataAndLeavesNoOffset) {
                    {Vector::Constant(2, -pi), Vector::Constant(2, pi)}, {{(Vector(2) << 1, -1).finished(), -0.01, 0.01}}}};
   ha.task = {0, (Vector(2) << 3.0, 3.0).finished(), 0, {Vector::Constant(2, -pi), Vector::Constant(2, pi)}};
   sim::Validate(ha);
-  InputResponseFit fit(ha.locations[0], ha.InputLimits(), 1.0);
+  HeldRowMeter meter(WatchRows(ha.locations[0]));
+  InputResponseFit fit(ha.locations[0], ha.InputLimits(), 1.0, meter.rows());
   const double dt = 0.01, lag = 0.004;
   Vector x = (Vector(2) << 3.0, 3.0).finished();
+  meter.See(x);
   for (int k = 1; k <= 30; ++k) {
     const double w = 0.05 * k;
     Vector next(2);
@@ -129,9 +140,11 @@ TEST(ModelRefit, AnAngleWrappingRoundIsNoDataAndLeavesNoOffset) {
     if (next[0] > pi) next[0] -= 2 * pi;  // the hand's angle wraps (observed in [-pi, pi])
     if (next[1] > pi) next[1] -= 2 * pi;
     fit.Add(x, Vector::Constant(1, w), next, dt);
+    meter.See(next);
     x = next;
   }
-  const InputResponse r = fit.Result();
+  const InputResponse r = fit.Result(meter);
+  EXPECT_EQ(meter.ConstraintDrift(), r.moved);  // the margins see the trail, not the wrap, too
   ASSERT_EQ(r.sensitivity.size(), 1u);
   ASSERT_EQ(r.sensitivity[0].size(), 1);
   EXPECT_NEAR(r.sensitivity[0][0], lag, 0.001);
