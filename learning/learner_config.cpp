@@ -257,13 +257,17 @@ std::vector<SettingDependency> SettingDependencies() {
 std::vector<SettingDependency> UnmetDependencies(const LearnerConfig& config) {
   std::vector<SettingDependency> out;
   const std::vector<Setting> settings = Settings(config);
-  auto value = [&](const std::string& path) {
+  auto find = [&](const std::string& path) -> const Setting& {
     for (const Setting& s : settings)
-      if (s.name == path) return s.value;
+      if (s.name == path) return s;
     throw std::logic_error("no learner setting '" + path + "'");
   };
   for (SettingDependency& d : SettingDependencies()) {
-    const std::string v = value(d.needs);
+    const Setting& dependent = find(d.setting);
+    // A number of a group that does not act acts nowhere: only a switch turned on
+    // there means something it cannot do.
+    if (dependent.type != "bool" || dependent.value != "true") continue;
+    const std::string v = find(d.needs).value;
     if (std::find(d.values.begin(), d.values.end(), v) == d.values.end()) out.push_back(std::move(d));
   }
   return out;

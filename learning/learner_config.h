@@ -120,17 +120,18 @@ struct SettingDependency {
   std::vector<std::string> values;
 };
 std::vector<SettingDependency> SettingDependencies();
-// Those of `config` whose condition does not hold.
+// The dependent switches of `config` that are on where their condition does not hold
+// (a number in a group that does not act acts nowhere, and is let be).
 std::vector<SettingDependency> UnmetDependencies(const LearnerConfig& config);
 // "learner setting 'measured_margins' (subgoals.sequence.measured_margins) acts only
 // where 'subgoals.policy' = sequence ...", `written` as the user wrote the name.
 std::string DependencyMessage(const SettingDependency& d, const std::string& written);
 
-// Turns off every dependent boolean whose condition does not hold, as the nesting
-// means; throws SettingError (naming both settings) where a dependent setting whose
-// condition does not hold is in `explicitly_set` (paths or aliases: a --set, or a key
-// of a scene's learning: section), so that an invalid combination written down is
-// refused, not silently changed.
+// Turns off every dependent switch whose condition does not hold, as the nesting
+// means; throws SettingError (naming both settings) where such a switch is on and in
+// `explicitly_set` (paths or aliases: a --set, or a key of a scene's learning:
+// section), so that an invalid combination written down is refused, not silently
+// changed.
 void ApplyDependencies(LearnerConfig& config, const std::vector<std::string>& explicitly_set);
 
 // `| setting | <preset>... | what |`, one row per setting and a column per preset in

@@ -254,13 +254,16 @@ TEST(SettingDependencies, WritingAnInvalidCombinationIsRefusedNamingBoth) {
       EXPECT_NE(what.find("acts only where 'subgoals.policy' = sequence"), std::string::npos) << what;
     }
   }
-  // A number nested under a switch is refused too, where written; not where only the
-  // preset holds it.
+  // A number nested under a switch acts nowhere where the switch is off: let be, so
+  // that an ablation without the prior keeps a scene's own weight for the runs with it.
   LearnerConfig d = DefaultConfig();
   SetSetting(d, "model_prior", "false");
-  EXPECT_THROW(ApplyDependencies(d, {"unremovable_weight"}), SettingError);
-  EXPECT_NO_THROW(ApplyDependencies(d, {"model_prior"}));
+  EXPECT_NO_THROW(ApplyDependencies(d, {"unremovable_weight", "model_prior"}));
   EXPECT_EQ(d.value.model_prior.unremovable_weight, 100.0);
+  EXPECT_FALSE(d.value.model_prior.moving_targets);  // the switch inside is off with it
+  // Turned off explicitly under an unmet condition: nothing to refuse.
+  LearnerConfig off = PaperConfig();
+  EXPECT_NO_THROW(ApplyDependencies(off, {"measured_margins", "moving_targets"}));
   // skip_unreachable acts only under the Eq. 9 policies.
   LearnerConfig e = DefaultConfig();
   SetSetting(e, "skip_unreachable", "true");

@@ -97,13 +97,13 @@ task:
   }
   // The same by the settings' tree, and a setting written twice (path and flat name).
   try {
-    LoadSceneFromString(base + "learning:\n  default:\n    subgoals: {policy: reachable, sequence: {candidates: 4}}\n",
+    LoadSceneFromString(base + "learning:\n  default:\n    subgoals: {policy: reachable, sequence: {measured_margins: true}}\n",
                         "t.yaml");
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("t.yaml:12: learning.default.subgoals.sequence.candidates: default configuration: "
-                                         "learner setting 'subgoals.sequence.candidates' acts only where "
-                                         "'subgoals.policy' = sequence"),
+    EXPECT_NE(std::string(e.what()).find("t.yaml:12: learning.default.subgoals.sequence.measured_margins: default "
+                                         "configuration: learner setting 'subgoals.sequence.measured_margins' acts only "
+                                         "where 'subgoals.policy' = sequence"),
               std::string::npos)
         << e.what();
   }
