@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "experiment/sweep.h"
 #include "learning/learner_config.h"
 
 namespace po = boost::program_options;
@@ -29,12 +30,6 @@ std::vector<std::pair<std::string, std::string>> ParseSettingList(const po::vari
   return out;
 }
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
+std::vector<std::string> SplitList(const std::string& list) { return experiment::SplitList(list); }
 
 }  // namespace anticipate::app

@@ -14,14 +14,6 @@ namespace anticipate::experiment {
 
 namespace {
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 std::string Join(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -52,6 +44,14 @@ std::vector<RunSpec> Seeds(RunSpec base, int seeds) {
 }
 
 }  // namespace
+
+std::vector<std::string> SplitList(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
 
 std::vector<std::string> FamilyInstances(const std::string& family, const std::string& split, int instances) {
   if (instances < 1 || instances > 100000) throw SweepError("instances must be in 1..100000");

@@ -62,6 +62,10 @@ struct SweepGroup {
   std::vector<RunSpec> specs;
 };
 
+// "a,b,,c" -> {"a", "b", "c"}: a comma-separated list, empty items left out (the
+// CLI's lists and the grid's values).
+std::vector<std::string> SplitList(const std::string& list);
+
 // "NAME:SPLIT:0" .. "NAME:SPLIT:N-1". Throws SweepError for an unknown family or split.
 std::vector<std::string> FamilyInstances(const std::string& family, const std::string& split, int instances);
 
