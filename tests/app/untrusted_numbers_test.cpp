@@ -59,6 +59,14 @@ TEST(UntrustedNumbers, SettingsOutOfRangeAndRepeatedSettingsExit2) {
   run = Anticipate("solve " + scene + " --backend analytic -q --set trials=5 --set trials=7");
   EXPECT_EQ(run.code, 2) << run.output;
   EXPECT_HAS(run, "--set 'trials=7': trials is already given (--set 'trials=5')");
+  // A path and its flat name are one setting; the old pair that spells the subgoal
+  // policy may both be given.
+  run = Anticipate("solve " + scene + " --backend analytic -q --set trainer.trials=5 --set trials=7");
+  EXPECT_EQ(run.code, 2) << run.output;
+  EXPECT_HAS(run, "--set 'trials=7': trainer.trials is already given (--set 'trainer.trials=5')");
+  run = Anticipate("solve " + scene + " --backend analytic -q --set max_iterations=1 --set sequence_subgoals=false "
+                   "--set reachable_candidates=false");
+  EXPECT_TRUE(run.code == 0 || run.code == 3) << run.output;
   run = Anticipate("bench --scenes " + scene + " --no-scaling --backends analytic --seeds 1 --grid trials=5 --grid trials=7");
   EXPECT_EQ(run.code, 2) << run.output;
   // More physics steps per control step than a run can take, through --set.
