@@ -66,6 +66,13 @@ std::string FormatG(double v, int digits) {
   return o.str();
 }
 
+// --ablation's modes when it names none, as the sweep model gives them.
+std::string DefaultModes() {
+  std::string out;
+  for (const auto& m : experiment::DefaultAblationModes()) out += (out.empty() ? "" : ",") + m;
+  return out;
+}
+
 // A sweep option the experiment refuses is a command-line error (exit 2).
 template <class F>
 auto Checked(F&& f) {
@@ -241,7 +248,7 @@ int RunBench(const std::vector<std::string>& args) {
       "grid", po::value<std::vector<std::string>>()->composing(),
       "learner setting NAME=V1,V2,... swept: every combination is a group (repeatable, each NAME once)")(
       "variant", po::value<std::string>(), "a label for this sweep's groups in the tables (e.g. what --set changed)")(
-      "ablation", po::value<std::string>()->implicit_value("model-only,learning-only,both"),
+      "ablation", po::value<std::string>()->implicit_value(DefaultModes()),
       "every group three ways on the same instances and seeds: model only (td_learning=false, model_refit=false), "
       "learning only (model_prior=false, model_refit=false) and both (all three on); or the comma-separated modes "
       "given, of model-only, model+refit, model+td (the model with one kind of learning), learning-only, both; an "

@@ -96,16 +96,18 @@ bool Parse(const std::string& text, std::string& out) {
   return true;
 }
 
+// "a", "a or b", "a, b or c": a condition's values in a message or the table.
+std::string OrList(const std::vector<std::string>& values) {
+  std::string out;
+  for (std::size_t k = 0; k < values.size(); ++k) out += (k == 0 ? "" : k + 1 == values.size() ? " or " : ", ") + values[k];
+  return out;
+}
+
 struct ListArchive {
   std::vector<Setting>* out;
   template <class T>
   void Visit(const SettingInfo& info, const T& value) {
-    std::string when;
-    if (info.when) {
-      when = info.when->path + " = ";
-      for (std::size_t k = 0; k < info.when->values.size(); ++k)
-        when += (k == 0 ? "" : k + 1 == info.when->values.size() ? " or " : ", ") + info.when->values[k];
-    }
+    const std::string when = info.when ? info.when->path + " = " + OrList(info.when->values) : "";
     out->push_back({info.path, TypeName(value), Text(value), info.doc, info.alias ? info.alias : "", when});
   }
 };
@@ -173,17 +175,31 @@ std::vector<Setting> Settings(const LearnerConfig& config) {
   return out;
 }
 
+namespace {
+// The leaves with their paths and flat names (values of a default config), listed once.
+const std::vector<Setting>& Leaves() {
+  static const std::vector<Setting> leaves = Settings(LearnerConfig{});
+  return leaves;
+}
+}  // namespace
+
+std::vector<std::string> ChoiceAliases() {
+  std::vector<std::string> out;
+  for (const ChoiceAlias& a : kChoiceAliases) out.push_back(a.alias);
+  return out;
+}
+
 std::vector<std::string> SettingAliases() {
   std::vector<std::string> out;
-  for (const Setting& s : Settings(LearnerConfig{}))
+  for (const Setting& s : Leaves())
     if (!s.alias.empty()) out.push_back(s.alias);
-  for (const ChoiceAlias& a : kChoiceAliases) out.push_back(a.alias);
+  for (const std::string& a : ChoiceAliases()) out.push_back(a);
   return out;
 }
 
 std::string SettingPath(const std::string& name) {
   if (const ChoiceAlias* a = FindChoiceAlias(name)) return a->path;
-  for (const Setting& s : Settings(LearnerConfig{}))
+  for (const Setting& s : Leaves())
     if (s.name == name || s.alias == name) return s.name;
   return "";
 }
@@ -274,10 +290,8 @@ std::vector<SettingDependency> UnmetDependencies(const LearnerConfig& config) {
 }
 
 std::string DependencyMessage(const SettingDependency& d, const std::string& written) {
-  std::string needs;
-  for (std::size_t k = 0; k < d.values.size(); ++k)
-    needs += (k == 0 ? "" : k + 1 == d.values.size() ? " or " : ", ") + d.values[k];
-  return "learner setting '" + written + "'" + (written == d.setting ? "" : " (" + d.setting + ")") + " acts only where '" + d.needs + "' = " + needs +
+  return "learner setting '" + written + "'" + (written == d.setting ? "" : " (" + d.setting + ")") +
+         " acts only where '" + d.needs + "' = " + OrList(d.values) +
          " (it is nested inside it); set " + d.needs + "=" + d.values.front() + ", or leave " + written + " out";
 }
 
@@ -285,9 +299,9 @@ void ApplyDependencies(LearnerConfig& config, const std::vector<std::string>& ex
   for (const SettingDependency& d : UnmetDependencies(config)) {
     for (const std::string& name : explicitly_set)
       if (SettingPath(name) == d.setting) throw SettingError(d.setting, DependencyMessage(d, name));
-    // The nesting's meaning: a dependent switch is off where what it needs is not there.
-    for (const Setting& s : Settings(config))
-      if (s.name == d.setting && s.type == "bool" && s.value == "true") SetSetting(config, d.setting, "false");
+    // The nesting's meaning: a dependent switch is off where what it needs is not there
+    // (UnmetDependencies lists only switches that are on).
+    SetSetting(config, d.setting, "false");
   }
 }
 
@@ -300,7 +314,7 @@ std::string SettingsMarkdownTable(const std::vector<LearnerConfig>& presets) {
   out << " what |\n| --- | --- |";
   for (std::size_t k = 0; k < presets.size(); ++k) out << " --- |";
   out << " --- |\n";
-  const std::vector<Setting> names = Settings(LearnerConfig{});
+  const std::vector<Setting>& names = Leaves();
   for (std::size_t i = 0; i < names.size(); ++i) {
     const Setting& s = names[i];
     std::string alias = s.alias.empty() ? "" : "`" + s.alias + "`";

@@ -94,6 +94,8 @@ std::vector<Setting> Settings(const LearnerConfig& config);
 // now one named value (reachable_candidates and sequence_subgoals -> subgoals.policy,
 // model_routes -> upper.routes, parallel_batches -> trainer.batches).
 std::vector<std::string> SettingAliases();
+// Of those, the flat booleans that spell a named choice (each sets the choice's path).
+std::vector<std::string> ChoiceAliases();
 // The path `name` (a path or an alias) sets; "" for no setting.
 std::string SettingPath(const std::string& name);
 

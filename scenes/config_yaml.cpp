@@ -89,11 +89,8 @@ std::vector<Written> WrittenSettings(const Field& section) {
     if (!s.alias.empty())
       if (const Field flat = section.Child(s.alias); flat.Present()) add(s.alias, s.name, s.type, flat);
   }
-  for (const std::string& alias : learning::SettingAliases()) {
+  for (const std::string& alias : learning::ChoiceAliases()) {
     const std::string path = learning::SettingPath(alias);
-    bool leaf_alias = false;
-    for (const auto& s : learning::Settings(learning::LearnerConfig{})) leaf_alias = leaf_alias || s.alias == alias;
-    if (leaf_alias) continue;
     // A flat boolean that chose what is now one named value; the pair that spelt the
     // subgoal policy may both be written.
     if (const Field flat = section.Child(alias); flat.Present()) {
