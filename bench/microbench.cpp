@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "learning/rbf.h"
+#include "learning/route_feasibility.h"
 #include "learning/td_learner.h"
 #include "render/png.h"
 #include "render/renderer.h"
@@ -152,6 +153,18 @@ void BM_LearnerStep10kCentres(benchmark::State& state) {
   state.SetLabel("cut-off " + std::to_string(state.range(0)) + " sigma");
 }
 BENCHMARK(BM_LearnerStep10kCentres)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
+
+// The route check a solve of the paper's 2-DOF task makes before its first trial
+// (upper.routes = model_feasible): every SGA route, checked by the sequence LP.
+void BM_RouteCheckArm2dof(benchmark::State& state) {
+  const auto& scene = Arm2dof();
+  learning::SequenceLpOptions options;
+  options.horizon = scene.Config("default").trainer.trial_seconds;
+  int feasible = 0;
+  for (auto _ : state) feasible = static_cast<int>(learning::CheckRoutes(scene.automaton, scene.sga, options).feasible_routes.size());
+  state.SetLabel(std::to_string(feasible) + " feasible routes");
+}
+BENCHMARK(BM_RouteCheckArm2dof)->Unit(benchmark::kMicrosecond);
 
 void BM_AnalyticPlantStep(benchmark::State& state) {
   sim::AnalyticPlant plant(Arm2dof().automaton);

@@ -1,6 +1,8 @@
 #include <algorithm>
 #include "experiment/execute.h"
 
+#include <charconv>
+#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -81,19 +83,53 @@ std::string IterationLines(const learning::SubgoalAutomaton& sga, const learning
   return text;
 }
 
-std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::SolveResult& r) {
-  std::ostringstream out;
-  out << std::setprecision(17) << "t,location";
-  for (const auto& v : ha.variables) out << "," << v.name;
-  for (const auto& u : ha.inputs) out << "," << u.name;
-  out << "\n";
-  for (const auto& p : r.trajectory) {
-    out << p.t << "," << ha.locations[p.location].name;
-    for (int i = 0; i < p.x.size(); ++i) out << "," << p.x[i];
-    for (int i = 0; i < p.u.size(); ++i) out << "," << p.u[i];
-    out << "\n";
+// printf's %.17g (what std::ostream gives with setprecision(17)), without a stream,
+// and a column's text reused while its value stays (a coordinate the location holds,
+// an idle input): formatting a long trajectory took as long as a tenth of its solve.
+class NumberColumns {
+ public:
+  void Append(std::string& out, std::size_t column, double value) {
+    if (column >= last_.size()) last_.resize(column + 1);
+    Last& last = last_[column];
+    if (last.text.empty() || std::memcmp(&last.value, &value, sizeof value) != 0) {
+      char buffer[32];
+      const auto end = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17).ptr;
+      last.text.assign(buffer, end);
+      last.value = value;
+    }
+    out += last.text;
   }
-  return out.str();
+
+ private:
+  struct Last {
+    double value = 0;
+    std::string text;
+  };
+  std::vector<Last> last_;
+};
+
+std::string TrajectoryText(const sim::HybridAutomaton& ha, const learning::SolveResult& r) {
+  std::string out = "t,location";
+  for (const auto& v : ha.variables) out += "," + v.name;
+  for (const auto& u : ha.inputs) out += "," + u.name;
+  out += "\n";
+  NumberColumns numbers;  // column 0 the time, then the state's, then the input's
+  out.reserve(out.size() + r.trajectory.size() * (1 + ha.variables.size() + ha.inputs.size()) * 20);
+  for (const auto& p : r.trajectory) {
+    numbers.Append(out, 0, p.t);
+    out += ",";
+    out += ha.locations[p.location].name;
+    for (int i = 0; i < p.x.size(); ++i) {
+      out += ",";
+      numbers.Append(out, 1 + i, p.x[i]);
+    }
+    for (int i = 0; i < p.u.size(); ++i) {
+      out += ",";
+      numbers.Append(out, 1 + p.x.size() + i, p.u[i]);
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace

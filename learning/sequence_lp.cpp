@@ -78,8 +78,14 @@ class Lp {
     CoinPackedMatrix matrix(true, rows_.data(), cols_.data(), values_.data(),
                             static_cast<CoinBigIndex>(values_.size()));
     matrix.setDimensions(static_cast<int>(row_lo_.size()), static_cast<int>(cost_.size()));
-    ClpSimplex model;
-    model.setLogLevel(0);
+    // A copy of one unsolved model: CLP builds its message tables from text in each
+    // constructor, which costs as much as solving one of these small LPs.
+    static const ClpSimplex fresh = [] {
+      ClpSimplex m;
+      m.setLogLevel(0);
+      return m;
+    }();
+    ClpSimplex model(fresh);
     model.loadProblem(matrix, col_lo_.data(), col_hi_.data(), cost, row_lo_.data(), row_hi_.data());
     model.dual();
     if (!model.isProvenOptimal()) {
@@ -373,6 +379,15 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vecto
         result.margin = std::min(result.margin, step_margin);
       }
       if (!std::isfinite(result.margin)) result.margin = 0;
+      // A plan of the whole is one of every prefix (whose LPs hold a subset of its
+      // constraints, with no margin demanded).
+      if (known) {
+        std::vector<std::pair<int, int>> key;
+        for (const auto& step : steps) {
+          key.emplace_back(step.location, step.transition);
+          known->feasible.emplace(key, true);
+        }
+      }
       return result;
     }
   }
@@ -383,33 +398,71 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vecto
     return result;
   }
   // Which step blocks: the shortest prefix without a plan (margins not demanded).
+  // Having a plan is monotone in the prefix (a longer prefix's LP holds every
+  // constraint of a shorter one's), so it is found by bisection, after testing the
+  // prefix short of the last step (the usual block is the last step). Where no margin
+  // is demanded, the whole route's relaxed LP is the LP just solved: its verdict
+  // stands without a second solve; where a known prefix blocked, so does the whole.
   SequenceLpOptions relaxed = options;
   relaxed.min_margin = 0;
-  std::vector<std::pair<int, int>> key;
-  for (std::size_t k = 1; k <= steps.size(); ++k) {
-    key.emplace_back(steps[k - 1].location, steps[k - 1].transition);
-    bool feasible;
-    const auto it = known ? known->feasible.find(key) : std::map<std::vector<std::pair<int, int>>, bool>::iterator{};
-    if (known && it != known->feasible.end()) {
-      feasible = it->second;
-    } else {
+  const int length = static_cast<int>(steps.size());
+  std::vector<std::pair<int, int>> whole_key;
+  for (const auto& step : steps) whole_key.emplace_back(step.location, step.transition);
+  const auto key_of = [&](int k) { return std::vector<std::pair<int, int>>(whole_key.begin(), whole_key.begin() + k); };
+  // Whether the first k steps have a plan; nullopt where the solver failed (that proves nothing).
+  const auto prefix_has_plan = [&](int k) -> std::optional<bool> {
+    const auto key = key_of(k);
+    if (known) {
+      const auto it = known->feasible.find(key);
+      if (it != known->feasible.end()) return it->second;
+    }
+    bool feasible = false;  // k == length without a margin demanded: the LP above, proven infeasible
+    if (k < length || options.min_margin != 0) {
       std::vector<SequenceStep> prefix(steps.begin(), steps.begin() + k);
       // A prefix ends in a guard, not the final set: its last step's transition stays.
       // A prefix short of the last step leaves last_end out: the step it pins is not in it.
-      const Built b = Build(ha, prefix, entry, relaxed, first_end, k == steps.size() ? last_end : std::nullopt);
+      const Built b = Build(ha, prefix, entry, relaxed, first_end, k == length ? last_end : std::nullopt);
       std::vector<double> ignored;
       feasible = b.lp.Solve(ignored, &failure);
-      if (known && failure.empty()) known->feasible.emplace(key, feasible);  // a solver failure proves nothing
+      if (!failure.empty()) return std::nullopt;
     }
-    if (!feasible) {
-      result.blocking_step = static_cast<int>(k) - 1;
-      result.solver_failed = !failure.empty();
-      result.reason = result.solver_failed ? failure : "no plan of the model reaches " + Describe(ha, steps[k - 1]);
+    if (known) known->feasible.emplace(key, feasible);
+    return feasible;
+  };
+  int lo = 0, hi = length;  // the first lo steps have a plan (0: trivially), the first hi have none
+  if (blocked)
+    for (int k = 1; k <= length; ++k)
+      if (const auto it = known->feasible.find(key_of(k)); it != known->feasible.end() && !it->second) {
+        hi = k;
+        break;
+      }
+  std::optional<bool> plan;
+  auto test = [&](int k) {
+    plan = prefix_has_plan(k);
+    if (plan) (*plan ? lo : hi) = k;
+    return plan.has_value();
+  };
+  const auto solver_failed_at = [&](int k) {
+    result.blocking_step = k - 1;
+    result.solver_failed = true;
+    result.reason = failure;
+    return result;
+  };
+  if (!blocked) {
+    if (!test(length)) return solver_failed_at(length);
+    if (*plan) {
+      result.blocking_step = length - 1;
+      result.reason = "no plan keeps the margin of " + std::to_string(options.min_margin);
       return result;
     }
+    if (length > 1 && !test(length - 1)) return solver_failed_at(length - 1);
   }
-  result.blocking_step = static_cast<int>(steps.size()) - 1;
-  result.reason = "no plan keeps the margin of " + std::to_string(options.min_margin);
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    if (!test(mid)) return solver_failed_at(mid);
+  }
+  result.blocking_step = hi - 1;
+  result.reason = "no plan of the model reaches " + Describe(ha, steps[hi - 1]);
   return result;
 }
 

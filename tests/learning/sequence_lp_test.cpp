@@ -211,6 +211,71 @@ TEST(RouteFeasibility, SharedPrefixVerdictsGiveEveryRouteItsOwnPlanOrBlock) {
   }
 }
 
+TEST(RouteFeasibility, TheBlockingStepIsTheShortestPrefixWithoutAPlan) {
+  // The search for the blocking step (the prefix short of the last step, then
+  // bisection, the whole's verdict reused) against every prefix planned on its own,
+  // shortest first, with verdicts shared and without; with a margin demanded, a route
+  // whose every prefix has a plan is blocked by the margin at its last step. (The
+  // paper's feasible routes all centre every subgoal, margin 1: only more is refused.)
+  int at_last = 0, before_last = 0, by_margin = 0;
+  for (const char* file : {"paper_arm2dof.yaml", "arm3dof.yaml"}) {
+    const auto scene = scenes::LoadScene(testing::ScenePath(file));
+    const auto& ha = scene->automaton;
+    const auto sga = BuildSubgoalAutomaton(ha);
+    std::vector<std::vector<int>> routes;  // up to 6 edges, at most 200, depth first
+    std::vector<int> path = {sga.start()};
+    std::function<void()> walk = [&] {
+      if (routes.size() >= 200) return;
+      if (path.back() == sga.final()) return routes.push_back(path);
+      if (path.size() > 6) return;
+      for (int e : sga.out_edges[path.back()]) {
+        if (std::find(path.begin(), path.end(), sga.edges[e].to) != path.end()) continue;
+        path.push_back(sga.edges[e].to);
+        walk();
+        path.pop_back();
+      }
+    };
+    walk();
+    for (const double min_margin : {0.0, 1.5}) {
+      SequenceLpOptions options;
+      options.horizon = scene->Config("default").trainer.trial_seconds;
+      options.min_margin = min_margin;
+      SequenceLpOptions relaxed = options;
+      relaxed.min_margin = 0;
+      PrefixVerdicts prefixes;
+      for (const auto& route : routes) {
+        const auto steps = StepsOf(sga, route);
+        int first_without = -1;  // the length of the shortest prefix with no plan
+        for (std::size_t k = 1; k <= steps.size() && first_without < 0; ++k)
+          if (!PlanSequenceLp(ha, {steps.begin(), steps.begin() + k}, ha.task.initial_state, relaxed).feasible)
+            first_without = static_cast<int>(k);
+        for (PrefixVerdicts* known : {static_cast<PrefixVerdicts*>(nullptr), &prefixes}) {
+          const SequenceLpResult plan =
+              PlanSequenceLp(ha, steps, ha.task.initial_state, options, std::nullopt, std::nullopt, known);
+          EXPECT_FALSE(plan.solver_failed);
+          if (plan.feasible) {
+            EXPECT_LT(first_without, 0) << sga.SequenceNames(route);
+            continue;
+          }
+          if (first_without > 0) {
+            EXPECT_EQ(plan.blocking_step, first_without - 1) << file << " " << sga.SequenceNames(route);
+            EXPECT_EQ(plan.reason.rfind("no plan of the model reaches ", 0), 0u) << plan.reason;
+            if (!known) (first_without == static_cast<int>(steps.size()) ? at_last : before_last) += 1;
+          } else {
+            EXPECT_EQ(plan.blocking_step, static_cast<int>(steps.size()) - 1) << sga.SequenceNames(route);
+            EXPECT_EQ(plan.reason.rfind("no plan keeps the margin", 0), 0u) << plan.reason;
+            by_margin += known == nullptr;
+          }
+        }
+      }
+    }
+  }
+  // Each branch of the search was taken.
+  EXPECT_GT(at_last, 0);
+  EXPECT_GT(before_last, 0);
+  EXPECT_GT(by_margin, 0);
+}
+
 }  // namespace
 }  // namespace anticipate::learning
 
