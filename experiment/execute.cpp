@@ -203,12 +203,13 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   const std::string lines = IterationLines(scene->sga, result);
   out.trajectory_text = TrajectoryText(scene->automaton, result);
   out.trace_hash = Hash(lines + out.trajectory_text);
+  const json settings = SettingsJson(out.config);
   const json header = {{"run", {{"scene", spec.scene},
                                 {"scene_name", scene->name},
                                 {"backend", spec.backend},
                                 {"config", spec.config},
                                 {"seed", spec.seed},
-                                {"settings", SettingsJson(out.config)}}}};
+                                {"settings", settings}}}};
   out.trace_text = header.dump() + "\n" + lines;
 
   RunRecord& r = out.record;
@@ -226,7 +227,7 @@ RunOutput Execute(std::shared_ptr<const scenes::Scene> scene, const RunSpec& spe
   r.trace_hash = out.trace_hash;
   r.first_sequence = Names(scene->sga, result.first_sequence);
   r.sequence = Names(scene->sga, result.sequence);
-  r.config = SettingsJson(out.config);
+  r.config = settings;
   r.wall_seconds = wall;
   return out;
 }

@@ -49,6 +49,10 @@ SubtaskTrainer::SubtaskTrainer(sim::Plant& plant, ValueFunction& value, const Su
   const sim::Location& z = value.automaton().locations[value.location()];
   if (config.trainer.random_starts)
     starts_ = sim::SampleUniform(z.InvariantSet(), entry, ReachableBasis(z), config.trainer.max_trials, rng);
+  // One exploration seed per learning trial, drawn here in trial order: the same
+  // noise for a trial whichever thread runs it (none drawn where nothing explores).
+  if (config.td.exploration.sigma > 0)
+    for (int k = 0; k < std::max(config.trainer.trials, config.trainer.max_trials); ++k) exploration_seeds_.push_back(rng());
   learn_.max_seconds = config.trainer.trial_seconds;
   learn_.stop = watch_.stop;
   if (on_trial_) learn_.record = &recorded_;
@@ -141,7 +145,9 @@ void SubtaskTrainer::SequentialBatch() {
     // The first trial of each batch, and every other one, from the entry itself.
     const bool from_entry = starts_.empty() || out_.trials % 2 == 0;
     const Vector& x0 = from_entry ? entry_ : starts_[out_.trials % starts_.size()];
-    const TrialResult r = RunTrial(plant_, value_, goal_, x0, config_, learn_);
+    TrialOptions options = learn_;
+    options.exploration_seed = ExplorationSeed(out_.trials);
+    const TrialResult r = RunTrial(plant_, value_, goal_, x0, config_, options);
     Learned(r);
     Account(r, true);
   }
@@ -150,13 +156,15 @@ void SubtaskTrainer::SequentialBatch() {
 void SubtaskTrainer::ParallelBatch() {
   if (Halted()) return;
   std::vector<Vector> x0s;
+  std::vector<std::uint64_t> seeds;
   for (int j = 0; j < config_.trainer.trials; ++j) {
     const int k = out_.trials + j;
     x0s.push_back(starts_.empty() || k % 2 == 0 ? entry_ : starts_[k % starts_.size()]);
+    seeds.push_back(ExplorationSeed(k));
   }
   std::vector<std::vector<TrajectoryPoint>> records;
   const std::vector<BatchTrial> batch =
-      RunBatch(plant_, value_, goal_, x0s, config_, learn_, threads_, on_trial_ ? &records : nullptr);
+      RunBatch(plant_, value_, goal_, x0s, config_, learn_, threads_, on_trial_ ? &records : nullptr, &seeds);
   // In trial order, whatever order the trials finished in: the same sums for any
   // thread count. The budget ends the batch where the sequential loop would.
   const Vector w0 = value_.weights();

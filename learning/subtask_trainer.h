@@ -77,6 +77,10 @@ class SubtaskTrainer {
   int threads_;
   TrainingWatch watch_;
   std::vector<Vector> starts_;  // random_starts: uniform states reachable from the entry
+  std::vector<std::uint64_t> exploration_seeds_;  // per learning trial (td.exploration.sigma > 0)
+  std::uint64_t ExplorationSeed(int trial) const {
+    return exploration_seeds_.empty() ? 0 : exploration_seeds_[trial % exploration_seeds_.size()];
+  }
   TrialOptions learn_, greedy_;
   std::vector<TrajectoryPoint> recorded_;
   TrainingResult out_;

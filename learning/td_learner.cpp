@@ -73,11 +73,29 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   std::optional<InputResponseFit> fit;
   if (refit) fit.emplace(location, value.automaton().InputLimits(), value.InputScale(), meter.rows());
 
+  // Exploration (learning trials only): per input, n(t) of unit variance, low-pass
+  // filtered with tau_n, sampled exactly at the control steps (an Ornstein-Uhlenbeck
+  // process), from the trial's own seed.
+  const TdSettings::Exploration& explore = config.td.exploration;
+  const bool exploring = options.learn && explore.sigma > 0;
+  sim::Rng noise_rng(options.exploration_seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double hold = std::exp(-dt / explore.time_constant);
+  const double fresh = std::sqrt(1.0 - hold * hold);
+  Vector noise, exploration;
+  if (exploring) {
+    noise.resize(value.automaton().InputDimension());
+    for (int i = 0; i < noise.size(); ++i) noise[i] = normal(noise_rng);  // at rest from the start
+  }
+
   // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
   const auto control = [&](const Vector& x) {
     meter.See(x);
     value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
-    return value.ControlFromGradient(gradient);  // Eq. 7
+    if (!exploring) return value.ControlFromGradient(gradient);  // Eq. 7
+    exploration = explore.sigma * noise;
+    for (int i = 0; i < noise.size(); ++i) noise[i] = hold * noise[i] + fresh * normal(noise_rng);
+    return value.ControlFromGradient(gradient, &exploration);
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };
   const auto td_step = [&](const Vector& x, const Vector& u, const Vector& next, bool at_goal, bool left) {
@@ -121,7 +139,8 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
 std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, const SubtaskGoal& goal,
                                  const std::vector<Vector>& starts, const LearnerConfig& config,
                                  const TrialOptions& options, int threads,
-                                 std::vector<std::vector<TrajectoryPoint>>* records) {
+                                 std::vector<std::vector<TrajectoryPoint>>* records,
+                                 const std::vector<std::uint64_t>* exploration_seeds) {
   const int n = static_cast<int>(starts.size());
   std::vector<BatchTrial> out(n);
   if (records) records->assign(n, {});
@@ -137,6 +156,7 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
       if (separate && !fresh) throw std::logic_error("Plant::Fresh returned no plant after it had returned one");
       TrialOptions o = options;
       o.record = records ? &(*records)[j] : nullptr;
+      if (exploration_seeds) o.exploration_seed = (*exploration_seeds)[j];
       out[j].result = RunTrial(fresh ? *fresh : plant, own, goal, starts[j], config, o);
       out[j].weights = std::move(own.weights());
       out[j].own_plant = fresh != nullptr;

@@ -47,6 +47,8 @@ struct TrialOptions {
   double time_offset = 0;                    // added to recorded times
   std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
   const std::atomic<bool>* stop = nullptr;         // not owned; sim::RolloutOptions::stop
+  // Seeds this trial's exploration noise (learning trials, config.td.exploration.sigma > 0).
+  std::uint64_t exploration_seed = 0;
 };
 
 // One trial from x0 in V's location: a sim::Rollout with the control law of V until
@@ -95,7 +97,8 @@ struct TrainingResult {
 // weights on a plant of its own (plant.Fresh(), or `plant` itself where that is null,
 // in order), `threads` at a time. Returns each trial's result and final weights, in the
 // order of `starts`; `value` is not changed. `records`, where not null, receives each
-// trial's trajectory (resized to starts.size()).
+// trial's trajectory (resized to starts.size()). `exploration_seeds`, where not null,
+// gives trial j its exploration seed (one per start).
 struct BatchTrial {
   TrialResult result;
   Vector weights;
@@ -105,6 +108,7 @@ struct BatchTrial {
 std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, const SubtaskGoal& goal,
                                  const std::vector<Vector>& starts, const LearnerConfig& config,
                                  const TrialOptions& options, int threads,
-                                 std::vector<std::vector<TrajectoryPoint>>* records = nullptr);
+                                 std::vector<std::vector<TrajectoryPoint>>* records = nullptr,
+                                 const std::vector<std::uint64_t>* exploration_seeds = nullptr);
 
 }  // namespace anticipate::learning

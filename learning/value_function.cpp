@@ -189,12 +189,13 @@ Vector ValueFunction::Control(const Vector& x) const {
   return ControlFromGradient(gradient);
 }
 
-Vector ValueFunction::ControlFromGradient(const Vector& gradient) const {
+Vector ValueFunction::ControlFromGradient(const Vector& gradient, const Vector* exploration) const {
   const Vector drive = automaton_.locations[location_].B.transpose() * gradient;
   Vector u(drive.size());
   for (int i = 0; i < u.size(); ++i) {
     const double offset = drive_offset_.size() ? drive_offset_[i] : 0.0;  // u = u_ff where dV/dx = 0
-    u[i] = (2.0 / std::numbers::pi) * input_scale_ * limits_[i] * std::atan(drive[i] / config_.td.nu + offset);
+    const double noise = exploration ? (*exploration)[i] : 0.0;
+    u[i] = (2.0 / std::numbers::pi) * input_scale_ * limits_[i] * std::atan(drive[i] / config_.td.nu + offset + noise);
   }
   return u;
 }

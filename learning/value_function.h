@@ -62,7 +62,9 @@ class ValueFunction {
   Vector AimPoint(const Vector& x) const;
   bool MovingTarget() const { return !orbit_.empty(); }
   const Vector& feedforward() const { return feedforward_; }  // u_ff, input units
-  Vector ControlFromGradient(const Vector& gradient) const;  // Eq. 7 given dV/dx
+  // Eq. 7 given dV/dx; `exploration` (one per input, where given) is added inside the
+  // saturation (Doya 2000), so the input stays within its bound.
+  Vector ControlFromGradient(const Vector& gradient, const Vector* exploration = nullptr) const;
   // config.trainer.model_refit: Eq. 7's bound times `scale` in (0, 1], the bound the refit
   // model leaves the location (learning/model_refit.h); 1 until a refit cuts it. The
   // holding input u_ff stays Eq. 7's output where dV/dx = 0 (clamped to 0.99 of the

@@ -35,6 +35,9 @@ TEST(SetOption, UnknownNameOrBadValueExitsTwoNamingIt) {
   EXPECT_EQ(range.code, 2) << range.output;
   EXPECT_NE(range.output.find("'td.eta' = 50"), std::string::npos) << range.output;
   EXPECT_NE(range.output.find("(written as 'eta')"), std::string::npos) << range.output;
+  const CommandRun noise = Anticipate("solve " + kScene + " --backend analytic --set exploration_sigma=-1");
+  EXPECT_EQ(noise.code, 2) << noise.output;
+  EXPECT_NE(noise.output.find("'td.exploration.sigma' = -1"), std::string::npos) << noise.output;
   const CommandRun nan = Anticipate("solve " + kScene + " --backend analytic --set tau=nan");
   EXPECT_EQ(nan.code, 2) << nan.output;
   EXPECT_NE(nan.output.find("tau"), std::string::npos) << nan.output;

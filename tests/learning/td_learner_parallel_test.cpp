@@ -277,6 +277,31 @@ TEST_P(ParallelBatches, OffIsTheSequentialLoopWhateverTheThreads) {
   EXPECT_FALSE(Same(one.weights, Train(backend, s, config, 1).weights));
 }
 
+// Exploring trials (td.exploration.sigma > 0) draw their noise from a seed of their
+// own, drawn in trial order: the same batch for any thread count, and not the batch
+// without noise.
+TEST_P(ParallelBatches, ExploringTrialsAreTheSameForOneTwoAndThreeThreads) {
+  const auto& [backend, location] = GetParam();
+  const Subtask s = MakeSubtask(location);
+  LearnerConfig config = BatchConfig(true);
+  config.trainer.keep_best = false;
+  const Trained calm = Train(backend, s, config, 1);
+  config.td.exploration.sigma = 0.5;
+  const Trained one = Train(backend, s, config, 1);
+  ASSERT_GT(one.result.trials, 0);
+  EXPECT_FALSE(Same(one.weights, calm.weights));
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    const Trained many = Train(backend, s, config, threads);
+    ExpectSameTraining(one.result, many.result);
+    EXPECT_TRUE(Same(one.weights, many.weights));
+  }
+  // The sequential loop explores with the same seeds: the same for any thread count too.
+  config.trainer.batches = "sequential";
+  const Trained sequential = Train(backend, s, config, 1);
+  ExpectSameTraining(sequential.result, Train(backend, s, config, 3).result);
+}
+
 INSTANTIATE_TEST_SUITE_P(Plants, ParallelBatches,
                          ::testing::Combine(::testing::Values("analytic", "bullet"), ::testing::Values(0, 2)),
                          [](const auto& info) {
