@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Success against TD samples from `bench` run records: learning curves, one per
-family (with its sweep's variant) x backend x learning mode (bench --ablation).
+family or scene (with its sweep's variant) x backend x learning mode (bench --ablation).
 
     bench/learning_curves.py OUT_DIR RUNS.jsonl [RUNS.jsonl ...]
 
@@ -61,10 +61,14 @@ def main(argv):
                     sys.exit(f"{path}:{n}: not a JSON record ({e})")
                 if r.get("status") == "error" or not r.get("family", {}).get("feasible", True):
                     continue
+                if "threads=" in r["spec"].get("variant", ""):  # bench's thread-scaling group: timings
+                    continue
                 # The sweep's own label (physics2dof's motor_gain=2), without the ablation's.
                 variant = ",".join(p for p in r["spec"].get("variant", "-").split(",")
                                    if p and p != "-" and not p.startswith("learning="))
-                name = r["family"]["name"] + (f" ({variant})" if variant else "")
+                # A family's runs by the family, a scene file's by its scene name.
+                base = r["family"]["name"] if "family" in r else (r.get("scene_name") or r["spec"].get("scene", "?"))
+                name = base + (f" ({variant})" if variant else "")
                 if r["spec"].get("config", "default") != "default":
                     name += f" [--config {r['spec']['config']}]"
                 if r.get("planner", "value_iteration") != "value_iteration":
@@ -72,7 +76,7 @@ def main(argv):
                 key = (name, r["spec"]["backend"], mode_of(r["config"]))
                 groups[key].append((bool(r["solved"]), int(r.get("td_samples", 0))))
     if not groups:
-        sys.exit("learning_curves.py: no feasible family runs in " + ", ".join(argv[2:]))
+        sys.exit("learning_curves.py: no feasible runs in " + ", ".join(argv[2:]))
     os.makedirs(out, exist_ok=True)
     rows = []
     for (family, backend, mode), runs in groups.items():
@@ -108,7 +112,7 @@ def main(argv):
                             f.write(f"{max(r[3], 100)} {100.0 * r[4] / r[5]}\n")
                     f.write("\n\n")
             png = os.path.join(out, f"curves_{stem}_{backend}.png")
-            script = (f"set terminal png size 800,500; set output '{png}'; set logscale x; set key left top;"
+            script = (f"set terminal png size 800,500 noenhanced; set output '{png}'; set logscale x; set key left top;"
                       f"set xlabel 'TD samples (0 plotted at 100)'; set ylabel 'solved (%)'; set yrange [0:105];"
                       f"set title '{family}, {backend}: success against TD samples';"
                       f"plot for [i=0:{len(modes) - 1}] '{data}' index i with linespoints title columnheader(1)")

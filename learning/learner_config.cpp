@@ -343,6 +343,7 @@ LearnerConfig PaperConfig() {
   // Eq. 9 searches, where the Gaussians lie, and when x(t) = x_s holds.
   c.subgoals.policy = "reachable";
   c.value.rbf.layout = "subtask";
+  c.value.rbf.centres = 12;
   c.trainer.reach_tolerance = 0.005;
   return c;
 }

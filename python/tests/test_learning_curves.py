@@ -43,3 +43,24 @@ def test_a_broken_record_is_named_with_its_line(tmp_path):
     run = subprocess.run([sys.executable, str(SOURCE_DIR / "bench" / "learning_curves.py"), str(tmp_path / "o"), str(runs)],
                          capture_output=True, text=True)
     assert run.returncode != 0 and f"{runs}:2:" in run.stderr
+
+
+def test_scene_runs_are_named_by_scene_and_thread_scaling_runs_left_out(tmp_path):
+    # A scene file's records carry no family: their curve is named by the scene; bench's
+    # thread-scaling group (variant threads=N) is timing, not learning, and is left out.
+    def scene_record(solved, samples, variant="-"):
+        r = record(0, solved, samples, prior=False, refit=False, variant=variant)
+        del r["family"]
+        r["scene_name"] = "paper_arm2dof"
+        r["spec"]["config"] = "paper"
+        return r
+
+    runs = tmp_path / "runs.jsonl"
+    rows = [scene_record(True, 20_000), scene_record(False, 500_000), scene_record(True, 0, variant="threads=2")]
+    runs.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    out = tmp_path / "out"
+    subprocess.run([sys.executable, str(SOURCE_DIR / "bench" / "learning_curves.py"), str(out), str(runs)], check=True)
+    table = {(r["family"], r["mode"], int(r["td_samples_budget"])): (int(r["solved"]), int(r["runs"]))
+             for r in csv.DictReader(open(out / "curves.csv"))}
+    assert table[("paper_arm2dof [--config paper]", "learning only", 30_000)] == (1, 2)
+    assert not any("threads" in family for family, _, _ in table)

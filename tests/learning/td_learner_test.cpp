@@ -160,8 +160,9 @@ TEST(SubtaskLayout, GridFollowsTheSubtaskKeepsWhatWasLearnedAndCostsWhatCannotMo
   ha.locations = {{"a", Matrix::Zero(2, 2), (Matrix(2, 1) << 1, 0).finished(), Vector::Zero(2), box, {}}};
   ha.task = {0, (Vector(2) << 0.2, 0.5).finished(), 0, {(Vector(2) << 0.79, 0).finished(), (Vector(2) << 0.81, 1).finished()}};
   sim::Validate(ha);
-  const LearnerConfig config = PaperConfig();
+  LearnerConfig config = PaperConfig();
   ASSERT_EQ(config.value.rbf.layout, "subtask");
+  config.value.rbf.centres = 8;  // the figures below are for 8 per dimension
   ValueFunction v(ha, 0, config);
   EXPECT_EQ(v.RbfSize(), 64);  // 8 x 8 over the invariant until a subtask lays it
   // A smooth learned V: each weight the value at its centre of V(x, y) = -(x - 0.8)^2.
