@@ -354,15 +354,16 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vecto
   PrefixVerdicts* const known = first_end || last_end ? nullptr : prefixes;
   // A prefix known to have no plan: neither has the whole (its LP holds every
   // constraint of the prefix's), so only the search below, answered from `known`.
-  bool blocked = false;
+  int known_blocked = 0;  // the length of the shortest prefix known to have no plan (0: none)
   if (known && !known->feasible.empty()) {
     std::vector<std::pair<int, int>> key;
-    for (std::size_t k = 0; k < steps.size() && !blocked; ++k) {
+    for (std::size_t k = 0; k < steps.size() && !known_blocked; ++k) {
       key.emplace_back(steps[k].location, steps[k].transition);
       const auto it = known->feasible.find(key);
-      blocked = it != known->feasible.end() && !it->second;
+      if (it != known->feasible.end() && !it->second) known_blocked = static_cast<int>(k) + 1;
     }
   }
+  const bool blocked = known_blocked > 0;
   if (!blocked) {
     const Built built = Build(ha, steps, entry, options, first_end, last_end);
     std::vector<double> x;
@@ -429,13 +430,8 @@ SequenceLpResult PlanSequenceLp(const sim::HybridAutomaton& ha, const std::vecto
     if (known) known->feasible.emplace(key, feasible);
     return feasible;
   };
-  int lo = 0, hi = length;  // the first lo steps have a plan (0: trivially), the first hi have none
-  if (blocked)
-    for (int k = 1; k <= length; ++k)
-      if (const auto it = known->feasible.find(key_of(k)); it != known->feasible.end() && !it->second) {
-        hi = k;
-        break;
-      }
+  // The first lo steps have a plan (0: trivially), the first hi have none.
+  int lo = 0, hi = blocked ? known_blocked : length;
   std::optional<bool> plan;
   auto test = [&](int k) {
     plan = prefix_has_plan(k);

@@ -78,14 +78,15 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   // process), from the trial's own seed.
   const TdSettings::Exploration& explore = config.td.exploration;
   const bool exploring = options.learn && explore.sigma > 0;
-  sim::Rng noise_rng(options.exploration_seed);
+  std::optional<sim::Rng> noise_rng;  // seeded only where the trial explores
   std::normal_distribution<double> normal(0.0, 1.0);
   const double hold = std::exp(-dt / explore.time_constant);
   const double fresh = std::sqrt(1.0 - hold * hold);
   Vector noise, exploration;
   if (exploring) {
+    noise_rng.emplace(options.exploration_seed);
     noise.resize(value.automaton().InputDimension());
-    for (int i = 0; i < noise.size(); ++i) noise[i] = normal(noise_rng);  // at rest from the start
+    for (int i = 0; i < noise.size(); ++i) noise[i] = normal(*noise_rng);  // at rest from the start
   }
 
   // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
@@ -94,7 +95,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
     if (!exploring) return value.ControlFromGradient(gradient);  // Eq. 7
     exploration = explore.sigma * noise;
-    for (int i = 0; i < noise.size(); ++i) noise[i] = hold * noise[i] + fresh * normal(noise_rng);
+    for (int i = 0; i < noise.size(); ++i) noise[i] = hold * noise[i] + fresh * normal(*noise_rng);
     return value.ControlFromGradient(gradient, &exploration);
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };

@@ -28,6 +28,26 @@ std::vector<SequenceStep> Steps(const sim::HybridAutomaton& ha, const std::vecto
   return steps;
 }
 
+// Simple SGA paths from s0 to sF of up to `max_edges` edges, depth first in edge
+// order, at most `max_routes` of them (unlike CheckRoutes' shortest-first order).
+std::vector<std::vector<int>> SimplePaths(const SubgoalAutomaton& sga, std::size_t max_edges, std::size_t max_routes) {
+  std::vector<std::vector<int>> routes;
+  std::vector<int> path = {sga.start()};
+  std::function<void()> walk = [&] {
+    if (routes.size() >= max_routes) return;
+    if (path.back() == sga.final()) return routes.push_back(path);
+    if (path.size() > max_edges) return;
+    for (int e : sga.out_edges[path.back()]) {
+      if (std::find(path.begin(), path.end(), sga.edges[e].to) != path.end()) continue;
+      path.push_back(sga.edges[e].to);
+      walk();
+      path.pop_back();
+    }
+  };
+  walk();
+  return routes;
+}
+
 TEST(SequenceLp, ThePapersRouteGivesThePapersSubgoalsCentred) {
   const auto scene = testing::PaperArm2dof();
   const auto& ha = scene.automaton;
@@ -179,20 +199,7 @@ TEST(RouteFeasibility, SharedPrefixVerdictsGiveEveryRouteItsOwnPlanOrBlock) {
     const auto sga = BuildSubgoalAutomaton(ha);
     SequenceLpOptions options;
     options.horizon = scene->Config("default").trainer.trial_seconds;
-    std::vector<std::vector<int>> routes;
-    std::vector<int> path = {sga.start()};
-    std::function<void()> walk = [&] {
-      if (routes.size() >= 300) return;
-      if (path.back() == sga.final()) return routes.push_back(path);
-      if (path.size() > 6) return;
-      for (int e : sga.out_edges[path.back()]) {
-        if (std::find(path.begin(), path.end(), sga.edges[e].to) != path.end()) continue;
-        path.push_back(sga.edges[e].to);
-        walk();
-        path.pop_back();
-      }
-    };
-    walk();
+    const std::vector<std::vector<int>> routes = SimplePaths(sga, 6, 300);
     PrefixVerdicts prefixes;
     int blocked = 0;
     for (const auto& route : routes) {
@@ -222,20 +229,7 @@ TEST(RouteFeasibility, TheBlockingStepIsTheShortestPrefixWithoutAPlan) {
     const auto scene = scenes::LoadScene(testing::ScenePath(file));
     const auto& ha = scene->automaton;
     const auto sga = BuildSubgoalAutomaton(ha);
-    std::vector<std::vector<int>> routes;  // up to 6 edges, at most 200, depth first
-    std::vector<int> path = {sga.start()};
-    std::function<void()> walk = [&] {
-      if (routes.size() >= 200) return;
-      if (path.back() == sga.final()) return routes.push_back(path);
-      if (path.size() > 6) return;
-      for (int e : sga.out_edges[path.back()]) {
-        if (std::find(path.begin(), path.end(), sga.edges[e].to) != path.end()) continue;
-        path.push_back(sga.edges[e].to);
-        walk();
-        path.pop_back();
-      }
-    };
-    walk();
+    const std::vector<std::vector<int>> routes = SimplePaths(sga, 6, 200);
     for (const double min_margin : {0.0, 1.5}) {
       SequenceLpOptions options;
       options.horizon = scene->Config("default").trainer.trial_seconds;

@@ -119,6 +119,25 @@ Trained Train(const std::string& backend, const Subtask& s, const LearnerConfig&
   return out;
 }
 
+// The training `one` (one thread) made again with 2 and 3 trial threads: the same
+// result, weights and trials observed, in trial order.
+void ExpectSameWithTwoAndThreeThreads(const Trained& one, const std::string& backend, const Subtask& s,
+                                      const LearnerConfig& config) {
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    const Trained many = Train(backend, s, config, threads);
+    ExpectSameTraining(one.result, many.result);
+    EXPECT_TRUE(Same(one.weights, many.weights));
+    ASSERT_EQ(one.trajectories.size(), many.trajectories.size());
+    for (std::size_t i = 0; i < one.trajectories.size(); ++i) {
+      ASSERT_EQ(one.trajectories[i].size(), many.trajectories[i].size());
+      if (!one.trajectories[i].empty()) {
+        EXPECT_TRUE(Same(one.trajectories[i].back().x, many.trajectories[i].back().x));
+      }
+    }
+  }
+}
+
 class ParallelBatches : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
 TEST_P(ParallelBatches, SameResultForOneTwoAndThreeThreads) {
@@ -129,19 +148,7 @@ TEST_P(ParallelBatches, SameResultForOneTwoAndThreeThreads) {
   const Trained one = Train(backend, s, config, 1);
   ASSERT_GT(one.result.trials, 0);
   EXPECT_GT(one.weights.norm(), 0.0);  // the trials learned something to compare
-  for (int threads : {2, 3}) {
-    SCOPED_TRACE(threads);
-    const Trained many = Train(backend, s, config, threads);
-    ExpectSameTraining(one.result, many.result);
-    EXPECT_TRUE(Same(one.weights, many.weights));
-    ASSERT_EQ(one.trajectories.size(), many.trajectories.size());  // observed in trial order
-    for (std::size_t i = 0; i < one.trajectories.size(); ++i) {
-      ASSERT_EQ(one.trajectories[i].size(), many.trajectories[i].size());
-      if (!one.trajectories[i].empty()) {
-        EXPECT_TRUE(Same(one.trajectories[i].back().x, many.trajectories[i].back().x));
-      }
-    }
-  }
+  ExpectSameWithTwoAndThreeThreads(one, backend, s, config);
 }
 
 // A budget that runs out inside a batch: the batch's later trials are run but dropped
@@ -290,12 +297,7 @@ TEST_P(ParallelBatches, ExploringTrialsAreTheSameForOneTwoAndThreeThreads) {
   const Trained one = Train(backend, s, config, 1);
   ASSERT_GT(one.result.trials, 0);
   EXPECT_FALSE(Same(one.weights, calm.weights));
-  for (int threads : {2, 3}) {
-    SCOPED_TRACE(threads);
-    const Trained many = Train(backend, s, config, threads);
-    ExpectSameTraining(one.result, many.result);
-    EXPECT_TRUE(Same(one.weights, many.weights));
-  }
+  ExpectSameWithTwoAndThreeThreads(one, backend, s, config);
   // The sequential loop explores with the same seeds: the same for any thread count too.
   config.trainer.batches = "sequential";
   const Trained sequential = Train(backend, s, config, 1);
