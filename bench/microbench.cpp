@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "learning/random_features.h"
 #include "learning/rbf.h"
 #include "learning/route_feasibility.h"
 #include "learning/td_learner.h"
@@ -39,6 +40,39 @@ void BM_RbfValueGradient(benchmark::State& state) {
   state.SetLabel("cut-off " + std::to_string(static_cast<int>(cutoff)) + " sigma");
 }
 BENCHMARK(BM_RbfValueGradient)->Arg(2)->Arg(3);
+
+// One evaluation (value, dV/dx and dV/dw) against the state dimension d: the grid of
+// Gaussians (8 per dimension, the default's 3-sigma cut-off: 7^d active centres) and
+// 256 random Fourier features (256 x d). Arg: d.
+template <class Make>
+void EvaluateFeatures(benchmark::State& state, Make make) {
+  const int d = static_cast<int>(state.range(0));
+  std::vector<int> dims(d);
+  for (int i = 0; i < d; ++i) dims[i] = i;
+  const auto approximator = make(sim::Box{sim::Vector::Zero(d), sim::Vector::Ones(d)}, dims);
+  const sim::Vector w = sim::Vector::Random(approximator.Size());
+  sim::Vector x = sim::Vector::Constant(d, 0.41), g;
+  learning::RbfFeatures f;
+  int i = 0;
+  for (auto _ : state) {
+    x[0] = 0.1 + 0.8 * (i % 97) / 97.0;
+    benchmark::DoNotOptimize(approximator.Evaluate(w, x, &g, &f));
+    ++i;
+  }
+  state.SetLabel(std::to_string(approximator.Size()) + " weights");
+}
+void BM_GridEvaluate(benchmark::State& state) {
+  EvaluateFeatures(state, [](const sim::Box& box, const std::vector<int>& dims) {
+    return learning::RbfNetwork(box, dims, {8, 1.0, 3.0, true});
+  });
+}
+BENCHMARK(BM_GridEvaluate)->DenseRange(2, 6)->Unit(benchmark::kMicrosecond);
+void BM_RandomFeaturesEvaluate(benchmark::State& state) {
+  EvaluateFeatures(state, [](const sim::Box& box, const std::vector<int>& dims) {
+    return learning::RandomFeatures(box, dims, 256, 0.2, 1);
+  });
+}
+BENCHMARK(BM_RandomFeaturesEvaluate)->DenseRange(2, 6)->Unit(benchmark::kMicrosecond);
 
 // Learner steps (policy, reward, plant step, TD error, update) on the analytic 2-DOF
 // plant in z3 (rotation with the ball), trials of 0.5 s towards a target never reached.

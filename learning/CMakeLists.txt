@@ -5,6 +5,7 @@ add_library(anticipate_learning
   subgoal_automaton.cpp
   value_iteration.cpp
   rbf.cpp
+  random_features.cpp
   linear_model.cpp
   value_function.cpp
   td_learner.cpp

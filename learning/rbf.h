@@ -5,12 +5,9 @@
 // factor over dimensions, so one evaluation costs (active centres per dimension)^d.
 #include <vector>
 
-#include "sim/polytope.h"
+#include "learning/approximator.h"
 
 namespace anticipate::learning {
-
-using sim::Matrix;
-using sim::Vector;
 
 struct RbfGridConfig {
   int centres = 8;          // per dimension, spread evenly from lo to hi
@@ -19,26 +16,20 @@ struct RbfGridConfig {
   bool normalised = true;   // divide by the sum of the (evaluated) Gaussians
 };
 
-// Sparse dV/dw at one state: weights `index[k]` with feature `value[k]`.
-struct RbfFeatures {
-  std::vector<int> index;
-  std::vector<double> value;
-};
-
-class RbfNetwork {
+class RbfNetwork : public Approximator {
  public:
   // The grid covers `box` restricted to the state coordinates in `dims` (indices into
   // the full state); the other coordinates do not enter. Throws on a degenerate box.
   RbfNetwork(const sim::Box& box, std::vector<int> dims, const RbfGridConfig& config);
 
-  int Size() const { return size_; }
+  int Size() const override { return size_; }
   const std::vector<int>& dims() const { return dims_; }
 
   // V(x) = sum_k w_k phi_k(x). Writes dV/dx (full state dimension) into `gradient`
   // and the active features into `features` where they are not null. Safe to call
   // from several threads at once: its scratch is per call (on the stack up to
   // 16 dimensions and 256 centres in all, on the heap beyond).
-  double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const;
+  double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const override;
 
   // A grid of its own per dimension: dims[i] has count[i] centres from lo[i] at
   // `spacing[i]` (state units); config.centres is not used. Throws on a count outside

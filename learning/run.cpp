@@ -50,7 +50,7 @@ Run::Run(std::shared_ptr<const sim::HybridAutomaton> automaton, std::shared_ptr<
       sga_(Required(std::move(sga), "subgoal automaton")),
       config_(std::move(config)),
       plant_(std::move(plant)),
-      values_(*automaton_, *sga_, config_),
+      values_(*automaton_, *sga_, config_, MakeStream(seed, RngPurpose::kFeatures)()),
       planner_rng_(MakeStream(seed, RngPurpose::kPlanner)),
       subgoal_rng_(MakeStream(seed, RngPurpose::kSubgoals)),
       start_rng_(MakeStream(seed, RngPurpose::kTrialStarts)),

@@ -116,7 +116,7 @@ struct RunProgress {
 
 // The random streams of a run, one per purpose, each derived from (seed, purpose), so
 // that a change in how often one consumer draws does not shift another's draws.
-enum class RngPurpose : std::uint64_t { kPlanner = 1, kSubgoals = 2, kTrialStarts = 3 };
+enum class RngPurpose : std::uint64_t { kPlanner = 1, kSubgoals = 2, kTrialStarts = 3, kFeatures = 4 };
 sim::Rng MakeStream(std::uint64_t seed, RngPurpose purpose);
 
 class Run {

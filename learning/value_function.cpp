@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "learning/linear_model.h"
+#include "learning/random_features.h"
 
 namespace anticipate::learning {
 namespace {
@@ -23,15 +24,32 @@ std::vector<int> RbfDimensions(const sim::Location& z, const LearnerConfig& conf
 
 RbfGridConfig GridOf(const LearnerConfig& c) { return {c.value.rbf.centres, c.value.rbf.width, c.value.rbf.cutoff, c.value.rbf.normalised}; }
 
+std::shared_ptr<const RbfNetwork> MakeGrid(const sim::HybridAutomaton& ha, int location, const LearnerConfig& config) {
+  if (config.value.approximator != "rbf_grid") return nullptr;
+  const sim::Location& z = ha.locations.at(location);
+  return std::make_shared<const RbfNetwork>(z.invariant, RbfDimensions(z, config, ha.StateDimension()), GridOf(config));
+}
+
+std::shared_ptr<const Approximator> MakeApproximator(const sim::HybridAutomaton& ha, int location,
+                                                     const LearnerConfig& config, std::uint64_t seed,
+                                                     const std::shared_ptr<const RbfNetwork>& grid) {
+  if (grid) return grid;
+  const sim::Location& z = ha.locations.at(location);
+  const auto& f = config.value.random_features;
+  return std::make_shared<const RandomFeatures>(z.invariant, RbfDimensions(z, config, ha.StateDimension()), f.count,
+                                                f.length_scale, seed);
+}
+
 }  // namespace
 
-ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const LearnerConfig& config)
+ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const LearnerConfig& config,
+                             std::uint64_t seed)
     : automaton_(ha),
       location_(location),
       config_(config),
-      network_(ha.locations.at(location).invariant, RbfDimensions(ha.locations.at(location), config, ha.StateDimension()),
-               GridOf(config)),
-      weights_(Vector::Zero(network_.Size())),
+      grid_(MakeGrid(ha, location, config)),
+      approximator_(MakeApproximator(ha, location, config, seed, grid_)),
+      weights_(Vector::Zero(approximator_->Size())),
       limits_(ha.InputLimits()),
       constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask") {
   const int n = ha.StateDimension();
@@ -90,11 +108,11 @@ void ValueFunction::SetTarget(const Vector& target) {
 }
 
 void ValueFunction::LayOver(const Vector& entry) {
-  if (config_.value.rbf.layout != "subtask" || !has_target_) return;
+  if (config_.value.rbf.layout != "subtask" || !has_target_ || !grid_) return;
   const sim::Location& z = automaton_.locations[location_];
   const sim::Box& invariant = z.invariant;
   std::vector<int> moved = MovableCoordinates(z);
-  if (moved.empty()) moved = network_.dims();
+  if (moved.empty()) moved = grid_->dims();
   // A coordinate the subtask need not move still gets some room: the policy holds it
   // against what the other inputs do to it.
   double widest = 0;
@@ -114,12 +132,13 @@ void ValueFunction::LayOver(const Vector& entry) {
     count.push_back(n);
   }
   if (dims.empty()) return;
-  RbfNetwork laid(dims, origin, spacing, count, GridOf(config_));
-  if (network_.SameGrid(laid)) return;
-  Vector w(laid.Size());
-  for (int k = 0; k < laid.Size(); ++k)
-    w[k] = network_.Evaluate(weights_, laid.CentrePoint(k, target_), nullptr, nullptr);
-  network_ = std::move(laid);
+  auto laid = std::make_shared<const RbfNetwork>(dims, origin, spacing, count, GridOf(config_));
+  if (grid_->SameGrid(*laid)) return;
+  Vector w(laid->Size());
+  for (int k = 0; k < laid->Size(); ++k)
+    w[k] = grid_->Evaluate(weights_, laid->CentrePoint(k, target_), nullptr, nullptr);
+  grid_ = laid;
+  approximator_ = std::move(laid);
   weights_ = std::move(w);
 }
 
@@ -149,7 +168,7 @@ Vector ValueFunction::AimPoint(const Vector& x) const {
 }
 
 double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* features, double* learned) const {
-  const double rbf = network_.Evaluate(weights_, x, gradient, features);
+  const double rbf = approximator_->Evaluate(weights_, x, gradient, features);
   double value = rbf;
   if (learned) *learned = rbf;
   if (config_.value.model_prior.enabled && has_target_) {
@@ -170,7 +189,7 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
 }
 
 double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const {
-  double value = network_.Evaluate(weights_, x, nullptr, features);
+  double value = approximator_->Evaluate(weights_, x, nullptr, features);
   if (config_.value.model_prior.enabled && has_target_) {
     const Vector e = x - AimPoint(x);
     value -= e.dot(prior_ * e);
@@ -232,6 +251,11 @@ double ValueFunction::Reward(const Vector& x, const Vector& u) const {
   return learning::Reward(x, u, target_, limits_, config_.td.nu);
 }
 
+const std::vector<std::string>& ApproximatorNames() {
+  static const std::vector<std::string> names = {"rbf_grid", "random_features"};
+  return names;
+}
+
 const std::vector<std::string>& RbfLayoutNames() {
   static const std::vector<std::string> names = {"invariant", "subtask"};
   return names;
@@ -244,6 +268,15 @@ void ValueSettings::Validate() const {
   RequireSetting(in(rbf.cutoff, 1, 1e3), "value.rbf.cutoff", rbf.cutoff, "1..1e3 sigma");
   RequireChoice("value.rbf.layout", rbf.layout, RbfLayoutNames());
   RequireSetting(in(rbf.margin, 0, 10), "value.rbf.margin", rbf.margin, "0..10 spans");
+  RequireChoice("value.approximator", approximator, ApproximatorNames());
+  RequireSetting(random_features.count >= 1 && random_features.count <= 1 << 16, "value.random_features.count",
+                 random_features.count, "1..65536");
+  RequireSetting(in(random_features.length_scale, 1e-3, 1e3), "value.random_features.length_scale",
+                 random_features.length_scale, "1e-3..1e3 invariant extents");
+  if (approximator != "rbf_grid" && rbf.layout != "invariant")
+    throw SettingError("value.rbf.layout", "learner setting 'value.rbf.layout' = " + rbf.layout +
+                                               " lays a grid of Gaussians: it needs 'value.approximator' = rbf_grid, not " +
+                                               approximator);
   RequireSetting(in(model_prior.unremovable_weight, 0, 1e6) && model_prior.unremovable_weight > 0,
                  "value.model_prior.unremovable_weight", model_prior.unremovable_weight, "0 < w <= 1e6");
 }

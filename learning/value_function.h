@@ -8,6 +8,9 @@
 // error the location cannot remove scaled by config.value.model_prior.unremovable_weight; the RBF is
 // then laid over the movable coordinates only (the others are constant in a trial).
 // Without the prior, V is the RBF over all coordinates, as in the paper.
+// config.value.approximator picks what the learned part is made of: the paper's grid
+// of Gaussians (rbf_grid) or random Fourier features (random_features,
+// learning/random_features.h), over the same coordinates.
 //
 // With config.value.model_prior.moving_targets, a target the model cannot hold at rest (its drift
 // A x_s + B u + c stays non-zero for every admissible u, as for a subgoal with a
@@ -16,6 +19,9 @@
 // best holds it, up to trial_seconds back, inside the invariant), and Eq. 7 adds u_ff,
 // so the closed loop runs onto that trajectory and is carried through x_s instead of
 // settling short of it. A target the model can hold gets u_ff only.
+#include <cstdint>
+#include <memory>
+
 #include "learning/learner_config.h"
 #include "learning/rbf.h"
 #include "sim/hybrid_automaton.h"
@@ -29,22 +35,25 @@ double Reward(const Vector& x, const Vector& u, const Vector& target, const Vect
 
 class ValueFunction {
  public:
-  // Keeps a reference to `automaton`, which must outlive this object.
-  ValueFunction(const sim::HybridAutomaton& automaton, int location, const LearnerConfig& config);
+  // Keeps a reference to `automaton`, which must outlive this object. `seed` draws
+  // the random features (approximator = random_features; the store derives it from
+  // the run's seed); the grid of Gaussians draws nothing.
+  ValueFunction(const sim::HybridAutomaton& automaton, int location, const LearnerConfig& config,
+                std::uint64_t seed = 0);
 
   void SetTarget(const Vector& target);  // x_s; V_model follows at once, weights are kept
   // config.value.rbf.layout == "subtask": lays the grid over the box the subtask spans from
   // `entry` to the target (widened by rbf_margin of its span per side, within the
   // invariant), on the coordinates the location moves, so that the grid's resolution
   // follows the subtask rather than the location. What was learned carries over: each
-  // new weight is the learned V at its centre. No-op for "invariant", or where the box
-  // is the one the grid already covers. Needs a target.
+  // new weight is the learned V at its centre. No-op for "invariant", for random
+  // features, or where the box is the one the grid already covers. Needs a target.
   void LayOver(const Vector& entry);
   bool HasTarget() const { return has_target_; }
   const Vector& target() const { return target_; }
   int location() const { return location_; }
   const sim::HybridAutomaton& automaton() const { return automaton_; }
-  int RbfSize() const { return network_.Size(); }
+  int RbfSize() const { return approximator_->Size(); }  // number of learned weights
 
   // V(x); dV/dx, the RBF features (dV/dw) and LearnedValue(x) where asked for, all
   // from one evaluation of the RBF.
@@ -85,7 +94,9 @@ class ValueFunction {
   const sim::HybridAutomaton& automaton_;
   int location_;
   LearnerConfig config_;
-  RbfNetwork network_;
+  // Immutable once made and shared by copies (a batch's trials); LayOver replaces them.
+  std::shared_ptr<const RbfNetwork> grid_;  // approximator_ as a grid, or null
+  std::shared_ptr<const Approximator> approximator_;
   Vector weights_;
   Matrix prior_;        // P of V_model (zero without the prior), removable part
   Matrix prior_stuck_;  // its part outside the reachable directions, weighted

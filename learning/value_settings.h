@@ -10,9 +10,12 @@ namespace anticipate::learning {
 
 // The RBF layouts rbf.layout may name.
 const std::vector<std::string>& RbfLayoutNames();
+// What value.approximator may name: rbf_grid, random_features.
+const std::vector<std::string>& ApproximatorNames();
 
 struct ValueSettings {
   bool per_edge = false;
+  std::string approximator = "rbf_grid";
 
   struct Rbf {
     int centres = 8;
@@ -32,6 +35,16 @@ struct ValueSettings {
     }
   } rbf;
 
+  struct RandomFeatures {
+    int count = 256;
+    double length_scale = 0.2;
+    template <class V>
+    void Serialize(V& v) {
+      v.Visit("count", count, "random Fourier features D (plus a bias): one evaluation costs D x the coordinates, whatever their number", "random_features");
+      v.Visit("length_scale", length_scale, "the features' length scale l (omega ~ N(0, 1/l^2)), in units of the invariant's extent per coordinate", "feature_length_scale");
+    }
+  } random_features;
+
   struct ModelPrior {
     bool enabled = false;
     double unremovable_weight = 1.0;
@@ -47,7 +60,9 @@ struct ValueSettings {
   template <class V>
   void Serialize(V& v) {
     v.Visit("per_edge", per_edge, "V and x_s per SGA edge (predecessor, state) rather than per state", "per_edge");
+    v.Visit("approximator", approximator, "what V's learned part is made of: rbf_grid (the paper's Gaussians on a grid, cost exponential in the coordinates) or random_features (random Fourier features over the invariant, cost linear in them; learning/random_features.h)", "approximator");
     v.Group("rbf", rbf);
+    v.Group("random_features", random_features, "approximator", {"random_features"});
     v.Group("model_prior", model_prior, "model_prior.enabled", {"true"});
   }
   void Validate() const;  // learning/value_function.cpp

@@ -14,8 +14,11 @@ namespace anticipate::learning {
 class ValueStore {
  public:
   // Keeps references to `automaton` and `sga`; both must outlive the store (a Run
-  // holds them by shared_ptr). `config` is copied.
-  ValueStore(const sim::HybridAutomaton& automaton, const SubgoalAutomaton& sga, const LearnerConfig& config);
+  // holds them by shared_ptr). `config` is copied. `seed` (the run's, through its
+  // own stream) draws each value function's random features from (seed, key), so a
+  // key's features do not depend on the order the keys are first used in.
+  ValueStore(const sim::HybridAutomaton& automaton, const SubgoalAutomaton& sga, const LearnerConfig& config,
+             std::uint64_t seed = 0);
 
   // The key `edge`'s value function is stored under.
   int KeyOf(int edge) const { return per_edge_ ? edge : sga_.edges[edge].to; }
@@ -31,6 +34,7 @@ class ValueStore {
   const SubgoalAutomaton& sga_;
   LearnerConfig config_;
   bool per_edge_;
+  std::uint64_t seed_;
   std::map<int, std::unique_ptr<ValueFunction>> values_;  // by key
 };
 

@@ -38,6 +38,16 @@ TEST(SetOption, UnknownNameOrBadValueExitsTwoNamingIt) {
   const CommandRun noise = Anticipate("solve " + kScene + " --backend analytic --set exploration_sigma=-1");
   EXPECT_EQ(noise.code, 2) << noise.output;
   EXPECT_NE(noise.output.find("'td.exploration.sigma' = -1"), std::string::npos) << noise.output;
+  // Exit 2 and a message naming each of `names`.
+  const auto refused = [](const std::string& args, std::initializer_list<const char*> names) {
+    const CommandRun run = Anticipate("solve " + kScene + " --backend analytic " + args);
+    EXPECT_EQ(run.code, 2) << args << "\n" << run.output;
+    for (const char* name : names) EXPECT_NE(run.output.find(name), std::string::npos) << name << "\n" << run.output;
+  };
+  refused("--set approximator=tiles", {"value.approximator", "tiles"});
+  // Random features lie over the invariant: the paper preset's subtask grid is refused, naming it.
+  refused("--config paper --set approximator=random_features", {"value.rbf.layout"});
+  refused("--set approximator=random_features --set random_features=0", {"'value.random_features.count' = 0"});
   const CommandRun nan = Anticipate("solve " + kScene + " --backend analytic --set tau=nan");
   EXPECT_EQ(nan.code, 2) << nan.output;
   EXPECT_NE(nan.output.find("tau"), std::string::npos) << nan.output;

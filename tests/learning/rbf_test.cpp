@@ -1,5 +1,7 @@
 #include "learning/rbf.h"
 
+#include "tests/learning/approximator_checks.h"
+
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -20,22 +22,12 @@ TEST_P(RbfGradient, MatchesFiniteDifferences) {
   Vector g;
   RbfFeatures f;
   const double v = net.Evaluate(w, x, &g, &f);
-  for (int d = 0; d < 3; ++d) {
-    const double h = 1e-6;
-    Vector xp = x, xm = x;
-    xp[d] += h;
-    xm[d] -= h;
-    const double fd = (net.Evaluate(w, xp, nullptr, nullptr) - net.Evaluate(w, xm, nullptr, nullptr)) / (2 * h);
-    EXPECT_NEAR(g[d], fd, 1e-6 * (1 + std::abs(fd))) << "dimension " << d;
-  }
+  testing::ExpectGradientMatchesFiniteDifferences(net, w, x);
   EXPECT_EQ(g[1], 0.0);  // coordinate 1 is not on the grid
   // dV/dw: the features reproduce V, and for normalised Gaussians sum to 1.
-  double from_features = 0, sum = 0;
-  for (std::size_t k = 0; k < f.index.size(); ++k) {
-    from_features += w[f.index[k]] * f.value[k];
-    sum += f.value[k];
-  }
-  EXPECT_NEAR(from_features, v, 1e-12);
+  double sum = 0;
+  for (double value : f.value) sum += value;
+  EXPECT_NEAR(testing::ValueFromFeatures(w, f), v, 1e-12);
   if (GetParam()) {
     EXPECT_NEAR(sum, 1.0, 1e-12);
   }

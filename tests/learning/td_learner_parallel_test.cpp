@@ -151,6 +151,21 @@ TEST_P(ParallelBatches, SameResultForOneTwoAndThreeThreads) {
   ExpectSameWithTwoAndThreeThreads(one, backend, s, config);
 }
 
+// The same with random Fourier features (value.approximator = random_features): every
+// weight moves on every TD step, and still no thread count changes a bit.
+TEST_P(ParallelBatches, RandomFeaturesTrainTheSameForOneTwoAndThreeThreads) {
+  const auto& [backend, location] = GetParam();
+  const Subtask s = MakeSubtask(location);
+  LearnerConfig config = BatchConfig(true);
+  config.trainer.keep_best = false;
+  config.value.approximator = "random_features";
+  config.value.random_features.count = 128;
+  const Trained one = Train(backend, s, config, 1);
+  ASSERT_GT(one.result.trials, 0);
+  ASSERT_FALSE(one.weights.isZero());
+  ExpectSameWithTwoAndThreeThreads(one, backend, s, config);
+}
+
 // A budget that runs out inside a batch: the batch's later trials are run but dropped
 // where the sequential loop would not have started them, for any thread count.
 TEST_P(ParallelBatches, ABudgetEndingInsideABatchEndsItAtTheSameTrialForAnyThreads) {

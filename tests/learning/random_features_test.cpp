@@ -1,0 +1,146 @@
+// value.approximator = random_features: random Fourier features behind the value
+// function's interface, deterministic per seed, learning with the paper's TD rule.
+#include "learning/random_features.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "learning/subgoal_automaton.h"
+#include "learning/subtask_trainer.h"
+#include "learning/td_learner.h"
+#include "learning/value_function.h"
+#include "learning/value_store.h"
+#include "sim/analytic_plant.h"
+#include "tests/learning/approximator_checks.h"
+#include "tests/paper_scenes.h"
+
+namespace anticipate::learning {
+namespace {
+
+using testing::CachedArm2dof;
+using testing::V;
+
+const sim::Box kBox{V({0, -1, 2}), V({1, 1, 4})};
+
+TEST(RandomFeatures, GradientAndFeaturesMatchTheValue) {
+  const RandomFeatures f(kBox, {0, 2}, 64, 0.3, 7);
+  EXPECT_EQ(f.Size(), 65);  // and the bias
+  const Vector w = Vector::LinSpaced(f.Size(), -1.0, 0.5);
+  const Vector x = V({0.37, 0.9, 3.2});
+  Vector g;
+  RbfFeatures phi;
+  const double v = f.Evaluate(w, x, &g, &phi);
+  testing::ExpectGradientMatchesFiniteDifferences(f, w, x);
+  EXPECT_EQ(g[1], 0.0);  // coordinate 1 is not among the features' coordinates
+  EXPECT_NE(g[0], 0.0);
+  ASSERT_EQ(phi.index.size(), 65u);
+  EXPECT_NEAR(testing::ValueFromFeatures(w, phi), v, 1e-12);
+  EXPECT_EQ(phi.value.back(), 1.0);  // the bias
+}
+
+TEST(RandomFeatures, TheSameSeedGivesTheSameFeaturesAndAnotherSeedOthers) {
+  const Vector w = Vector::LinSpaced(257, -1.0, 1.0);
+  const Vector x = V({0.2, 0, 2.5});
+  const RandomFeatures a(kBox, {0, 2}, 256, 0.1, 42), b(kBox, {0, 2}, 256, 0.1, 42), c(kBox, {0, 2}, 256, 0.1, 43);
+  EXPECT_EQ(a.Evaluate(w, x, nullptr, nullptr), b.Evaluate(w, x, nullptr, nullptr));
+  EXPECT_NE(a.Evaluate(w, x, nullptr, nullptr), c.Evaluate(w, x, nullptr, nullptr));
+}
+
+TEST(RandomFeatures, RefusesADegenerateBoxCountOrLengthScale) {
+  const sim::Box flat{V({0, 0}), V({1, 0})};
+  EXPECT_THROW(RandomFeatures(flat, {1}, 8, 0.1, 1), std::invalid_argument);
+  EXPECT_THROW(RandomFeatures(kBox, {0}, 0, 0.1, 1), std::invalid_argument);
+  EXPECT_THROW(RandomFeatures(kBox, {0}, 8, 0.0, 1), std::invalid_argument);
+  EXPECT_THROW(RandomFeatures(kBox, {0}, 8, NAN, 1), std::invalid_argument);
+  EXPECT_THROW(RandomFeatures(kBox, {5}, 8, 0.1, 1), std::invalid_argument);
+}
+
+LearnerConfig FeaturesConfig() {
+  LearnerConfig config = CachedArm2dof().Config("paper");
+  config.value.rbf.layout = "invariant";
+  config.value.approximator = "random_features";
+  config.value.random_features.count = 256;
+  config.value.random_features.length_scale = 0.3;
+  return config;
+}
+
+TEST(RandomFeatures, ASubtaskGridNeedsTheGridOfGaussians) {
+  LearnerConfig config = FeaturesConfig();
+  EXPECT_NO_THROW(config.Validate());
+  config.value.rbf.layout = "subtask";
+  try {
+    config.Validate();
+    FAIL() << "random features with a subtask grid were accepted";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.setting(), "value.rbf.layout");
+  }
+  config = FeaturesConfig();
+  config.value.random_features.count = 0;
+  EXPECT_THROW(config.Validate(), SettingError);
+  config = FeaturesConfig();
+  config.value.approximator = "tiles";
+  EXPECT_THROW(config.Validate(), SettingError);
+}
+
+// A store's features depend on (its seed, the key) only: not on the order the keys
+// are first used in. Another seed draws other features.
+TEST(RandomFeatures, AStoresFeaturesFollowItsSeedAndTheKeyNotTheOrderOfUse) {
+  const auto& scene = CachedArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  const LearnerConfig config = FeaturesConfig();
+  ValueStore forward(scene.automaton, sga, config, 99), backward(scene.automaton, sga, config, 99),
+      other(scene.automaton, sga, config, 100);
+  const int edges = static_cast<int>(sga.edges.size());
+  ASSERT_GE(edges, 2);
+  for (int e = 0; e < edges; ++e) forward.ValueFor(e);
+  for (int e = edges - 1; e >= 0; --e) backward.ValueFor(e);
+  const Vector x = V({0.7, 0.3, 0.9, -0.2});
+  for (int e = 0; e < edges; ++e) {
+    ValueFunction& a = forward.ValueFor(e);
+    ValueFunction& b = backward.ValueFor(e);
+    ValueFunction& c = other.ValueFor(e);
+    a.weights().setLinSpaced(-1.0, 1.0);
+    b.weights().setLinSpaced(-1.0, 1.0);
+    c.weights().setLinSpaced(-1.0, 1.0);
+    EXPECT_EQ(a.Value(x), b.Value(x)) << "edge " << e;
+    EXPECT_NE(a.Value(x), c.Value(x)) << "edge " << e;
+  }
+}
+
+// TD from zero learns with random features as with the grid: z1's reach from l = 0.6
+// to 1.0 under learning only (the default trainer: random starts, trials until the
+// greedy rollout reaches; no model prior, no refit). V = 0 commands nothing, so the
+// untrained greedy rollout stands still.
+TEST(RandomFeatures, TdFromZeroLearnsAReach) {
+  const auto& scene = CachedArm2dof();
+  LearnerConfig config = scene.Config("default");
+  config.value.model_prior.enabled = false;
+  config.trainer.model_refit = false;
+  config.value.approximator = "random_features";
+  config.value.random_features.count = 256;
+  config.value.random_features.length_scale = 0.3;
+  config.Validate();
+  sim::AnalyticPlant plant(scene.automaton);
+  ValueFunction value(scene.automaton, 0, config, 5);
+  const Vector target = V({1.0, 0, 1.1, 0});
+  const Vector entry = V({0.6, 0, 1.1, 0});
+  value.SetTarget(target);
+  const SubtaskGoal goal{target, scene.automaton.locations[0].InvariantSet(),
+                         Vector::Constant(4, config.trainer.reach_tolerance)};
+  TrialOptions greedy;
+  greedy.learn = false;
+  greedy.max_seconds = config.trainer.trial_seconds;
+  const TrialResult before = RunTrial(plant, value, goal, entry, config, greedy);
+  EXPECT_NE(before.end, sim::RolloutEnd::kReached);
+  EXPECT_EQ(before.state, entry);
+  sim::Rng rng(7);
+  SimBudget budget(1e5);
+  const TrainingResult trained = TrainSubtask(plant, value, goal, entry, config, rng, budget);
+  EXPECT_TRUE(trained.reached) << trained.trials << " trials, ended at l = " << trained.rollout.state[0];
+  EXPECT_GT(trained.trials, 0);
+  EXPECT_EQ(RunTrial(plant, value, goal, entry, config, greedy).end, sim::RolloutEnd::kReached);
+}
+
+}  // namespace
+}  // namespace anticipate::learning
