@@ -36,3 +36,4 @@ done
 code=0
 $bin aggregate "$out"/*/runs.jsonl --out "$out" > "$out/aggregate.txt" || code=$?
 [ "$code" -eq 0 ] || [ "$code" -eq 4 ] || exit "$code"
+python3 bench/learning_curves.py bench/results/learning/curves/approximators "$out"/*/runs.jsonl
