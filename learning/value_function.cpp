@@ -24,20 +24,14 @@ std::vector<int> RbfDimensions(const sim::Location& z, const LearnerConfig& conf
 
 RbfGridConfig GridOf(const LearnerConfig& c) { return {c.value.rbf.centres, c.value.rbf.width, c.value.rbf.cutoff, c.value.rbf.normalised}; }
 
-std::shared_ptr<const RbfNetwork> MakeGrid(const sim::HybridAutomaton& ha, int location, const LearnerConfig& config) {
-  if (config.value.approximator != "rbf_grid") return nullptr;
-  const sim::Location& z = ha.locations.at(location);
-  return std::make_shared<const RbfNetwork>(z.invariant, RbfDimensions(z, config, ha.StateDimension()), GridOf(config));
-}
-
 std::shared_ptr<const Approximator> MakeApproximator(const sim::HybridAutomaton& ha, int location,
-                                                     const LearnerConfig& config, std::uint64_t seed,
-                                                     const std::shared_ptr<const RbfNetwork>& grid) {
-  if (grid) return grid;
+                                                     const LearnerConfig& config, std::uint64_t seed) {
   const sim::Location& z = ha.locations.at(location);
+  std::vector<int> dims = RbfDimensions(z, config, ha.StateDimension());
+  if (config.value.approximator == "rbf_grid")
+    return std::make_shared<const RbfNetwork>(z.invariant, std::move(dims), GridOf(config));
   const auto& f = config.value.random_features;
-  return std::make_shared<const RandomFeatures>(z.invariant, RbfDimensions(z, config, ha.StateDimension()), f.count,
-                                                f.length_scale, seed);
+  return std::make_shared<const RandomFeatures>(z.invariant, std::move(dims), f.count, f.length_scale, seed);
 }
 
 }  // namespace
@@ -47,8 +41,7 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
     : automaton_(ha),
       location_(location),
       config_(config),
-      grid_(MakeGrid(ha, location, config)),
-      approximator_(MakeApproximator(ha, location, config, seed, grid_)),
+      approximator_(MakeApproximator(ha, location, config, seed)),
       weights_(Vector::Zero(approximator_->Size())),
       limits_(ha.InputLimits()),
       constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask") {
@@ -108,11 +101,13 @@ void ValueFunction::SetTarget(const Vector& target) {
 }
 
 void ValueFunction::LayOver(const Vector& entry) {
-  if (config_.value.rbf.layout != "subtask" || !has_target_ || !grid_) return;
+  // Only a grid is laid anew (Validate refuses the subtask layout for other approximators).
+  const auto* grid = dynamic_cast<const RbfNetwork*>(approximator_.get());
+  if (config_.value.rbf.layout != "subtask" || !has_target_ || !grid) return;
   const sim::Location& z = automaton_.locations[location_];
   const sim::Box& invariant = z.invariant;
   std::vector<int> moved = MovableCoordinates(z);
-  if (moved.empty()) moved = grid_->dims();
+  if (moved.empty()) moved = grid->dims();
   // A coordinate the subtask need not move still gets some room: the policy holds it
   // against what the other inputs do to it.
   double widest = 0;
@@ -133,11 +128,10 @@ void ValueFunction::LayOver(const Vector& entry) {
   }
   if (dims.empty()) return;
   auto laid = std::make_shared<const RbfNetwork>(dims, origin, spacing, count, GridOf(config_));
-  if (grid_->SameGrid(*laid)) return;
+  if (grid->SameGrid(*laid)) return;
   Vector w(laid->Size());
   for (int k = 0; k < laid->Size(); ++k)
-    w[k] = grid_->Evaluate(weights_, laid->CentrePoint(k, target_), nullptr, nullptr);
-  grid_ = laid;
+    w[k] = grid->Evaluate(weights_, laid->CentrePoint(k, target_), nullptr, nullptr);
   approximator_ = std::move(laid);
   weights_ = std::move(w);
 }

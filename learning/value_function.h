@@ -94,8 +94,7 @@ class ValueFunction {
   const sim::HybridAutomaton& automaton_;
   int location_;
   LearnerConfig config_;
-  // Immutable once made and shared by copies (a batch's trials); LayOver replaces them.
-  std::shared_ptr<const RbfNetwork> grid_;  // approximator_ as a grid, or null
+  // Immutable once made and shared by copies (a batch's trials); LayOver replaces a grid.
   std::shared_ptr<const Approximator> approximator_;
   Vector weights_;
   Matrix prior_;        // P of V_model (zero without the prior), removable part

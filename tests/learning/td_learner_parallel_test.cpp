@@ -140,30 +140,30 @@ void ExpectSameWithTwoAndThreeThreads(const Trained& one, const std::string& bac
 
 class ParallelBatches : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
 
-TEST_P(ParallelBatches, SameResultForOneTwoAndThreeThreads) {
-  const auto& [backend, location] = GetParam();
+// One batch training with `config` (keep_best off: it may put the initial weights
+// back, leaving nothing learned to compare), then with 2 and 3 threads.
+void ExpectTheSameForOneTwoAndThreeThreads(const std::string& backend, int location, LearnerConfig config) {
   const Subtask s = MakeSubtask(location);
-  LearnerConfig config = BatchConfig(true);
-  config.trainer.keep_best = false;  // it may put the initial weights back, leaving nothing learned to compare
+  config.trainer.keep_best = false;
   const Trained one = Train(backend, s, config, 1);
   ASSERT_GT(one.result.trials, 0);
-  EXPECT_GT(one.weights.norm(), 0.0);  // the trials learned something to compare
+  ASSERT_GT(one.weights.norm(), 0.0);  // the trials learned something to compare
   ExpectSameWithTwoAndThreeThreads(one, backend, s, config);
+}
+
+TEST_P(ParallelBatches, SameResultForOneTwoAndThreeThreads) {
+  const auto& [backend, location] = GetParam();
+  ExpectTheSameForOneTwoAndThreeThreads(backend, location, BatchConfig(true));
 }
 
 // The same with random Fourier features (value.approximator = random_features): every
 // weight moves on every TD step, and still no thread count changes a bit.
 TEST_P(ParallelBatches, RandomFeaturesTrainTheSameForOneTwoAndThreeThreads) {
   const auto& [backend, location] = GetParam();
-  const Subtask s = MakeSubtask(location);
   LearnerConfig config = BatchConfig(true);
-  config.trainer.keep_best = false;
   config.value.approximator = "random_features";
   config.value.random_features.count = 128;
-  const Trained one = Train(backend, s, config, 1);
-  ASSERT_GT(one.result.trials, 0);
-  ASSERT_FALSE(one.weights.isZero());
-  ExpectSameWithTwoAndThreeThreads(one, backend, s, config);
+  ExpectTheSameForOneTwoAndThreeThreads(backend, location, config);
 }
 
 // A budget that runs out inside a batch: the batch's later trials are run but dropped
