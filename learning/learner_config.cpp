@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "learning/td_update.h"
 #include "sim/names.h"
 
 namespace anticipate::learning {
@@ -55,6 +56,9 @@ void TdSettings::Validate() const {
   RequireSetting(In(tau, 0, 1e6) && tau > 0, "td.tau", tau, "td.time_step < tau <= 1e6 s");
   RequireSetting(In(eta, 0, 10) && eta > 0, "td.eta", eta, "0 < eta <= 10");
   RequireSetting(In(nu, 0, 1e6) && nu > 0, "td.nu", nu, "0 < nu <= 1e6");
+  RequireChoice("td.update", update, TdUpdateNames());
+  RequireSetting(In(trace.time_constant, 1e-4, 1e3), "td.trace.time_constant", trace.time_constant, "1e-4..1e3 s");
+  RequireSetting(In(trace.eta, 0, 1) && trace.eta > 0, "td.trace.eta", trace.eta, "0 < eta <= 1");
   RequireSetting(In(exploration.sigma, 0, 100), "td.exploration.sigma", exploration.sigma, "0 <= sigma <= 100");
   RequireSetting(In(exploration.time_constant, 0, 1e3) && exploration.time_constant > 0, "td.exploration.time_constant",
                  exploration.time_constant, "0 < time_constant <= 1e3 s");

@@ -20,7 +20,9 @@ SubtaskOutcome OutcomeOf(sim::RolloutEnd end) {
   switch (end) {
     case sim::RolloutEnd::kReached: return SubtaskOutcome::kReached;
     case sim::RolloutEnd::kLeftInvariant: return SubtaskOutcome::kLeftInvariant;
-    case sim::RolloutEnd::kTimeOut: return SubtaskOutcome::kTimeOut;
+    case sim::RolloutEnd::kTimeOut:
+    case sim::RolloutEnd::kSettled:  // only learning trials settle; P had not run out, nothing more came
+      return SubtaskOutcome::kTimeOut;
     case sim::RolloutEnd::kNonFinite: return SubtaskOutcome::kNonFinite;
   }
   return SubtaskOutcome::kTimeOut;

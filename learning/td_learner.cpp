@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "learning/linear_model.h"
+#include "learning/td_update.h"
 
 namespace anticipate::learning {
 
@@ -16,48 +17,13 @@ bool SubtaskGoal::Reached(const Vector& x) const {
   return ((x - target).cwiseAbs().array() <= tolerance.array()).all() && set.Contains(x);
 }
 
-namespace {
-
-// Residual-gradient step on the sparse gradient g = ((1 - dt/tau) phi(x) - phi(x_prev)) / dt,
-// normalised by |g|^2 so that eta is the fraction of delta removed (Eq. 6).
-class SparseUpdate {
- public:
-  explicit SparseUpdate(int size) : acc_(size, 0.0) {}
-  void Apply(Vector& w, double delta, double eta, double now_scale, const RbfFeatures* now, double prev_scale,
-             const RbfFeatures& prev) {
-    touched_.clear();
-    auto add = [&](const RbfFeatures& f, double scale) {
-      for (std::size_t k = 0; k < f.index.size(); ++k) {
-        const int i = f.index[k];
-        if (acc_[i] == 0.0) touched_.push_back(i);
-        acc_[i] += scale * f.value[k];
-      }
-    };
-    add(prev, prev_scale);
-    if (now) add(*now, now_scale);
-    double norm2 = 0;
-    for (int i : touched_) norm2 += acc_[i] * acc_[i];
-    if (norm2 > 1e-300) {
-      const double step = -eta * delta / norm2;
-      for (int i : touched_) w[i] += step * acc_[i];
-    }
-    for (int i : touched_) acc_[i] = 0.0;
-  }
-
- private:
-  std::vector<double> acc_;
-  std::vector<int> touched_;
-};
-
-}  // namespace
-
 TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
                      const LearnerConfig& config, const TrialOptions& options) {
   const int z = value.location();
   const double dt = config.td.time_step;
   const double keep = 1.0 - dt / config.td.tau;
   const sim::Polytope invariant = value.automaton().locations[z].InvariantSet();
-  SparseUpdate update(value.RbfSize());
+  const std::unique_ptr<TdUpdate> update = options.learn ? MakeTdUpdate(config, value.RbfSize()) : nullptr;
   RbfFeatures prev_features, features;
   RbfFeatures* want = options.learn ? &features : nullptr;
   double td_sum = 0;
@@ -99,7 +65,12 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     return value.ControlFromGradient(gradient, &exploration);
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };
-  const auto td_step = [&](const Vector& x, const Vector& u, const Vector& next, bool at_goal, bool left) {
+  // Settling (options.settle_seconds): where the state was when it last moved more
+  // than the tolerance, and how many steps ago.
+  Vector anchor = x0;
+  long still_steps = 0;
+  const long settle_steps = options.settle_seconds > 0 ? std::max(1L, std::lround(options.settle_seconds / dt)) : 0;
+  const auto td_step = [&](const Vector& x, const Vector& u, const Vector& next, bool at_goal, bool left) -> bool {
     if (fit) fit->Add(x, u, next, dt);
     const double r = value.LearnedReward(x, u);
     double v_next = 0;  // V = 0 at the subgoal
@@ -113,9 +84,15 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     td_sum += std::abs(delta);
     if (options.learn) {
       const bool terminal = at_goal || left;
-      update.Apply(value.weights(), delta, config.td.eta, terminal ? 0.0 : keep / dt, terminal ? nullptr : &features,
-                   -1.0 / dt, prev_features);  // Eq. 6
+      update->Step(value.weights(), delta, prev_features, terminal ? nullptr : &features);  // Eq. 6 or a trace
     }
+    if (settle_steps == 0) return true;
+    if (((next - anchor).cwiseAbs().array() > goal.tolerance.array()).any()) {
+      anchor = next;
+      still_steps = 0;
+      return true;
+    }
+    return ++still_steps < settle_steps;
   };
   sim::RolloutOptions rollout;
   rollout.time_step = dt;

@@ -44,6 +44,9 @@ struct TrialResult {
 struct TrialOptions {
   bool learn = true;
   double max_seconds = 10;
+  // > 0: the trial ends (sim::RolloutEnd::kSettled) once its state has stayed within
+  // goal.tolerance of where it was for this long, s.
+  double settle_seconds = 0;
   double time_offset = 0;                    // added to recorded times
   std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
   const std::atomic<bool>* stop = nullptr;         // not owned; sim::RolloutOptions::stop

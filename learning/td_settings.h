@@ -2,6 +2,8 @@
 // Continuous-time TD's settings (Doya 2000: the clock, the discount, the step size,
 // the control cost); read by learning/td_learner.cpp, the value function's LQR prior
 // and the rollouts.
+#include <string>
+
 #include "learning/setting.h"
 
 namespace anticipate::learning {
@@ -11,6 +13,18 @@ struct TdSettings {
   double tau = 5.0;
   double eta = 0.02;
   double nu = 0.01;
+  // How a TD step changes the weights (learning/td_update.h): residual_gradient (Eq. 6,
+  // the paper) or trace (Doya's (2000) eligibility trace, TD(lambda) in continuous time).
+  std::string update = "residual_gradient";
+  struct Trace {
+    double time_constant = 0.5;  // kappa, s
+    double eta = 0.3;            // fraction of the step's error delta dt V takes where the state rests
+    template <class V>
+    void Serialize(V& v) {
+      v.Visit("time_constant", time_constant, "kappa: the eligibility trace's time constant (kappa de/dt = -e + dV/dw), s: how far back along the trajectory a TD error reaches", "trace_time_constant");
+      v.Visit("eta", eta, "the trace's step: w += eta delta dt e / |dV/dw|^2 (where the state rests, V moves by eta of the step's error delta dt)", "trace_eta");
+    }
+  } trace;
   // Doya's (2000) exploration of the value-gradient policy: low-pass filtered Gaussian
   // noise n(t) (tau_n dn/dt = -n + white noise, unit variance at rest) added inside
   // Eq. 7's saturation, u = u_max s(B' dV/dx / nu + sigma n(t)), in learning trials
@@ -29,8 +43,10 @@ struct TdSettings {
   void Serialize(V& v) {
     v.Visit("time_step", time_step, "dt: Euler TD step and control step, s", "time_step");
     v.Visit("tau", tau, "discount time constant, s", "tau");
-    v.Visit("eta", eta, "learning rate: fraction of the TD error removed per step (Eq. 6 normalised by the squared gradient)", "eta");
+    v.Visit("eta", eta, "learning rate: fraction of the TD error removed per step (Eq. 6 normalised by the squared gradient; td.update = residual_gradient)", "eta");
     v.Visit("nu", nu, "control cost (Sec. 5)", "nu");
+    v.Visit("update", update, "how a TD step changes V's weights: residual_gradient (Eq. 6, the paper) or trace (Doya's (2000) eligibility trace, continuous-time TD(lambda), semi-gradient; learning/td_update.h)", "td_update");
+    v.Group("trace", trace, "update", {"trace"});
     v.Group("exploration", exploration);
   }
   void Validate() const;  // learning/td_learner.cpp

@@ -42,7 +42,8 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
       location_(location),
       config_(config),
       approximator_(MakeApproximator(ha, location, config, seed)),
-      weights_(Vector::Zero(approximator_->Size())),
+      learned_dims_(RbfDimensions(ha.locations.at(location), config, ha.StateDimension())),
+      weights_(Vector::Zero(RbfSize())),
       limits_(ha.InputLimits()),
       constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask") {
   const int n = ha.StateDimension();
@@ -129,9 +130,10 @@ void ValueFunction::LayOver(const Vector& entry) {
   if (dims.empty()) return;
   auto laid = std::make_shared<const RbfNetwork>(dims, origin, spacing, count, GridOf(config_));
   if (grid->SameGrid(*laid)) return;
-  Vector w(laid->Size());
+  Vector w(laid->Size() + (RbfSize() - grid->Size()));
   for (int k = 0; k < laid->Size(); ++k)
     w[k] = grid->Evaluate(weights_, laid->CentrePoint(k, target_), nullptr, nullptr);
+  w.tail(RbfSize() - grid->Size()) = weights_.tail(RbfSize() - grid->Size());  // the target feature's weight
   approximator_ = std::move(laid);
   weights_ = std::move(w);
 }
@@ -161,8 +163,27 @@ Vector ValueFunction::AimPoint(const Vector& x) const {
   return aim;
 }
 
+double ValueFunction::LearnedPart(const Vector& x, Vector* gradient, RbfFeatures* features) const {
+  double value = approximator_->Evaluate(weights_, x, gradient, features);
+  if (!config_.value.target_feature) return value;
+  // -|x - x_s|^2 over the learned coordinates; before a target it is 0 (nothing to peak at).
+  const int index = approximator_->Size();
+  double phi = 0;
+  if (has_target_)
+    for (int k : learned_dims_) phi -= (x[k] - target_[k]) * (x[k] - target_[k]);
+  const double w = weights_[index];
+  value += w * phi;
+  if (gradient && has_target_)
+    for (int k : learned_dims_) (*gradient)[k] -= 2.0 * w * (x[k] - target_[k]);
+  if (features) {
+    features->index.push_back(index);
+    features->value.push_back(phi);
+  }
+  return value;
+}
+
 double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* features, double* learned) const {
-  const double rbf = approximator_->Evaluate(weights_, x, gradient, features);
+  const double rbf = LearnedPart(x, gradient, features);
   double value = rbf;
   if (learned) *learned = rbf;
   if (config_.value.model_prior.enabled && has_target_) {
@@ -183,7 +204,7 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
 }
 
 double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const {
-  double value = approximator_->Evaluate(weights_, x, nullptr, features);
+  double value = LearnedPart(x, nullptr, features);
   if (config_.value.model_prior.enabled && has_target_) {
     const Vector e = x - AimPoint(x);
     value -= e.dot(prior_ * e);

@@ -53,7 +53,9 @@ class ValueFunction {
   const Vector& target() const { return target_; }
   int location() const { return location_; }
   const sim::HybridAutomaton& automaton() const { return automaton_; }
-  int RbfSize() const { return approximator_->Size(); }  // number of learned weights
+  // Number of learned weights: the approximator's, then (config.value.target_feature) the
+  // target feature's.
+  int RbfSize() const { return approximator_->Size() + (config_.value.target_feature ? 1 : 0); }
 
   // V(x); dV/dx, the RBF features (dV/dw) and LearnedValue(x) where asked for, all
   // from one evaluation of the RBF.
@@ -96,6 +98,9 @@ class ValueFunction {
   LearnerConfig config_;
   // Immutable once made and shared by copies (a batch's trials); LayOver replaces a grid.
   std::shared_ptr<const Approximator> approximator_;
+  std::vector<int> learned_dims_;  // the coordinates V's learned part covers (the target feature's)
+  // The approximator's part of V(x), plus the target feature's where it is on.
+  double LearnedPart(const Vector& x, Vector* gradient, RbfFeatures* features) const;
   Vector weights_;
   Matrix prior_;        // P of V_model (zero without the prior), removable part
   Matrix prior_stuck_;  // its part outside the reachable directions, weighted

@@ -16,6 +16,7 @@ const std::vector<std::string>& ApproximatorNames();
 struct ValueSettings {
   bool per_edge = false;
   std::string approximator = "rbf_grid";
+  bool target_feature = false;
 
   struct Rbf {
     int centres = 8;
@@ -61,6 +62,7 @@ struct ValueSettings {
   void Serialize(V& v) {
     v.Visit("per_edge", per_edge, "V and x_s per SGA edge (predecessor, state) rather than per state", "per_edge");
     v.Visit("approximator", approximator, "what V's learned part is made of: rbf_grid (the paper's Gaussians on a grid, cost exponential in the coordinates) or random_features (random Fourier features over the invariant, cost linear in them; learning/random_features.h)", "approximator");
+    v.Visit("target_feature", target_feature, "one more learned feature beside the approximator's: the subgoal's squared distance -|x - x_s|^2 over the learned coordinates (the reward's own shape, no dynamics), its weight from 0 like the others, so V can peak at x_s however coarse the approximator", "target_feature");
     v.Group("rbf", rbf);
     v.Group("random_features", random_features, "approximator", {"random_features"});
     v.Group("model_prior", model_prior, "model_prior.enabled", {"true"});

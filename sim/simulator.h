@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "sim/plant.h"
@@ -16,8 +17,10 @@ namespace anticipate::sim {
 // How a rollout ended. The learner's trial outcomes are these too.
 // kNonFinite: the plant's state after a step was not finite (a diverged physics
 // world); the rollout stops before that state and records nothing of it.
-enum class RolloutEnd { kReached, kLeftInvariant, kTimeOut, kNonFinite };
-const char* ToString(RolloutEnd end);  // "reached", "left invariant", "time out", "non-finite state"
+// kSettled: the caller's on_step ended the rollout early (a learning trial whose state
+// stopped moving).
+enum class RolloutEnd { kReached, kLeftInvariant, kTimeOut, kNonFinite, kSettled };
+const char* ToString(RolloutEnd end);  // "reached", "left invariant", "time out", "non-finite state", "settled"
 
 struct RolloutOptions {
   double time_step = 0.01;        // s, one plant Step each
@@ -47,7 +50,8 @@ struct RolloutResult {
 // Starts `plant` in `location` at x0 (SetState) and steps it. `control(x)` returns the
 // input for the next step; `reached(x)` says the goal holds; `invariant` is the
 // location's invariant. After every step `on_step(x, u, next, reached, left)` is
-// called (left: not reached and outside the invariant). A start where `reached` holds
+// called (left: not reached and outside the invariant); where it returns a bool,
+// false ends the rollout there (kSettled). A start where `reached` holds
 // ends at once with zero steps and nothing recorded. With options.record, every
 // state before a step is recorded with its input, plus the last state with u = 0.
 // Throws Stopped before a step when *options.stop is true.
@@ -78,10 +82,19 @@ RolloutResult Rollout(Plant& plant, int location, const Vector& x0, const Polyto
     }
     const bool at_goal = reached(next);
     const bool left = !at_goal && !invariant.Contains(next, options.invariant_margin);
-    on_step(x, u, next, at_goal, left);
+    bool go_on = true;
+    if constexpr (std::is_same_v<decltype(on_step(x, u, next, at_goal, left)), bool>) {
+      go_on = on_step(x, u, next, at_goal, left);
+    } else {
+      on_step(x, u, next, at_goal, left);
+    }
     x = next;
     if (at_goal || left) {
       result.end = at_goal ? RolloutEnd::kReached : RolloutEnd::kLeftInvariant;
+      break;
+    }
+    if (!go_on) {
+      result.end = RolloutEnd::kSettled;
       break;
     }
   }

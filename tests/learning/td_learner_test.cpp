@@ -80,6 +80,59 @@ TEST(TdLearner, UpdateLowersTheTdErrorOnAFixedTrajectory) {
   EXPECT_GT(v.weights().norm(), 0.0);
 }
 
+// trainer.settle_seconds: a learning trial whose state stays within the tolerance of
+// where it was for that long ends there (kSettled); one that moves runs on; a greedy
+// rollout is never cut.
+TEST(TdLearner, ALearningTrialThatStopsMovingEndsSettled) {
+  const auto ha = Line();
+  LearnerConfig config = DefaultConfig();
+  config.value.model_prior.enabled = false;
+  config.trainer.model_refit = false;
+  config.Validate();
+  sim::AnalyticPlant plant(ha);
+  const SubtaskGoal goal = GoalAt(0.8, 0.01);
+  const Vector start = Vector::Constant(1, 0.1);
+  TrialOptions learn;
+  learn.max_seconds = 10;
+  learn.settle_seconds = 0.5;
+  {
+    auto still = ha;  // nothing moves: the state rests however V learns
+    still.locations[0].B.setZero();
+    sim::AnalyticPlant resting(still);
+    ValueFunction v(still, 0, config);
+    v.SetTarget(goal.target);
+    const TrialResult settled = RunTrial(resting, v, goal, start, config, learn);
+    EXPECT_EQ(settled.end, sim::RolloutEnd::kSettled);
+    EXPECT_EQ(settled.steps, std::lround(0.5 / config.td.time_step));
+    TrialOptions full = learn;
+    full.settle_seconds = 0;
+    ValueFunction w(still, 0, config);
+    w.SetTarget(goal.target);
+    const TrialResult whole = RunTrial(resting, w, goal, start, config, full);
+    EXPECT_EQ(whole.end, sim::RolloutEnd::kTimeOut);
+    EXPECT_EQ(whole.steps, std::lround(10 / config.td.time_step));
+    // TrainSubtask cuts its learning trials so, never its greedy rollouts.
+    LearnerConfig settling = config;
+    settling.trainer.settle_seconds = 0.5;
+    ValueFunction u(still, 0, settling);
+    u.SetTarget(goal.target);
+    sim::Rng rng(3);
+    SimBudget budget(1e6);
+    const TrainingResult trained = TrainSubtask(resting, u, goal, start, settling, rng, budget);
+    EXPECT_FALSE(trained.reached);
+    EXPECT_EQ(trained.rollout.end, sim::RolloutEnd::kTimeOut);
+    EXPECT_EQ(trained.rollout.steps, std::lround(settling.trainer.trial_seconds / settling.td.time_step));
+    EXPECT_EQ(trained.samples, trained.trials * std::lround(0.5 / settling.td.time_step));
+  }
+  // The model prior's V drives towards 0.8 at up to 0.5 m/s: the trial moves on and
+  // reaches (the slow final approach moves more than the tolerance in 0.5 s).
+  LearnerConfig with_prior = DefaultConfig();
+  ValueFunction v(ha, 0, with_prior);
+  v.SetTarget(goal.target);
+  const TrialResult moving = RunTrial(plant, v, goal, start, with_prior, learn);
+  EXPECT_EQ(moving.end, sim::RolloutEnd::kReached) << ToString(moving.end) << " at " << moving.state[0];
+}
+
 class SingleLocation : public ::testing::TestWithParam<bool> {};
 
 TEST_P(SingleLocation, ReachingTaskIsLearned) {
