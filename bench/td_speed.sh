@@ -16,7 +16,7 @@ threads=${THREADS:-2}
 backends=${BACKENDS:-analytic}
 family=${FAMILY:-relocate2dof}
 bin=${ANTICIPATE:-build/app/anticipate}
-out=${OUT:-bench/results/learning/td_speed}/$family
+out=${OUT:-bench/results/learning/td_speed}/${family}_${backends//,/_}
 mkdir -p "$out"
 # name: the --set options it adds to learning only.
 declare -A variants=(
@@ -30,9 +30,9 @@ declare -A variants=(
   [target_feature]="target_feature=true"
   [trial_3s]="trial_seconds=3"
   [tolerance_0.005]="reach_tolerance=0.005"
-  [settle_1s]="settle_seconds=1"
+  [stall_0.5s]="stall_seconds=0.5"
 )
-order=(baseline eta_0.005 eta_0.1 centres_12 explore_0.5 trace_0.05 trace_0.5 target_feature trial_3s tolerance_0.005 settle_1s)
+order=(baseline eta_0.005 eta_0.1 centres_12 explore_0.5 trace_0.05 trace_0.5 target_feature trial_3s tolerance_0.005 stall_0.5s)
 chosen=("$@")
 [ ${#chosen[@]} -gt 0 ] || chosen=("${order[@]}")
 for v in "${chosen[@]}"; do
@@ -45,4 +45,4 @@ for v in "${chosen[@]}"; do
     --no-scaling -q --variant "$v" "${sets[@]}"
 done
 aggregate_records "$out" "$out"/*/runs.jsonl
-python3 bench/learning_curves.py bench/results/learning/curves/td_speed_$family "$out"/*/runs.jsonl
+python3 bench/learning_curves.py bench/results/learning/curves/td_speed_${family}_${backends//,/_} "$out"/*/runs.jsonl

@@ -21,7 +21,7 @@ SubtaskOutcome OutcomeOf(sim::RolloutEnd end) {
     case sim::RolloutEnd::kReached: return SubtaskOutcome::kReached;
     case sim::RolloutEnd::kLeftInvariant: return SubtaskOutcome::kLeftInvariant;
     case sim::RolloutEnd::kTimeOut:
-    case sim::RolloutEnd::kSettled:  // only learning trials settle; P had not run out, nothing more came
+    case sim::RolloutEnd::kStalled:  // only learning trials stall; P had not run out, the subgoal stopped coming nearer
       return SubtaskOutcome::kTimeOut;
     case sim::RolloutEnd::kNonFinite: return SubtaskOutcome::kNonFinite;
   }

@@ -56,10 +56,10 @@ SubtaskTrainer::SubtaskTrainer(sim::Plant& plant, ValueFunction& value, const Su
   learn_.max_seconds = config.trainer.trial_seconds;
   learn_.stop = watch_.stop;
   if (on_trial_) learn_.record = &recorded_;
-  learn_.settle_seconds = config.trainer.settle_seconds;
+  learn_.stall_seconds = config.trainer.stall_seconds;
   greedy_ = learn_;
   greedy_.learn = false;
-  greedy_.settle_seconds = 0;  // a greedy rollout shows where V leads in P, however slowly
+  greedy_.stall_seconds = 0;  // a greedy rollout shows where V leads in P, however slowly
 }
 
 void SubtaskTrainer::Account(const TrialResult& r, bool learning) {
@@ -233,7 +233,7 @@ void TrainerSettings::Validate() const {
   RequireSetting(trials >= 1 && trials <= 1000000, "trainer.trials", trials, "1..1e6");
   RequireSetting(in(trial_seconds, 1e-3, 1e5), "trainer.trial_seconds", trial_seconds, "1e-3..1e5 s");
   RequireSetting(in(reach_tolerance, 1e-9, 1e6), "trainer.reach_tolerance", reach_tolerance, "1e-9..1e6 state units");
-  RequireSetting(in(settle_seconds, 0, 1e5), "trainer.settle_seconds", settle_seconds, "0..1e5 s");
+  RequireSetting(in(stall_seconds, 0, 1e5), "trainer.stall_seconds", stall_seconds, "0..1e5 s");
   RequireSetting(max_trials >= trials && max_trials <= 1000000, "trainer.max_trials", max_trials, "trainer.trials..1e6");
   RequireChoice("trainer.batches", batches, BatchStrategyNames());
 }

@@ -65,11 +65,15 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     return value.ControlFromGradient(gradient, &exploration);
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };
-  // Settling (options.settle_seconds): where the state was when it last moved more
-  // than the tolerance, and how many steps ago.
-  Vector anchor = x0;
-  long still_steps = 0;
-  const long settle_steps = options.settle_seconds > 0 ? std::max(1L, std::lround(options.settle_seconds / dt)) : 0;
+  // Stalling (options.stall_seconds): the closest the trial has come to x_s, in
+  // tolerances (max over coordinates), and how many steps ago it last came a whole
+  // tolerance closer.
+  const auto distance = [&](const Vector& x) {
+    return ((x - goal.target).cwiseAbs().array() / goal.tolerance.array()).maxCoeff();
+  };
+  double closest = distance(x0);
+  long stalled_steps = 0;
+  const long stall_steps = options.stall_seconds > 0 ? std::max(1L, std::lround(options.stall_seconds / dt)) : 0;
   const auto td_step = [&](const Vector& x, const Vector& u, const Vector& next, bool at_goal, bool left) -> bool {
     if (fit) fit->Add(x, u, next, dt);
     const double r = value.LearnedReward(x, u);
@@ -86,13 +90,14 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
       const bool terminal = at_goal || left;
       update->Step(value.weights(), delta, prev_features, terminal ? nullptr : &features);  // Eq. 6 or a trace
     }
-    if (settle_steps == 0) return true;
-    if (((next - anchor).cwiseAbs().array() > goal.tolerance.array()).any()) {
-      anchor = next;
-      still_steps = 0;
+    if (stall_steps == 0) return true;
+    const double d = distance(next);
+    if (d <= closest - 1.0) {
+      closest = d;
+      stalled_steps = 0;
       return true;
     }
-    return ++still_steps < settle_steps;
+    return ++stalled_steps < stall_steps;
   };
   sim::RolloutOptions rollout;
   rollout.time_step = dt;

@@ -44,9 +44,10 @@ struct TrialResult {
 struct TrialOptions {
   bool learn = true;
   double max_seconds = 10;
-  // > 0: the trial ends (sim::RolloutEnd::kSettled) once its state has stayed within
-  // goal.tolerance of where it was for this long, s.
-  double settle_seconds = 0;
+  // > 0: the trial ends (sim::RolloutEnd::kStalled) once it has gone this long, s,
+  // without coming a whole goal.tolerance closer to goal.target (max over coordinates,
+  // in tolerances) than it had been.
+  double stall_seconds = 0;
   double time_offset = 0;                    // added to recorded times
   std::vector<TrajectoryPoint>* record = nullptr;  // not owned; appended to
   const std::atomic<bool>* stop = nullptr;         // not owned; sim::RolloutOptions::stop

@@ -15,7 +15,7 @@ struct TrainerSettings {
   int trials = 10;
   double trial_seconds = 10.0;
   double reach_tolerance = 0.01;
-  double settle_seconds = 0;
+  double stall_seconds = 0;  // s; 0: off
   bool td_learning = true;
   bool random_starts = false;
   bool until_reached = false;
@@ -30,7 +30,7 @@ struct TrainerSettings {
     v.Visit("trials", trials, "N: training trials per subtask (per batch with until_reached)", "trials");
     v.Visit("trial_seconds", trial_seconds, "P: length of one trial, s", "trial_seconds");
     v.Visit("reach_tolerance", reach_tolerance, "subgoal reached: max-norm distance to it at most this, state units", "reach_tolerance");
-    v.Visit("settle_seconds", settle_seconds, "a learning trial ends once its state has stayed this long within the subgoal's tolerance (per coordinate) of where it was, without reaching: what a trial learns where it rests is what its first moments there taught; greedy rollouts still run P; 0: every trial runs P", "settle_seconds");
+    v.Visit("stall_seconds", stall_seconds, "a learning trial ends once it has gone this long without coming one reach tolerance closer to its subgoal (max over coordinates) than it had been: a trial stalled short of the subgoal, resting or chattering, spends samples on what its first moments there taught; greedy rollouts still run P; 0: every trial runs P", "stall_seconds");
     v.Visit("td_learning", td_learning, "TD trials (Alg. 2) at all; false: every subtask runs V's greedy law as it stands (with the model prior: the model alone), an ablation, not a deviation", "td_learning");
     v.Visit("random_starts", random_starts, "trials after the first start from uniform states reachable from the entry", "random_starts");
     v.Visit("until_reached", until_reached, "greedy rollout after every batch of trials; stop at the first that reaches (or max_trials)", "train_until_reached");

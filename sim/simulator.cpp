@@ -8,7 +8,7 @@ const char* ToString(RolloutEnd end) {
     case RolloutEnd::kLeftInvariant: return "left invariant";
     case RolloutEnd::kTimeOut: return "time out";
     case RolloutEnd::kNonFinite: return "non-finite state";
-    case RolloutEnd::kSettled: return "settled";
+    case RolloutEnd::kStalled: return "stalled";
   }
   return "?";
 }

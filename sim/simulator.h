@@ -17,10 +17,10 @@ namespace anticipate::sim {
 // How a rollout ended. The learner's trial outcomes are these too.
 // kNonFinite: the plant's state after a step was not finite (a diverged physics
 // world); the rollout stops before that state and records nothing of it.
-// kSettled: the caller's on_step ended the rollout early (a learning trial whose state
-// stopped moving).
-enum class RolloutEnd { kReached, kLeftInvariant, kTimeOut, kNonFinite, kSettled };
-const char* ToString(RolloutEnd end);  // "reached", "left invariant", "time out", "non-finite state", "settled"
+// kStalled: the caller's on_step ended the rollout early (a learning trial that stopped
+// getting closer to its subgoal).
+enum class RolloutEnd { kReached, kLeftInvariant, kTimeOut, kNonFinite, kStalled };
+const char* ToString(RolloutEnd end);  // "reached", "left invariant", "time out", "non-finite state", "stalled"
 
 struct RolloutOptions {
   double time_step = 0.01;        // s, one plant Step each
@@ -51,7 +51,7 @@ struct RolloutResult {
 // input for the next step; `reached(x)` says the goal holds; `invariant` is the
 // location's invariant. After every step `on_step(x, u, next, reached, left)` is
 // called (left: not reached and outside the invariant); where it returns a bool,
-// false ends the rollout there (kSettled). A start where `reached` holds
+// false ends the rollout there (kStalled). A start where `reached` holds
 // ends at once with zero steps and nothing recorded. With options.record, every
 // state before a step is recorded with its input, plus the last state with u = 0.
 // Throws Stopped before a step when *options.stop is true.
@@ -94,7 +94,7 @@ RolloutResult Rollout(Plant& plant, int location, const Vector& x0, const Polyto
       break;
     }
     if (!go_on) {
-      result.end = RolloutEnd::kSettled;
+      result.end = RolloutEnd::kStalled;
       break;
     }
   }

@@ -80,10 +80,10 @@ TEST(TdLearner, UpdateLowersTheTdErrorOnAFixedTrajectory) {
   EXPECT_GT(v.weights().norm(), 0.0);
 }
 
-// trainer.settle_seconds: a learning trial whose state stays within the tolerance of
-// where it was for that long ends there (kSettled); one that moves runs on; a greedy
+// trainer.stall_seconds: a learning trial that has not come a tolerance closer to its
+// subgoal for that long ends there (kStalled); one that approaches runs on; a greedy
 // rollout is never cut.
-TEST(TdLearner, ALearningTrialThatStopsMovingEndsSettled) {
+TEST(TdLearner, ALearningTrialThatStopsApproachingEndsStalled) {
   const auto ha = Line();
   LearnerConfig config = DefaultConfig();
   config.value.model_prior.enabled = false;
@@ -94,35 +94,35 @@ TEST(TdLearner, ALearningTrialThatStopsMovingEndsSettled) {
   const Vector start = Vector::Constant(1, 0.1);
   TrialOptions learn;
   learn.max_seconds = 10;
-  learn.settle_seconds = 0.5;
+  learn.stall_seconds = 0.5;
   {
     auto still = ha;  // nothing moves: the state rests however V learns
     still.locations[0].B.setZero();
     sim::AnalyticPlant resting(still);
     ValueFunction v(still, 0, config);
     v.SetTarget(goal.target);
-    const TrialResult settled = RunTrial(resting, v, goal, start, config, learn);
-    EXPECT_EQ(settled.end, sim::RolloutEnd::kSettled);
-    EXPECT_EQ(settled.steps, std::lround(0.5 / config.td.time_step));
+    const TrialResult stalled = RunTrial(resting, v, goal, start, config, learn);
+    EXPECT_EQ(stalled.end, sim::RolloutEnd::kStalled);
+    EXPECT_EQ(stalled.steps, std::lround(0.5 / config.td.time_step));
     TrialOptions full = learn;
-    full.settle_seconds = 0;
+    full.stall_seconds = 0;
     ValueFunction w(still, 0, config);
     w.SetTarget(goal.target);
     const TrialResult whole = RunTrial(resting, w, goal, start, config, full);
     EXPECT_EQ(whole.end, sim::RolloutEnd::kTimeOut);
     EXPECT_EQ(whole.steps, std::lround(10 / config.td.time_step));
     // TrainSubtask cuts its learning trials so, never its greedy rollouts.
-    LearnerConfig settling = config;
-    settling.trainer.settle_seconds = 0.5;
-    ValueFunction u(still, 0, settling);
+    LearnerConfig stalling = config;
+    stalling.trainer.stall_seconds = 0.5;
+    ValueFunction u(still, 0, stalling);
     u.SetTarget(goal.target);
     sim::Rng rng(3);
     SimBudget budget(1e6);
-    const TrainingResult trained = TrainSubtask(resting, u, goal, start, settling, rng, budget);
+    const TrainingResult trained = TrainSubtask(resting, u, goal, start, stalling, rng, budget);
     EXPECT_FALSE(trained.reached);
     EXPECT_EQ(trained.rollout.end, sim::RolloutEnd::kTimeOut);
-    EXPECT_EQ(trained.rollout.steps, std::lround(settling.trainer.trial_seconds / settling.td.time_step));
-    EXPECT_EQ(trained.samples, trained.trials * std::lround(0.5 / settling.td.time_step));
+    EXPECT_EQ(trained.rollout.steps, std::lround(stalling.trainer.trial_seconds / stalling.td.time_step));
+    EXPECT_EQ(trained.samples, trained.trials * std::lround(0.5 / stalling.td.time_step));
   }
   // The model prior's V drives towards 0.8 at up to 0.5 m/s: the trial moves on and
   // reaches (the slow final approach moves more than the tolerance in 0.5 s).
