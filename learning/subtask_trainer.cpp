@@ -8,12 +8,6 @@ namespace anticipate::learning {
 
 namespace {
 
-double DistanceInTolerances(const SubtaskGoal& goal, const Vector& x) {
-  if (x.size() != goal.target.size()) return INFINITY;
-  const double d = ((x - goal.target).cwiseAbs().array() / goal.tolerance.array().max(1e-300)).maxCoeff();
-  return std::isfinite(d) ? d : INFINITY;  // a diverged end is the worst, not incomparable
-}
-
 // After a cut bound, whether the rerun `after` of the failed rollout `before` got on:
 // it lasted at least a fifth longer, or a held row that had moved past its room moved
 // at least a tenth less.
@@ -93,7 +87,7 @@ void SubtaskTrainer::Validate() {
   p.trials = out_.trials;
   p.samples = out_.samples;
   p.reached = out_.reached;
-  p.distance = DistanceInTolerances(goal_, out_.rollout.state);
+  p.distance = goal_.Distance(out_.rollout.state);
   p.mean_abs_td = batch_steps_ ? batch_td_ / batch_steps_ : 0.0;
   batch_td_ = 0;
   batch_steps_ = 0;

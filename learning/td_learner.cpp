@@ -17,6 +17,12 @@ bool SubtaskGoal::Reached(const Vector& x) const {
   return ((x - target).cwiseAbs().array() <= tolerance.array()).all() && set.Contains(x);
 }
 
+double SubtaskGoal::Distance(const Vector& x) const {
+  if (x.size() != target.size()) return INFINITY;
+  const double d = ((x - target).cwiseAbs().array() / tolerance.array().max(1e-300)).maxCoeff();
+  return std::isfinite(d) ? d : INFINITY;
+}
+
 TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
                      const LearnerConfig& config, const TrialOptions& options) {
   const int z = value.location();
@@ -68,10 +74,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   // Stalling (options.stall_seconds): the closest the trial has come to x_s, in
   // tolerances (max over coordinates), and how many steps ago it last came a whole
   // tolerance closer.
-  const auto distance = [&](const Vector& x) {
-    return ((x - goal.target).cwiseAbs().array() / goal.tolerance.array()).maxCoeff();
-  };
-  double closest = distance(x0);
+  double closest = goal.Distance(x0);
   long stalled_steps = 0;
   const long stall_steps = options.stall_seconds > 0 ? std::max(1L, std::lround(options.stall_seconds / dt)) : 0;
   const auto td_step = [&](const Vector& x, const Vector& u, const Vector& next, bool at_goal, bool left) -> bool {
@@ -91,7 +94,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
       update->Step(value.weights(), delta, prev_features, terminal ? nullptr : &features);  // Eq. 6 or a trace
     }
     if (stall_steps == 0) return true;
-    const double d = distance(next);
+    const double d = goal.Distance(next);
     if (d <= closest - 1.0) {
       closest = d;
       stalled_steps = 0;

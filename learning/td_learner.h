@@ -22,6 +22,9 @@ struct SubtaskGoal {
   Vector tolerance;  // per coordinate, state units
 
   bool Reached(const Vector& x) const;
+  // max over coordinates of |x - target| / tolerance; infinite for a non-finite or
+  // mis-sized x (the worst, not incomparable).
+  double Distance(const Vector& x) const;
 };
 
 using sim::TrajectoryPoint;
