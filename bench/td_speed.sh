@@ -32,8 +32,9 @@ declare -A variants=(
   [tolerance_0.005]="reach_tolerance=0.005"
   [stall_0.5s]="stall_seconds=0.5"
   [stall_0.5s_trials_1000]="stall_seconds=0.5 max_trials=1000"
+  [stall_0.5s_trials_3000]="stall_seconds=0.5 max_trials=3000"
 )
-order=(baseline eta_0.005 eta_0.1 centres_12 explore_0.5 trace_0.05 trace_0.5 target_feature trial_3s tolerance_0.005 stall_0.5s stall_0.5s_trials_1000)
+order=(baseline eta_0.005 eta_0.1 centres_12 explore_0.5 trace_0.05 trace_0.5 target_feature trial_3s tolerance_0.005 stall_0.5s stall_0.5s_trials_1000 stall_0.5s_trials_3000)
 chosen=("$@")
 [ ${#chosen[@]} -gt 0 ] || chosen=("${order[@]}")
 for v in "${chosen[@]}"; do
