@@ -166,6 +166,16 @@ TEST_P(ParallelBatches, RandomFeaturesTrainTheSameForOneTwoAndThreeThreads) {
   ExpectTheSameForOneTwoAndThreeThreads(backend, location, config);
 }
 
+// The same with the eligibility trace and the stall rule (td.update = trace,
+// trainer.stall_seconds): each trial keeps its own trace and its own stall clock.
+TEST_P(ParallelBatches, TraceAndStallRuleTrainTheSameForOneTwoAndThreeThreads) {
+  const auto& [backend, location] = GetParam();
+  LearnerConfig config = BatchConfig(true);
+  config.td.update = "trace";
+  config.trainer.stall_seconds = 0.5;
+  ExpectTheSameForOneTwoAndThreeThreads(backend, location, config);
+}
+
 // A budget that runs out inside a batch: the batch's later trials are run but dropped
 // where the sequential loop would not have started them, for any thread count.
 TEST_P(ParallelBatches, ABudgetEndingInsideABatchEndsItAtTheSameTrialForAnyThreads) {
