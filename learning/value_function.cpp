@@ -66,6 +66,12 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
     prior_stuck_ *= config.value.model_prior.unremovable_weight;
   }
   prior_total_ = prior_ + prior_stuck_;
+  // With the constant cost, V has the error of what the location cannot move exactly:
+  // the target feature must not count it again.
+  if (constant_cost_) {
+    std::vector<int> moved = MovableCoordinates(ha.locations[location]);
+    if (!moved.empty()) learned_dims_ = std::move(moved);
+  }
 }
 
 void ValueFunction::SetTarget(const Vector& target) {

@@ -160,6 +160,15 @@ TEST(TargetFeature, IsOneMoreWeightWithTheSquaredDistanceAndItsGradient) {
   value.Value(x, &with);
   plain.Value(x, &without);
   for (int k = 0; k < x.size(); ++k) EXPECT_NEAR(with[k] - without[k], -2 * w0 * (x[k] - target[k]), 1e-12) << k;
+  // With the subtask layout's constant cost (no prior), V has the error of what z1
+  // cannot move (everything but l) exactly: the feature covers l alone.
+  config.value.rbf.layout = "subtask";
+  ValueFunction constant(scene.automaton, 0, config);
+  ASSERT_TRUE(constant.ConstantCost());
+  constant.SetTarget(target);
+  constant.weights().setZero();
+  constant.weights()[constant.RbfSize() - 1] = 2.0;
+  EXPECT_NEAR(constant.LearnedValue(x), -2.0 * (x[0] - target[0]) * (x[0] - target[0]), 1e-12);
 }
 
 }  // namespace
