@@ -14,6 +14,7 @@
 #include "sim/analytic_plant.h"
 #include "tests/learning/approximator_checks.h"
 #include "tests/paper_scenes.h"
+#include "tests/learning/z1_reach.h"
 
 namespace anticipate::learning {
 namespace {
@@ -121,25 +122,7 @@ TEST(RandomFeatures, TdFromZeroLearnsAReach) {
   config.value.random_features.count = 256;
   config.value.random_features.length_scale = 0.3;
   config.Validate();
-  sim::AnalyticPlant plant(scene.automaton);
-  ValueFunction value(scene.automaton, 0, config, 5);
-  const Vector target = V({1.0, 0, 1.1, 0});
-  const Vector entry = V({0.6, 0, 1.1, 0});
-  value.SetTarget(target);
-  const SubtaskGoal goal{target, scene.automaton.locations[0].InvariantSet(),
-                         Vector::Constant(4, config.trainer.reach_tolerance)};
-  TrialOptions greedy;
-  greedy.learn = false;
-  greedy.max_seconds = config.trainer.trial_seconds;
-  const TrialResult before = RunTrial(plant, value, goal, entry, config, greedy);
-  EXPECT_NE(before.end, sim::RolloutEnd::kReached);
-  EXPECT_EQ(before.state, entry);
-  sim::Rng rng(7);
-  SimBudget budget(1e5);
-  const TrainingResult trained = TrainSubtask(plant, value, goal, entry, config, rng, budget);
-  EXPECT_TRUE(trained.reached) << trained.trials << " trials, ended at l = " << trained.rollout.state[0];
-  EXPECT_GT(trained.trials, 0);
-  EXPECT_EQ(RunTrial(plant, value, goal, entry, config, greedy).end, sim::RolloutEnd::kReached);
+  testing::ExpectTdFromZeroReachesZ1(config, 5, "random features");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "sim/analytic_plant.h"
 #include "tests/learning/approximator_checks.h"
 #include "tests/paper_scenes.h"
+#include "tests/learning/z1_reach.h"
 
 namespace anticipate::learning {
 namespace {
@@ -113,23 +114,7 @@ TEST(TdUpdate, TraceLearnsAReachFromZero) {
     config.trainer.model_refit = false;
     config.td.update = update;
     config.Validate();
-    sim::AnalyticPlant plant(scene.automaton);
-    ValueFunction value(scene.automaton, 0, config);
-    const Vector target = V({1.0, 0, 1.1, 0});
-    const Vector entry = V({0.6, 0, 1.1, 0});
-    value.SetTarget(target);
-    const SubtaskGoal goal{target, scene.automaton.locations[0].InvariantSet(),
-                           Vector::Constant(4, config.trainer.reach_tolerance)};
-    TrialOptions greedy;
-    greedy.learn = false;
-    greedy.max_seconds = config.trainer.trial_seconds;
-    EXPECT_EQ(RunTrial(plant, value, goal, entry, config, greedy).state, entry) << update;
-    sim::Rng rng(7);
-    SimBudget budget(1e5);
-    const TrainingResult trained = TrainSubtask(plant, value, goal, entry, config, rng, budget);
-    EXPECT_TRUE(trained.reached) << update << ": " << trained.trials << " trials, ended at l = " << trained.rollout.state[0];
-    EXPECT_GT(trained.samples, 0) << update;
-    EXPECT_EQ(RunTrial(plant, value, goal, entry, config, greedy).end, sim::RolloutEnd::kReached) << update;
+    testing::ExpectTdFromZeroReachesZ1(config, 0, update);
   }
 }
 
