@@ -41,6 +41,10 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(ANTICIPATE_SANITIZE)
+  # -O2, not Release's -O3: the instrumented build compiles about a quarter faster
+  # (CI builds it from scratch), and without -ffast-math the arithmetic is the same.
+  string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+  string(REPLACE "-O3" "-O2" CMAKE_C_FLAGS_RELEASE "${CMAKE_C_FLAGS_RELEASE}")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

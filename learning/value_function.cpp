@@ -22,14 +22,27 @@ std::vector<int> RbfDimensions(const sim::Location& z, const LearnerConfig& conf
   return all;
 }
 
-RbfGridConfig GridOf(const LearnerConfig& c) { return {c.value.rbf.centres, c.value.rbf.width, c.value.rbf.cutoff, c.value.rbf.normalised}; }
+// Centres per dimension of a grid over `d` coordinates: rbf.centres, or with a budget
+// as many as fit in it (floor(budget^(1/d)), within rbf.centres..rbf.budget_centres).
+int CentresPerDimension(const LearnerConfig& c, std::size_t d) {
+  const int centres = c.value.rbf.centres, budget = c.value.rbf.budget;
+  if (budget <= 0 || d == 0) return centres;
+  const int fit = static_cast<int>(std::floor(std::pow(static_cast<double>(budget), 1.0 / static_cast<double>(d)) + 1e-9));
+  return std::clamp(fit, centres, std::max(centres, c.value.rbf.budget_centres));
+}
+
+RbfGridConfig GridOf(const LearnerConfig& c, std::size_t d) {
+  return {CentresPerDimension(c, d), c.value.rbf.width, c.value.rbf.cutoff, c.value.rbf.normalised};
+}
 
 std::shared_ptr<const Approximator> MakeApproximator(const sim::HybridAutomaton& ha, int location,
                                                      const LearnerConfig& config, std::uint64_t seed) {
   const sim::Location& z = ha.locations.at(location);
   std::vector<int> dims = RbfDimensions(z, config, ha.StateDimension());
-  if (config.value.approximator == "rbf_grid")
-    return std::make_shared<const RbfNetwork>(z.invariant, std::move(dims), GridOf(config));
+  if (config.value.approximator == "rbf_grid") {
+    const RbfGridConfig grid = GridOf(config, dims.size());
+    return std::make_shared<const RbfNetwork>(z.invariant, std::move(dims), grid);
+  }
   const auto& f = config.value.random_features;
   return std::make_shared<const RandomFeatures>(z.invariant, std::move(dims), f.count, f.length_scale, seed);
 }
@@ -119,7 +132,7 @@ void ValueFunction::LayOver(const Vector& entry) {
   // against what the other inputs do to it.
   double widest = 0;
   for (int k : moved) widest = std::max(widest, std::abs(target_[k] - entry[k]));
-  const int n = config_.value.rbf.centres;
+  const int n = CentresPerDimension(config_, moved.size());
   std::vector<int> dims, count;
   std::vector<double> origin, spacing;
   for (int k : moved) {
@@ -134,7 +147,7 @@ void ValueFunction::LayOver(const Vector& entry) {
     count.push_back(n);
   }
   if (dims.empty()) return;
-  auto laid = std::make_shared<const RbfNetwork>(dims, origin, spacing, count, GridOf(config_));
+  auto laid = std::make_shared<const RbfNetwork>(dims, origin, spacing, count, GridOf(config_, dims.size()));
   if (grid->SameGrid(*laid)) return;
   Vector w(laid->Size() + (RbfSize() - grid->Size()));
   for (int k = 0; k < laid->Size(); ++k)
@@ -285,6 +298,9 @@ const std::vector<std::string>& RbfLayoutNames() {
 void ValueSettings::Validate() const {
   auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
   RequireSetting(rbf.centres >= 2 && rbf.centres <= RbfNetwork::kMaxCentres, "value.rbf.centres", rbf.centres, "2..64");
+  RequireSetting(rbf.budget >= 0 && rbf.budget <= 1 << 24, "value.rbf.budget", rbf.budget, "0..16777216 Gaussians (0: off)");
+  RequireSetting(rbf.budget_centres >= 2 && rbf.budget_centres <= RbfNetwork::kMaxCentres, "value.rbf.budget_centres",
+                 rbf.budget_centres, "2..64");
   RequireSetting(in(rbf.width, 1e-3, 1e3), "value.rbf.width", rbf.width, "1e-3..1e3 centre spacings");
   RequireSetting(in(rbf.cutoff, 1, 1e3), "value.rbf.cutoff", rbf.cutoff, "1..1e3 sigma");
   RequireChoice("value.rbf.layout", rbf.layout, RbfLayoutNames());

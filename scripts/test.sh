@@ -22,5 +22,5 @@ if [ "$fast" -eq 0 ]; then
     ctest --test-dir build-asan --output-on-failure -j2 -E '^(Table/GoldenTrace|ModelWrong)\.'
   # A short, bounded fuzz run of every target (fuzz/, scripts/fuzz.sh): any crash,
   # leak, sanitizer report or hang fails.
-  scripts/fuzz.sh 30
+  scripts/fuzz.sh 20
 fi

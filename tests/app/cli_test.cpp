@@ -84,6 +84,7 @@ namespace {
 
 TEST(Cli, SolveWritesIdenticalFilesForTheSameSeed) {
   const std::string dir = ::testing::TempDir() + "/anticipate_solve_";
+  for (const char* run : {"a", "b"}) anticipate::testing::RemovedAtExit(dir + run);
   const CommandRun a = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --seed 5 -q --out " + dir + "a");
   const CommandRun b = Anticipate("solve " + kScenes + "paper_arm2dof.yaml --seed 5 -q --out " + dir + "b");
   ASSERT_EQ(a.code, 0) << a.output;
@@ -122,7 +123,7 @@ TEST(Cli, SolveRejectsBadOptions) {
 namespace {
 
 TEST(Cli, FramesVideoPlotsAndRenderAgain) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_frames";
+  const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_frames");
   CommandRun run = Anticipate("solve " + kScenes + "paper_arm1dof.yaml --seed 2 -q --out " + dir +
                               " --frames --fps 10 --size 160x120 --video --plots");
   ASSERT_EQ(run.code, 0) << run.output;
@@ -191,7 +192,7 @@ TEST(Cli, SolveWithoutAWorldCannotUseBullet) {
 namespace {
 
 TEST(Cli, BenchQuickIsASmokeTestWithTablesAndFiles) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_bench";
+  const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_bench");
   // Exactly what `bench --quick` runs: both paper scenes, both backends, three planners, scaling.
   const CommandRun run = Anticipate("bench --quick --scenes " + kScenes + "paper_arm2dof.yaml," + kScenes +
                                     "paper_arm1dof.yaml --out " + dir);
@@ -211,7 +212,7 @@ TEST(Cli, BenchQuickIsASmokeTestWithTablesAndFiles) {
 }
 
 TEST(Cli, ChainScenesAreValidScenes) {
-  const std::string path = ::testing::TempDir() + "/anticipate_chain5.yaml";
+  const std::string path = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_chain5.yaml");
   const CommandRun chain = Anticipate("chain 5 > " + path);
   ASSERT_EQ(chain.code, 0) << chain.output;
   const CommandRun check = Anticipate("check " + path);

@@ -14,7 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "tests/temp_paths.h"
+
 namespace anticipate::testing {
+
 
 struct CommandRun {
   int code;
@@ -36,9 +39,10 @@ inline CommandRun Shell(const std::string& line) {
 
 inline CommandRun Anticipate(const std::string& args) { return Shell(std::string(ANTICIPATE_BINARY) + " " + args); }
 
-// An empty temporary folder's name, unique to this test process (nothing made there).
+// An empty temporary folder's name, unique to this test process (nothing made there;
+// removed at exit, RemovedAtExit).
 inline std::string FreshFolder(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_" + name + "_" + std::to_string(getpid());
+  const std::string dir = RemovedAtExit(::testing::TempDir() + "/anticipate_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }
@@ -103,7 +107,7 @@ inline std::string FreshRunFolder(const std::string& suite, const std::string& n
   for (const auto& entry : fs::directory_iterator(fs::path(dir).parent_path()))
     if (entry.path().filename().string().rfind(base, 0) == 0) old.push_back(entry.path());
   for (const auto& path : old) fs::remove_all(path);
-  return dir;
+  return RemovedAtExit(dir);
 }
 
 // Temporaries inside the run folder `dir`, and what runs leave beside it (names that

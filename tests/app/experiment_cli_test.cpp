@@ -60,7 +60,7 @@ TEST(SetOption, UnknownNameOrBadValueExitsTwoNamingIt) {
 }
 
 TEST(SetOption, TheResolvedConfigurationIsRecordedAndChangesTheRun) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_set";
+  const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_set");
   const CommandRun run = Anticipate("solve " + kScene + " --backend analytic -q --set max_iterations=7 --set "
                                     "early_stopping=false --out " + dir);
   ASSERT_EQ(run.code, 0) << run.output;
@@ -94,7 +94,7 @@ TEST(SetOption, TheResolvedConfigurationIsRecordedAndChangesTheRun) {
 }
 
 TEST(Sweep, GridGroupsAndAggregateRecomputesTheTablesFromRecords) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_grid";
+  const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_grid");
   const CommandRun bench = Anticipate("bench --scenes " + kScene + " --backends analytic --configs default "
                                       "--planners value_iteration --seeds 3 --threads 2 --no-scaling "
                                       "--grid rbf_centres=5,8 --out " + dir);
@@ -119,7 +119,7 @@ TEST(Sweep, GridGroupsAndAggregateRecomputesTheTablesFromRecords) {
 
 TEST(Sweep, AFailedRunIsReportedByNameAndTheExitCodeSaysSo) {
   // A records file whose second run threw: aggregation still reports the others.
-  const std::string dir = ::testing::TempDir() + "/anticipate_failed";
+  const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_failed");
   ASSERT_EQ(Anticipate("bench --scenes " + kScene + " --backends analytic --configs default --planners "
                        "value_iteration --seeds 3 --no-scaling --out " + dir).code, 0);
   auto lines = Lines(ReadFile(dir + "/runs.jsonl"));
@@ -147,7 +147,7 @@ TEST(Family, ListShowGenerateAndSolveAnInstance) {
   ASSERT_EQ(show.code, 0);
   EXPECT_NE(show.output.find("rotate_grab_carry"), std::string::npos) << show.output;
   EXPECT_NE(show.output.find("uniform in [0.6, 1.1] m"), std::string::npos) << show.output;
-  const std::string file = ::testing::TempDir() + "/anticipate_instance.yaml";
+  const std::string file = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_instance.yaml");
   const CommandRun gen = Anticipate("family generate relocate2dof --instance 2 --split test --out " + file);
   ASSERT_EQ(gen.code, 0) << gen.output;
   EXPECT_NE(ReadFile(file).find("# feasible in the model"), std::string::npos);
@@ -175,7 +175,7 @@ TEST(Family, BenchReportsPerSplitAndClass) {
 }
 
 TEST(Family, AblationRunsTheSameRunsThreeWaysAndTabulatesThem) {
-  const std::string dir = ::testing::TempDir() + "/anticipate_ablation";
+  const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_ablation");
   // The paper configuration has no model prior of its own: --ablation sets both
   // switches in every mode, so "both" still has the model.
   const CommandRun run = Anticipate("bench --family carriage1dof --split test --instances 2 --seeds 1 --backends "

@@ -119,7 +119,7 @@ bool WaitUntil(F ready, double seconds) {
 // An executable script named `ffmpeg` in a folder of its own, to put first on PATH.
 std::string FakeFfmpeg(const std::string& name, const std::string& body) {
   const std::string dir =
-      fs::path(::testing::TempDir() + "/anticipate_fake_" + name + "_" + std::to_string(getpid())).lexically_normal();
+      anticipate::testing::RemovedAtExit(fs::path(::testing::TempDir() + "/anticipate_fake_" + name + "_" + std::to_string(getpid())).lexically_normal());
   fs::create_directories(dir);
   std::ofstream(dir + "/ffmpeg") << "#!/bin/sh\n" << body << "\n";
   fs::permissions(dir + "/ffmpeg", fs::perms::owner_all);

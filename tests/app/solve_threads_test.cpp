@@ -17,6 +17,7 @@ const std::string kScenes = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/";
 
 TEST(SolveThreads, TheRunsFilesAreTheSameForOneAndThreeThreads) {
   const std::string dir = ::testing::TempDir() + "/anticipate_threads_";
+  for (const char* run : {"1", "3"}) anticipate::testing::RemovedAtExit(dir + run);
   const std::string args = "solve " + kScenes + "paper_arm1dof.yaml --backend bullet --seed 2 -q " +
                            "--set early_stopping=false --set max_iterations=2 --set parallel_batches=true --out " + dir;
   const CommandRun one = Anticipate(args + "1 --threads 1");

@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 using anticipate::testing::Anticipate;
 using anticipate::testing::CommandRun;
 using anticipate::testing::FreshFolder;
+using anticipate::testing::RemovedAtExit;
 using anticipate::testing::ReadFile;
 
 const std::string kScenes = std::string(ANTICIPATE_SOURCE_DIR) + "/scenes/";
@@ -27,7 +28,7 @@ std::string SceneWith(const std::string& path, const std::string& from, const st
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
-  const std::string out = ::testing::TempDir() + "/anticipate_untrusted_" + name + "_" + std::to_string(getpid()) + ".yaml";
+  const std::string out = RemovedAtExit(::testing::TempDir() + "/anticipate_untrusted_" + name + "_" + std::to_string(getpid()) + ".yaml");
   std::ofstream(out) << text;
   return out;
 }

@@ -80,7 +80,7 @@ TEST(SweepLayout, RankAndHostAreLayoutAndTheSpecKeySurvivesTheFile) {
   other.spec.seed = 8;
   EXPECT_NE(anticipate::experiment::SpecKey(other.spec), anticipate::experiment::SpecKey(r.spec));
   // Where an append continues: after the last whole line, before a torn one.
-  const std::string path = ::testing::TempDir() + "/anticipate_valid_bytes.jsonl";
+  const std::string path = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_valid_bytes.jsonl");
   const std::string line = anticipate::experiment::ToJson(r).dump() + "\n";
   std::ofstream(path, std::ios::binary) << line << line << "{\"index\": 2, \"sp";
   int torn = 0;

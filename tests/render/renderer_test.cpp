@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "render/png.h"
+#include "tests/temp_paths.h"
 
 namespace anticipate::render {
 namespace {
@@ -102,7 +103,7 @@ TEST(Png, WrittenThenReadGivesThePixelsBack) {
   Image image{37, 23, {}};
   image.rgb.resize(37 * 23 * 3);
   for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = static_cast<unsigned char>((i * 7919) % 251);
-  const std::string path = ::testing::TempDir() + "/anticipate_png_roundtrip.png";
+  const std::string path = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_png_roundtrip.png");
   WritePng(path, image);
   const Image back = ReadPng(path);
   EXPECT_EQ(back.width, 37);
@@ -115,7 +116,7 @@ TEST(Png, WrittenThenReadGivesThePixelsBack) {
 
 TEST(Png, WorkerThreadWritesEveryFrameAndReportsErrors) {
   Image image{16, 16, std::vector<unsigned char>(16 * 16 * 3, 128)};
-  const std::string dir = ::testing::TempDir() + "/anticipate_png_thread";
+  const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_png_thread");
   std::filesystem::create_directories(dir);
   {
     PngWriterThread writer(2);
