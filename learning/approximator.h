@@ -8,7 +8,8 @@
 // Two ship (settings: value.approximator): the paper's grid of Gaussians
 // (learning/rbf.h, cost (active centres per dimension)^d per evaluation) and random
 // Fourier features (learning/random_features.h, cost features x d), whose cost does
-// not grow exponentially with the state dimension.
+// not grow exponentially with the state dimension. With value.rbf.budget_coarse the
+// grid is two summed (RbfSum: a coarse one beside a finer one).
 #include <vector>
 
 #include "sim/polytope.h"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace anticipate::learning {
 namespace {
@@ -84,6 +85,11 @@ bool RbfNetwork::SameGrid(const RbfNetwork& other) const {
 }
 
 double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, RbfFeatures* features) const {
+  return EvaluateAt(w.data(), x, gradient, features, 0);
+}
+
+double RbfNetwork::EvaluateAt(const double* w, const Vector& x, Vector* gradient, RbfFeatures* features,
+                              int offset) const {
   const int d = static_cast<int>(dims_.size());
   const int n = row_;
   // Per dimension: first active centre, count, their Gaussians (row i of g, n wide),
@@ -164,7 +170,7 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
       base += (first[i] + j[i]) * stride_[i];
       outer *= g[i * n + j[i]];
     }
-    const double* w_row = w.data() + base;
+    const double* w_row = w + base;
     double s0 = 0, s1 = 0;
     for (int k = 0; k < inner; ++k) {
       s0 += w_row[k] * g_last[k];
@@ -183,7 +189,7 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     if (features) {
       const double f = outer * scale;
       for (int k = 0; k < inner; ++k) {
-        features->index[written] = base + k;
+        features->index[written] = offset + base + k;
         features->value[written] = f * g_last[k];
         ++written;
       }
@@ -205,6 +211,33 @@ double RbfNetwork::Evaluate(const Vector& w, const Vector& x, Vector* gradient, 
     }
   }
   return value * scale;
+}
+
+RbfSum::RbfSum(std::vector<std::shared_ptr<const RbfNetwork>> grids) : grids_(std::move(grids)) {
+  if (grids_.empty()) throw std::invalid_argument("RbfSum: at least one grid");
+  for (const auto& g : grids_) size_ += g->Size();
+}
+
+double RbfSum::Evaluate(const Vector& w, const Vector& x, Vector* gradient, RbfFeatures* features) const {
+  double value = 0;
+  int offset = 0;
+  Vector part_gradient;
+  RbfFeatures part;
+  if (gradient) gradient->setZero(x.size());
+  if (features) {
+    features->index.clear();
+    features->value.clear();
+  }
+  for (const auto& g : grids_) {
+    value += g->EvaluateAt(w.data() + offset, x, gradient ? &part_gradient : nullptr, features ? &part : nullptr, offset);
+    if (gradient) *gradient += part_gradient;
+    if (features) {
+      features->index.insert(features->index.end(), part.index.begin(), part.index.end());
+      features->value.insert(features->value.end(), part.value.begin(), part.value.end());
+    }
+    offset += g->Size();
+  }
+  return value;
 }
 
 }  // namespace anticipate::learning

@@ -3,6 +3,7 @@
 // the value and its gradient with respect to the state and to the weights. Only the
 // centres within `cutoff` sigmas in every dimension are evaluated, and the Gaussians
 // factor over dimensions, so one evaluation costs (active centres per dimension)^d.
+#include <memory>
 #include <vector>
 
 #include "learning/approximator.h"
@@ -30,6 +31,9 @@ class RbfNetwork : public Approximator {
   // from several threads at once: its scratch is per call (on the stack up to
   // 16 dimensions and 256 centres in all, on the heap beyond).
   double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const override;
+  // The same with this grid's weights at w[0..Size()) and the features' indices
+  // shifted by `offset`: one grid of several summed (RbfSum).
+  double EvaluateAt(const double* w, const Vector& x, Vector* gradient, RbfFeatures* features, int offset) const;
 
   // A grid of its own per dimension: dims[i] has count[i] centres from lo[i] at
   // `spacing[i]` (state units); config.centres is not used. Throws on a count outside
@@ -51,6 +55,20 @@ class RbfNetwork : public Approximator {
   int size_ = 1;
   int row_ = 1;   // the largest count: the width of Evaluate's per-dimension scratch
   void Finish();  // sigma, strides and size from lo, spacing and count
+};
+
+// Grids of Gaussians summed, each with its own weights in turn (a coarse grid that
+// generalises beside a fine one that resolves; value.rbf.budget_coarse). Shares them.
+class RbfSum : public Approximator {
+ public:
+  explicit RbfSum(std::vector<std::shared_ptr<const RbfNetwork>> grids);
+  int Size() const override { return size_; }
+  double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const override;
+  const std::vector<std::shared_ptr<const RbfNetwork>>& grids() const { return grids_; }
+
+ private:
+  std::vector<std::shared_ptr<const RbfNetwork>> grids_;
+  int size_ = 0;
 };
 
 }  // namespace anticipate::learning

@@ -41,7 +41,13 @@ std::shared_ptr<const Approximator> MakeApproximator(const sim::HybridAutomaton&
   std::vector<int> dims = RbfDimensions(z, config, ha.StateDimension());
   if (config.value.approximator == "rbf_grid") {
     const RbfGridConfig grid = GridOf(config, dims.size());
-    return std::make_shared<const RbfNetwork>(z.invariant, std::move(dims), grid);
+    if (!config.value.rbf.budget_coarse || grid.centres == config.value.rbf.centres)
+      return std::make_shared<const RbfNetwork>(z.invariant, std::move(dims), grid);
+    RbfGridConfig coarse = grid;
+    coarse.centres = config.value.rbf.centres;
+    return std::make_shared<const RbfSum>(std::vector<std::shared_ptr<const RbfNetwork>>{
+        std::make_shared<const RbfNetwork>(z.invariant, dims, coarse),
+        std::make_shared<const RbfNetwork>(z.invariant, dims, grid)});
   }
   const auto& f = config.value.random_features;
   return std::make_shared<const RandomFeatures>(z.invariant, std::move(dims), f.count, f.length_scale, seed);
@@ -301,6 +307,8 @@ void ValueSettings::Validate() const {
   RequireSetting(rbf.budget >= 0 && rbf.budget <= 1 << 24, "value.rbf.budget", rbf.budget, "0..16777216 Gaussians (0: off)");
   RequireSetting(rbf.budget_centres >= 2 && rbf.budget_centres <= RbfNetwork::kMaxCentres, "value.rbf.budget_centres",
                  rbf.budget_centres, "2..64");
+  if (rbf.budget_coarse && rbf.layout != "invariant")
+    throw SettingError("value.rbf.budget_coarse", "learner setting 'value.rbf.budget_coarse' sums two grids over the invariant: it needs 'value.rbf.layout' = invariant, not " + rbf.layout);
   RequireSetting(in(rbf.width, 1e-3, 1e3), "value.rbf.width", rbf.width, "1e-3..1e3 centre spacings");
   RequireSetting(in(rbf.cutoff, 1, 1e3), "value.rbf.cutoff", rbf.cutoff, "1..1e3 sigma");
   RequireChoice("value.rbf.layout", rbf.layout, RbfLayoutNames());

@@ -27,11 +27,13 @@ struct ValueSettings {
     double margin = 0.25;
     int budget = 0;
     int budget_centres = 32;
+    bool budget_coarse = false;
     template <class V>
     void Serialize(V& v) {
       v.Visit("centres", centres, "Gaussian centres per state dimension of the invariant box", "rbf_centres");
       v.Visit("budget", budget, "with > 0: per dimension as many centres as fit in this many Gaussians over the coordinates the grid covers (at least centres, at most budget_centres), so a grid over fewer coordinates (the model prior's movable ones) is finer; 0: centres in every dimension", "rbf_budget");
       v.Visit("budget_centres", budget_centres, "with budget > 0: the most centres per dimension it gives", "rbf_budget_centres");
+      v.Visit("budget_coarse", budget_coarse, "with budget > 0: the grid of centres per dimension beside the budget's finer one, the two summed (the coarse grid generalises, the fine one resolves; layout = invariant)", "rbf_budget_coarse");
       v.Visit("width", width, "Gaussian sigma / centre spacing", "rbf_width");
       v.Visit("cutoff", cutoff, "centres farther than this many sigma are skipped", "rbf_cutoff");
       v.Visit("normalised", normalised, "normalised Gaussians (the features sum to 1)", "rbf_normalised");

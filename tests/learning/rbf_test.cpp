@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -34,6 +35,32 @@ TEST_P(RbfGradient, MatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(NormalisedOrNot, RbfGradient, ::testing::Bool());
+
+TEST(RbfSum, IsItsGridsSummedEachOnItsOwnWeights) {
+  const auto coarse = std::make_shared<const RbfNetwork>(UnitBox(3), std::vector<int>{0, 2}, RbfGridConfig{4, 1.0, 3.0, true});
+  const auto fine = std::make_shared<const RbfNetwork>(UnitBox(3), std::vector<int>{0, 2}, RbfGridConfig{12, 1.0, 3.0, true});
+  const RbfSum sum({coarse, fine});
+  ASSERT_EQ(sum.Size(), coarse->Size() + fine->Size());
+  const Vector w = Vector::LinSpaced(sum.Size(), -1.0, 2.0);
+  const Vector w_coarse = w.head(coarse->Size()), w_fine = w.tail(fine->Size());
+  const Vector x = (Vector(3) << 0.37, 0.9, 0.61).finished();
+  Vector g, g_coarse, g_fine;
+  RbfFeatures f;
+  const double v = sum.Evaluate(w, x, &g, &f);
+  EXPECT_NEAR(v, coarse->Evaluate(w_coarse, x, &g_coarse, nullptr) + fine->Evaluate(w_fine, x, &g_fine, nullptr), 1e-12);
+  EXPECT_LT((g - g_coarse - g_fine).norm(), 1e-12);
+  testing::ExpectGradientMatchesFiniteDifferences(sum, w, x);
+  // The features: the coarse grid's, then the fine one's shifted past the coarse weights.
+  EXPECT_NEAR(testing::ValueFromFeatures(w, f), v, 1e-12);
+  double coarse_sum = 0, fine_sum = 0;
+  for (std::size_t k = 0; k < f.index.size(); ++k) {
+    ASSERT_GE(f.index[k], 0);
+    ASSERT_LT(f.index[k], sum.Size());
+    (f.index[k] < coarse->Size() ? coarse_sum : fine_sum) += f.value[k];
+  }
+  EXPECT_NEAR(coarse_sum, 1.0, 1e-12);  // each grid normalised on its own
+  EXPECT_NEAR(fine_sum, 1.0, 1e-12);
+}
 
 TEST(Rbf, CutOffSkipsFarCentres) {
   const RbfNetwork net(UnitBox(4), {0, 1, 2, 3}, {10, 1.0, 2.0, true});

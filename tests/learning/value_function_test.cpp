@@ -57,6 +57,21 @@ TEST(RbfBudget, TheSubtaskLayoutLaysAsManyCentresAsTheBudgetAllows) {
   EXPECT_EQ(value.RbfSize(), 20 * 20);
 }
 
+TEST(RbfBudget, WithTheCoarseGridBesideItTheWeightsAreBoth) {
+  LearnerConfig config = CachedArm2dof().Config("default");
+  config.value.rbf.budget = 1024;
+  config.value.rbf.budget_coarse = true;
+  config.Validate();
+  const int centres = config.value.rbf.centres;
+  EXPECT_EQ(GridSize(config, 0), centres + 32);                      // l: 8 and 32 centres
+  EXPECT_EQ(GridSize(config, 1), centres * centres + 32 * 32);       // l and l_B
+  config.value.model_prior.enabled = false;                          // four coordinates: the budget gives
+  EXPECT_EQ(GridSize(config, 0), centres * centres * centres * centres);  // no finer grid, so one grid
+  // Two grids over the invariant: not with the subtask layout, which lays one anew.
+  config.value.rbf.layout = "subtask";
+  EXPECT_THROW(config.Validate(), SettingError);
+}
+
 TEST(RbfBudget, ANegativeOrHugeBudgetIsRefusedByName) {
   for (const auto& [name, bad] : std::vector<std::pair<std::string, std::string>>{
            {"rbf_budget", "-1"}, {"rbf_budget", "100000000"}, {"rbf_budget_centres", "1"}, {"rbf_budget_centres", "65"}}) {
