@@ -219,23 +219,21 @@ RbfSum::RbfSum(std::vector<std::shared_ptr<const RbfNetwork>> grids) : grids_(st
 }
 
 double RbfSum::Evaluate(const Vector& w, const Vector& x, Vector* gradient, RbfFeatures* features) const {
-  double value = 0;
-  int offset = 0;
-  Vector part_gradient;
-  RbfFeatures part;
-  if (gradient) gradient->setZero(x.size());
-  if (features) {
-    features->index.clear();
-    features->value.clear();
-  }
-  for (const auto& g : grids_) {
-    value += g->EvaluateAt(w.data() + offset, x, gradient ? &part_gradient : nullptr, features ? &part : nullptr, offset);
+  // The first grid writes the outputs; the others add theirs from per-thread scratch
+  // (Evaluate runs on every TD step, from several threads at once).
+  double value = grids_[0]->EvaluateAt(w.data(), x, gradient, features, 0);
+  thread_local Vector part_gradient;
+  thread_local RbfFeatures part;
+  int offset = grids_[0]->Size();
+  for (std::size_t k = 1; k < grids_.size(); ++k) {
+    const RbfNetwork& g = *grids_[k];
+    value += g.EvaluateAt(w.data() + offset, x, gradient ? &part_gradient : nullptr, features ? &part : nullptr, offset);
     if (gradient) *gradient += part_gradient;
     if (features) {
       features->index.insert(features->index.end(), part.index.begin(), part.index.end());
       features->value.insert(features->value.end(), part.value.begin(), part.value.end());
     }
-    offset += g->Size();
+    offset += g.Size();
   }
   return value;
 }

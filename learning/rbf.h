@@ -64,7 +64,6 @@ class RbfSum : public Approximator {
   explicit RbfSum(std::vector<std::shared_ptr<const RbfNetwork>> grids);
   int Size() const override { return size_; }
   double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const override;
-  const std::vector<std::shared_ptr<const RbfNetwork>>& grids() const { return grids_; }
 
  private:
   std::vector<std::shared_ptr<const RbfNetwork>> grids_;
