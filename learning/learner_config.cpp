@@ -376,6 +376,11 @@ LearnerConfig DefaultConfig() {
   c.value.model_prior.enabled = true;
   c.value.model_prior.unremovable_weight = 100.0;
   c.value.model_prior.moving_targets = true;
+  // TD learns only what the plant does differently from the model, on a grid as fine
+  // as 32768 Gaussians allow over the coordinates a location moves (32 per dimension
+  // up to three): docs/deviations.md#deviation_td.
+  c.value.model_prior.deviation_td = true;
+  c.value.rbf.budget = 32768;
   c.trainer.trials = 20;
   c.trainer.max_trials = 200;
   c.trainer.trial_seconds = 10.0;

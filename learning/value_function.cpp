@@ -229,12 +229,13 @@ double ValueFunction::Value(const Vector& x, Vector* gradient, RbfFeatures* feat
 }
 
 double ValueFunction::LearnedValue(const Vector& x, RbfFeatures* features) const {
-  double value = LearnedPart(x, nullptr, features);
-  if (config_.value.model_prior.enabled && has_target_) {
-    const Vector e = x - AimPoint(x);
-    value -= e.dot(prior_ * e);
-  }
-  return value;
+  return LearnedPart(x, nullptr, features) + ModelValue(x);
+}
+
+double ValueFunction::ModelValue(const Vector& x) const {
+  if (!config_.value.model_prior.enabled || !has_target_) return 0.0;
+  const Vector e = x - AimPoint(x);
+  return -e.dot(prior_ * e);
 }
 
 double ValueFunction::LearnedReward(const Vector& x, const Vector& u) const {

@@ -65,6 +65,9 @@ class ValueFunction {
   // location cannot remove (constant along a trajectory of the model, so it carries
   // no TD information; in physics it only jitters).
   double LearnedValue(const Vector& x, RbfFeatures* features = nullptr) const;
+  // V_model's part in LearnedValue (its removable part; 0 without the prior): what
+  // value.model_prior.deviation_td measures the plant's deviation from the model with.
+  double ModelValue(const Vector& x) const;
   // r(x, u) without the error the location cannot remove: the reward LearnedValue integrates.
   double LearnedReward(const Vector& x, const Vector& u) const;
   Vector Control(const Vector& x) const;                 // Eq. 7, within the input limits

@@ -61,8 +61,10 @@ TEST(SetOption, UnknownNameOrBadValueExitsTwoNamingIt) {
 
 TEST(SetOption, TheResolvedConfigurationIsRecordedAndChangesTheRun) {
   const std::string dir = anticipate::testing::RemovedAtExit(::testing::TempDir() + "/anticipate_set");
+  // deviation_td off: on the analytic plant (the model itself) its TD errors are all 0,
+  // and the curves below must show TD at work.
   const CommandRun run = Anticipate("solve " + kScene + " --backend analytic -q --set max_iterations=7 --set "
-                                    "early_stopping=false --out " + dir);
+                                    "early_stopping=false --set deviation_td=false --out " + dir);
   ASSERT_EQ(run.code, 0) << run.output;
   const auto summary = nlohmann::json::parse(ReadFile(dir + "/summary.json"));
   // summary.json records the settings' tree.
@@ -71,6 +73,8 @@ TEST(SetOption, TheResolvedConfigurationIsRecordedAndChangesTheRun) {
   EXPECT_EQ(summary["settings"]["upper"]["planner"], "value_iteration");
   EXPECT_EQ(summary["settings"]["subgoals"]["sequence"]["candidates"], 16);
   EXPECT_EQ(summary["settings"]["value"]["model_prior"]["enabled"], true);
+  EXPECT_EQ(summary["settings"]["value"]["model_prior"]["deviation_td"], false);
+  EXPECT_EQ(summary["settings"]["value"]["rbf"]["budget"], 32768);
   const auto header = nlohmann::json::parse(Lines(ReadFile(dir + "/trace.jsonl")).at(0));
   EXPECT_EQ(header["run"]["settings"]["budget"]["max_iterations"], 7);
   // Training was forced: the run took TD trials, unlike the default.

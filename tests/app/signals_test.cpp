@@ -230,8 +230,10 @@ TEST(Signals, TimeoutInterruptsAVideoRunWithExit130AndNothingLeftBehind) {
   ASSERT_EQ(CompleteRunSeed(dir), 1);
   // On Bullet with training forced the run takes several seconds: `timeout` stops it
   // in learning, signalling the program and then its whole group.
+  // Plain TD (deviation_td off): with it, this training ends in well under a second.
   std::string args;
   for (const auto& a : SolveArgs(dir, 2)) args += " " + (a == "analytic" ? std::string("bullet") : a);
+  args += " --set deviation_td=false";
   for (int k = 0; k < 5; ++k) {  // the check: five times
     const auto start = Clock::now();
     // --preserve-status: timeout exits with the program's own code, not 124.

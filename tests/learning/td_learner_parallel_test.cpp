@@ -84,6 +84,9 @@ LearnerConfig BatchConfig(bool parallel) {
   config.trainer.until_reached = true;
   config.trainer.random_starts = true;
   config.trainer.keep_best = true;
+  // Plain TD: on the analytic plant (the model itself) deviation_td learns nothing, and
+  // these checks need weights that move. DeviationTd.* checks that rule on its own.
+  config.value.model_prior.deviation_td = false;
   return config;
 }
 

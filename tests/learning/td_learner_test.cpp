@@ -275,6 +275,9 @@ TEST(KeepBest, TrainingNeverTurnsAReachingValueIntoAMissingOne) {
     for (double eta : {0.02, 1.0}) {
       for (std::uint64_t seed = 1; seed <= 8; ++seed) {
         LearnerConfig config = DefaultConfig();
+        // Plain TD: it is what breaks a reaching V here (learning only the plant's
+        // deviation from the model breaks none, and the guarantee would go unexercised).
+        config.value.model_prior.deviation_td = false;
         config.trainer.batches = (seed > 4) ? "parallel" : "sequential";
         config.trainer.early_stopping = false;
         config.trainer.until_reached = false;
