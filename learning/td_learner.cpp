@@ -72,11 +72,12 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     return value.ControlFromGradient(gradient, &exploration);
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };
+  // value.model_prior.deviation_td: the model's own step, within the input bounds, beside the plant's.
+  const bool deviation_td = config.value.model_prior.enabled && config.value.model_prior.deviation_td;
+  const Vector limits = value.automaton().InputLimits();
   // Stalling (options.stall_seconds): the closest the trial has come to x_s, in
   // tolerances (max over coordinates), and how many steps ago it last came a whole
   // tolerance closer.
-  const bool deviation_td = config.value.model_prior.enabled && config.value.model_prior.deviation_td;
-  const Vector limits = value.automaton().InputLimits();
   double closest = goal.Distance(x0);
   long stalled_steps = 0;
   const long stall_steps = options.stall_seconds > 0 ? std::max(1L, std::lround(options.stall_seconds / dt)) : 0;
