@@ -9,6 +9,7 @@ add_library(anticipate_learning
   linear_model.cpp
   value_function.cpp
   td_learner.cpp
+  td_deviation.cpp
   td_update.cpp
   subtask_trainer.cpp
   model_refit.cpp

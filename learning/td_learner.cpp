@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "learning/linear_model.h"
+#include "learning/td_deviation.h"
 #include "learning/td_update.h"
-#include "sim/analytic_plant.h"
 
 namespace anticipate::learning {
 
@@ -72,9 +72,8 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     return value.ControlFromGradient(gradient, &exploration);
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };
-  // value.model_prior.deviation_td: the model's own step, within the input bounds, beside the plant's.
-  const bool deviation_td = config.value.model_prior.enabled && config.value.model_prior.deviation_td;
-  const Vector limits = value.automaton().InputLimits();
+  // value.model_prior.deviation_td: TD on the plant's deviation from the model.
+  const std::optional<ModelDeviation> deviation = ModelDeviation::For(value, config);
   // Stalling (options.stall_seconds): the closest the trial has come to x_s, in
   // tolerances (max over coordinates), and how many steps ago it last came a whole
   // tolerance closer.
@@ -92,18 +91,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
       v_next = value.LearnedValue(next, want);
     }
     double delta = r + (keep * v_next - v_prev) / dt;  // Eq. 5
-    if (deviation_td && !left) {
-      // Less the error V_model makes on the model's own step from x under u: what is
-      // left is the plant's deviation from the model, as V_model sees it. Where the
-      // plant reaches the subgoal, the model's step ends as its own would. Where the
-      // plant goes on, V_model goes on past the invariant's face (a wall the plant
-      // stops at is no deviation to learn from). A step that leaves the invariant keeps
-      // the whole error: V_model knows nothing of the invariant, so what leaving costs
-      // is learned as plain TD learns it.
-      const Vector model_next = sim::Rk4Step(location, x, u.cwiseMax(-limits).cwiseMin(limits), dt);
-      const double model_after = at_goal && goal.Reached(model_next) ? 0.0 : value.ModelValue(model_next);
-      delta -= r + (keep * model_after - value.ModelValue(x)) / dt;
-    }
+    if (deviation) delta -= deviation->Error(x, u, r, at_goal, left, goal);  // what the model would err by
     td_sum += std::abs(delta);
     if (options.learn) {
       const bool terminal = at_goal || left;
