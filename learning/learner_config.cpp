@@ -381,6 +381,13 @@ LearnerConfig DefaultConfig() {
   // up to three): docs/deviations.md#deviation_td.
   c.value.model_prior.deviation_td = true;
   c.value.rbf.budget = 32768;
+  // Every other learning trial explores (Doya's noise inside Eq. 7's saturation): from
+  // the model's near miss a trial without noise revisits one path, and TD learns
+  // nothing of the inputs that would hold the subgoal against a force the model does
+  // not know; the trials between keep the greedy law's own path in TD's data
+  // (docs/deviations.md#exploration).
+  c.td.exploration.sigma = 1.0;
+  c.td.exploration.alternate = true;
   c.trainer.trials = 20;
   c.trainer.max_trials = 200;
   c.trainer.trial_seconds = 10.0;

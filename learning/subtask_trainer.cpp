@@ -143,6 +143,7 @@ void SubtaskTrainer::SequentialBatch() {
     const Vector& x0 = from_entry ? entry_ : starts_[out_.trials % starts_.size()];
     TrialOptions options = learn_;
     options.exploration_seed = ExplorationSeed(out_.trials);
+    options.explore = Explores(out_.trials);
     const TrialResult r = RunTrial(plant_, value_, goal_, x0, config_, options);
     Learned(r);
     Account(r, true);
@@ -153,14 +154,16 @@ void SubtaskTrainer::ParallelBatch() {
   if (Halted()) return;
   std::vector<Vector> x0s;
   std::vector<std::uint64_t> seeds;
+  std::vector<bool> explores;
   for (int j = 0; j < config_.trainer.trials; ++j) {
     const int k = out_.trials + j;
     x0s.push_back(starts_.empty() || k % 2 == 0 ? entry_ : starts_[k % starts_.size()]);
     seeds.push_back(ExplorationSeed(k));
+    explores.push_back(Explores(k));
   }
   std::vector<std::vector<TrajectoryPoint>> records;
   const std::vector<BatchTrial> batch =
-      RunBatch(plant_, value_, goal_, x0s, config_, learn_, threads_, on_trial_ ? &records : nullptr, &seeds);
+      RunBatch(plant_, value_, goal_, x0s, config_, learn_, threads_, on_trial_ ? &records : nullptr, &seeds, &explores);
   // In trial order, whatever order the trials finished in: the same sums for any
   // thread count. The budget ends the batch where the sequential loop would.
   const Vector w0 = value_.weights();

@@ -81,6 +81,9 @@ class SubtaskTrainer {
   std::uint64_t ExplorationSeed(int trial) const {
     return exploration_seeds_.empty() ? 0 : exploration_seeds_[trial % exploration_seeds_.size()];
   }
+  // td.exploration.alternate: only the odd trials (those from random starts, where
+  // there are any) explore; the even ones follow Eq. 7 as the greedy rollouts do.
+  bool Explores(int trial) const { return !config_.td.exploration.alternate || trial % 2 == 1; }
   TrialOptions learn_, greedy_;
   std::vector<TrajectoryPoint> recorded_;
   TrainingResult out_;

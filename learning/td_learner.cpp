@@ -50,7 +50,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   // filtered with tau_n, sampled exactly at the control steps (an Ornstein-Uhlenbeck
   // process), from the trial's own seed.
   const TdSettings::Exploration& explore = config.td.exploration;
-  const bool exploring = options.learn && explore.sigma > 0;
+  const bool exploring = options.learn && options.explore && explore.sigma > 0;
   std::optional<sim::Rng> noise_rng;  // seeded only where the trial explores
   std::normal_distribution<double> normal(0.0, 1.0);
   const double hold = std::exp(-dt / explore.time_constant);
@@ -130,7 +130,8 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
                                  const std::vector<Vector>& starts, const LearnerConfig& config,
                                  const TrialOptions& options, int threads,
                                  std::vector<std::vector<TrajectoryPoint>>* records,
-                                 const std::vector<std::uint64_t>* exploration_seeds) {
+                                 const std::vector<std::uint64_t>* exploration_seeds,
+                                 const std::vector<bool>* explores) {
   const int n = static_cast<int>(starts.size());
   std::vector<BatchTrial> out(n);
   if (records) records->assign(n, {});
@@ -147,6 +148,7 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
       TrialOptions o = options;
       o.record = records ? &(*records)[j] : nullptr;
       if (exploration_seeds) o.exploration_seed = (*exploration_seeds)[j];
+      if (explores) o.explore = (*explores)[j];
       out[j].result = RunTrial(fresh ? *fresh : plant, own, goal, starts[j], config, o);
       out[j].weights = std::move(own.weights());
       out[j].own_plant = fresh != nullptr;

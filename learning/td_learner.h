@@ -56,6 +56,8 @@ struct TrialOptions {
   const std::atomic<bool>* stop = nullptr;         // not owned; sim::RolloutOptions::stop
   // Seeds this trial's exploration noise (learning trials, config.td.exploration.sigma > 0).
   std::uint64_t exploration_seed = 0;
+  // false: this learning trial follows Eq. 7 without the noise (td.exploration.alternate).
+  bool explore = true;
 };
 
 // One trial from x0 in V's location: a sim::Rollout with the control law of V until
@@ -105,7 +107,8 @@ struct TrainingResult {
 // in order), `threads` at a time. Returns each trial's result and final weights, in the
 // order of `starts`; `value` is not changed. `records`, where not null, receives each
 // trial's trajectory (resized to starts.size()). `exploration_seeds`, where not null,
-// gives trial j its exploration seed (one per start).
+// gives trial j its exploration seed (one per start); `explores`, where not null,
+// whether trial j explores at all (TrialOptions::explore).
 struct BatchTrial {
   TrialResult result;
   Vector weights;
@@ -116,6 +119,7 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
                                  const std::vector<Vector>& starts, const LearnerConfig& config,
                                  const TrialOptions& options, int threads,
                                  std::vector<std::vector<TrajectoryPoint>>* records = nullptr,
-                                 const std::vector<std::uint64_t>* exploration_seeds = nullptr);
+                                 const std::vector<std::uint64_t>* exploration_seeds = nullptr,
+                                 const std::vector<bool>* explores = nullptr);
 
 }  // namespace anticipate::learning

@@ -32,10 +32,15 @@ struct TdSettings {
   struct Exploration {
     double sigma = 0.0;           // 0: off
     double time_constant = 0.5;   // tau_n, s
+    // Only every other learning trial explores, so that TD also sees the path of the
+    // law the greedy rollouts run (under stiction, noise on every trial taught V that
+    // a stalled carriage moves on).
+    bool alternate = false;
     template <class V>
     void Serialize(V& v) {
       v.Visit("sigma", sigma, "learning trials explore: noise sigma n(t) inside Eq. 7's saturation (u = u_max s(B'dV/dx / nu + sigma n)), n low-pass filtered Gaussian noise of unit variance (Doya 2000); 0: no exploration (greedy rollouts and the execution never explore)", "exploration_sigma");
       v.Visit("time_constant", time_constant, "tau_n: the exploration noise's low-pass time constant, s", "exploration_time_constant");
+      v.Visit("alternate", alternate, "only every other learning trial of a subtask explores (the 2nd, 4th, ...: with trainer.random_starts, those from random starts); the others follow Eq. 7 as the greedy rollouts do, so TD also learns the greedy law's own path", "explore_alternate");
     }
   } exploration;
 

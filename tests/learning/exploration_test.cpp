@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "learning/subtask_trainer.h"
 #include "learning/td_learner.h"
 #include "learning/value_function.h"
 #include "sim/analytic_plant.h"
@@ -88,6 +89,43 @@ TEST(Exploration, NoiseStaysInsideTheInputBoundAndIsLowPass) {
   EXPECT_EQ(mean_step(calm), 0.0);
   EXPECT_GT(mean_step(noisy), 0.0);
   EXPECT_LT(mean_step(noisy), 0.25 * limits[1]);
+}
+
+
+// td.exploration.alternate: in one batch of a subtask, the 2nd and 4th learning trials
+// explore and the 1st and 3rd follow Eq. 7 alone. z1's u2 (phi's drive, which its B
+// does not reach) is the noise's alone, so it tells which trials explored.
+TEST(Exploration, AlternateExploresEveryOtherLearningTrial) {
+  const auto& scene = CachedArm2dof();
+  const auto explored = [&](bool alternate) {
+    LearnerConfig config = scene.Config("paper");
+    config.td.exploration.sigma = 1.0;
+    config.td.exploration.alternate = alternate;
+    config.trainer.trials = 4;
+    config.trainer.max_trials = 4;
+    config.trainer.trial_seconds = 1.0;
+    config.trainer.random_starts = false;
+    config.trainer.early_stopping = false;  // the learning trials are the first recorded
+    config.Validate();
+    sim::AnalyticPlant plant(scene.automaton);
+    ValueFunction value(scene.automaton, 0, config);
+    const Vector target = V({1.0, 0, 1.1, 0});
+    value.SetTarget(target);
+    const SubtaskGoal goal{target, scene.automaton.locations[0].InvariantSet(), Vector::Constant(4, 0.002)};
+    std::vector<bool> moved_u2;
+    const TrialObserver observe = [&](const std::vector<TrajectoryPoint>& points) {
+      bool moved = false;
+      for (const TrajectoryPoint& p : points) moved = moved || (p.u.size() > 1 && p.u[1] != 0.0);
+      moved_u2.push_back(moved);
+    };
+    sim::Rng rng(3);
+    SimBudget budget(1e4);
+    TrainSubtask(plant, value, goal, V({0.8, 0, 1.1, 0}), config, rng, budget, observe);
+    moved_u2.resize(4);
+    return moved_u2;
+  };
+  EXPECT_EQ(explored(true), (std::vector<bool>{false, true, false, true}));
+  EXPECT_EQ(explored(false), (std::vector<bool>{true, true, true, true}));
 }
 
 }  // namespace

@@ -87,6 +87,9 @@ LearnerConfig BatchConfig(bool parallel) {
   // Plain TD: on the analytic plant (the model itself) deviation_td learns nothing, and
   // these checks need weights that move. DeviationTd.* checks that rule on its own.
   config.value.model_prior.deviation_td = false;
+  // No noise: several checks rebuild the trainer's trials by hand, without the noise
+  // seeds it draws. ExploringTrials* below turns exploration on.
+  config.td.exploration.sigma = 0.0;
   return config;
 }
 

@@ -113,6 +113,9 @@ TEST(TdUpdate, TraceLearnsAReachFromZero) {
     config.value.model_prior.enabled = false;
     config.trainer.model_refit = false;
     config.td.update = update;
+    // The rule alone: default's exploration (every other trial) costs TD from zero
+    // samples (docs/deviations.md#exploration) and is not what this checks.
+    config.td.exploration.sigma = 0.0;
     config.Validate();
     testing::ExpectTdFromZeroReachesZ1(config, 0, update);
   }
