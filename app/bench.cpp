@@ -491,10 +491,16 @@ int RunAggregate(const std::vector<std::string>& args) {
   std::optional<OutputLock> lock;
   if (vm.count("out")) lock.emplace(vm["out"].as<std::string>());
   std::vector<experiment::RunRecord> records;
-  // Shards of one sweep keep the sweep's indices, so (index, spec key) names a run
-  // across files: the same run twice (a shard given twice, or rerun) counts once;
-  // two different records for it mean files of different sweeps or builds.
-  std::map<std::pair<int, std::string>, std::pair<std::string, std::string>> seen;  // -> file, layout-free text
+  // A run is its spec: the same run twice (a shard given twice, a rerun, or a mode
+  // that two sweeps both ran, at another index) counts once; two different records
+  // for it mean files of different sweeps or builds. The index, the spec's position
+  // in its sweep, is left out of the key and of the comparison.
+  std::map<std::string, std::pair<std::string, std::string>> seen;  // spec -> file, layout-free text
+  const auto placeless = [](const experiment::RunRecord& r) {
+    experiment::RunRecord copy = r;
+    copy.index = -1;
+    return experiment::LayoutFreeText(copy);
+  };
   int duplicates = 0;
   const auto& files = vm["records"].as<std::vector<std::string>>();
   ProgressLine progress(!vm.count("quiet"));
@@ -516,9 +522,9 @@ int RunAggregate(const std::vector<std::string>& args) {
     // Empty tables from an empty file would look like a sweep with no runs.
     if (part.empty() && !torn) throw po::error(path + ": holds no run records (it is empty or blank)");
     for (auto& r : part) {
-      const auto [it, fresh] = seen.try_emplace({r.index, experiment::SpecKey(r.spec)}, path, experiment::LayoutFreeText(r));
+      const auto [it, fresh] = seen.try_emplace(experiment::SpecKey(r.spec), path, placeless(r));
       if (!fresh) {
-        if (it->second.second != experiment::LayoutFreeText(r))
+        if (it->second.second != placeless(r))
           throw po::error(path + ": run " + std::to_string(r.index) + " (" + r.spec.scene + ", seed " +
                           std::to_string(r.spec.seed) + ") differs from its record in " + it->second.first +
                           " (shards of different sweeps or builds?)");

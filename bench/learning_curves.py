@@ -50,6 +50,7 @@ def main(argv):
         sys.exit(__doc__)
     out = argv[1]
     groups = collections.defaultdict(list)  # (family, backend, mode) -> [(solved, samples)]
+    seen = set()  # a run is its spec: one that two sweeps both ran (at any index) counts once
     for path in argv[2:]:
         with open(path) as f:
             for n, line in enumerate(f, 1):
@@ -63,6 +64,10 @@ def main(argv):
                     continue
                 if "threads=" in r["spec"].get("variant", ""):  # bench's thread-scaling group: timings
                     continue
+                spec = json.dumps(r["spec"], sort_keys=True)
+                if spec in seen:
+                    continue
+                seen.add(spec)
                 # The sweep's own label (physics2dof's motor_gain=2), without the ablation's.
                 variant = ",".join(p for p in r["spec"].get("variant", "-").split(",")
                                    if p and p != "-" and not p.startswith("learning="))

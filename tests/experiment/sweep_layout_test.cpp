@@ -200,6 +200,24 @@ TEST(SweepLayout, AKilledShardResumesAndTheShardsAggregateToTheWholeSweep) {
   EXPECT_EQ(conflict.code, 2) << conflict.output;
   EXPECT_NE(conflict.output.find("differs from its record in " + b + "/runs.jsonl"), std::string::npos)
       << conflict.output;
+
+  // The same run at another index (a mode two sweeps both ran) is the same run: it
+  // counts once, and a different result for it is still a conflict.
+  std::string first = ReadFile(runs);
+  first.resize(first.find('\n') + 1);
+  const std::size_t index = first.find("\"index\":") + 8;
+  std::string moved = first;
+  moved.replace(index, first.find(',', index) - index, "7");
+  ASSERT_NE(moved, first);
+  std::ofstream(a + "/moved.jsonl") << moved;
+  const CommandRun elsewhere = Anticipate("aggregate " + runs + " " + a + "/moved.jsonl --out " + a + "/moved");
+  ASSERT_EQ(elsewhere.code, 0) << elsewhere.output;
+  EXPECT_NE(elsewhere.output.find("left out 1 duplicate records"), std::string::npos) << elsewhere.output;
+  std::string moved_changed = moved;
+  const std::size_t moved_hash = moved_changed.find("\"trace_hash\":\"") + 14;
+  moved_changed[moved_hash] = moved_changed[moved_hash] == '0' ? '1' : '0';
+  std::ofstream(a + "/moved_changed.jsonl") << moved_changed;
+  EXPECT_EQ(Anticipate("aggregate " + runs + " " + a + "/moved_changed.jsonl").code, 2);
 }
 
 }  // namespace
