@@ -8,12 +8,13 @@ from conftest import SOURCE_DIR
 
 
 def record(instance, solved, samples, prior=True, td=True, refit=True, variant="learning=both", feasible=True,
-           tree=True):
+           tree=True, seed=1):
     # Records hold the settings' tree; older ones the flat names (both are read).
     config = ({"value": {"model_prior": {"enabled": prior}}, "trainer": {"td_learning": td, "model_refit": refit}}
               if tree else {"model_prior": prior, "td_learning": td, "model_refit": refit})
     return {"family": {"name": "fam", "feasible": feasible, "instance": instance},
-            "spec": {"backend": "bullet", "config": "default", "variant": variant},
+            "spec": {"scene": f"fam:test:{instance}", "seed": seed, "backend": "bullet", "config": "default",
+                     "variant": variant},
             "planner": "value_iteration", "solved": solved, "td_samples": samples, "status": "solved" if solved else "x",
             "config": config}
 
@@ -48,15 +49,15 @@ def test_a_broken_record_is_named_with_its_line(tmp_path):
 def test_scene_runs_are_named_by_scene_and_thread_scaling_runs_left_out(tmp_path):
     # A scene file's records carry no family: their curve is named by the scene; bench's
     # thread-scaling group (variant threads=N) is timing, not learning, and is left out.
-    def scene_record(solved, samples, variant="-"):
-        r = record(0, solved, samples, prior=False, refit=False, variant=variant)
+    def scene_record(solved, samples, variant="-", seed=1):
+        r = record(0, solved, samples, prior=False, refit=False, variant=variant, seed=seed)
         del r["family"]
         r["scene_name"] = "paper_arm2dof"
         r["spec"]["config"] = "paper"
         return r
 
     runs = tmp_path / "runs.jsonl"
-    rows = [scene_record(True, 20_000), scene_record(False, 500_000), scene_record(True, 0, variant="threads=2")]
+    rows = [scene_record(True, 20_000), scene_record(False, 500_000, seed=2), scene_record(True, 0, variant="threads=2")]
     runs.write_text("".join(json.dumps(r) + "\n" for r in rows))
     out = tmp_path / "out"
     subprocess.run([sys.executable, str(SOURCE_DIR / "bench" / "learning_curves.py"), str(out), str(runs)], check=True)
@@ -64,3 +65,17 @@ def test_scene_runs_are_named_by_scene_and_thread_scaling_runs_left_out(tmp_path
              for r in csv.DictReader(open(out / "curves.csv"))}
     assert table[("paper_arm2dof [--config paper]", "learning only", 30_000)] == (1, 2)
     assert not any("threads" in family for family, _, _ in table)
+
+
+def test_a_run_two_sweeps_both_hold_counts_once(tmp_path):
+    # A mode that two sweeps both ran (model only beside learning only in a sweep of its
+    # own) is the same run, whatever its index: it counts once.
+    a, b = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
+    model_only = dict(td=False, refit=False, variant="learning=model-only")
+    a.write_text("".join(json.dumps(r) + "\n" for r in [record(0, True, 0, **model_only), record(1, False, 0, **model_only)]))
+    b.write_text(json.dumps(dict(record(0, True, 0, **model_only), index=7)) + "\n")
+    out = tmp_path / "out"
+    subprocess.run([sys.executable, str(SOURCE_DIR / "bench" / "learning_curves.py"), str(out), str(a), str(b)], check=True)
+    table = {(r["mode"], int(r["td_samples_budget"])): (int(r["solved"]), int(r["runs"]))
+             for r in csv.DictReader(open(out / "curves.csv"))}
+    assert table[("model only", 0)] == (1, 2)
