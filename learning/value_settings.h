@@ -61,7 +61,7 @@ struct ValueSettings {
     void Serialize(V& v) {
       v.Visit("enabled", enabled, "V = V_model (discounted LQR value of the location's linear model) + RBF learned by TD", "model_prior");
       v.Visit("unremovable_weight", unremovable_weight, "weight of V_model's cost of error the location cannot remove", "unremovable_weight");
-      v.Visit("deviation_td", deviation_td, "TD learns only what the plant does differently from the model: each TD error less the one V_model makes on the model's own step from the same state and input (RK4, as the analytic plant steps), so the learned part is the discounted sum of V_model's prediction errors along the plant's trajectory, 0 where the plant is the model (learning/td_learner.cpp)", "deviation_td");
+      v.Visit("deviation_td", deviation_td, "TD learns only what the plant does differently from the model: each TD error less the one V_model makes on the model's own step from the same state and input (RK4, as the analytic plant steps), so the learned part is the discounted sum of V_model's prediction errors along the plant's trajectory, 0 where the plant is the model (learning/td_deviation.h)", "deviation_td");
       v.Visit("moving_targets", moving_targets, "a subgoal the model cannot hold at rest (one with a velocity) is tracked along its own trajectory, and Eq. 7 adds the input that best holds it", "moving_targets");
     }
   } model_prior;
