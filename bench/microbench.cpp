@@ -134,7 +134,7 @@ void BM_ParallelBatchBullet(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   long steps = 0;
   for (auto _ : state)
-    for (const auto& t : learning::RunBatch(plant, v, goal, starts, config, options, threads)) steps += t.result.steps;
+    for (const auto& t : learning::RunBatch(plant, v, goal, learning::StartsAt(starts), config, options, threads)) steps += t.result.steps;
   state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.SetLabel(std::to_string(config.trainer.trials) + " trials of " + std::to_string(static_cast<int>(config.trainer.trial_seconds)) +
                  " s, " + std::to_string(threads) + " thread(s)");

@@ -136,15 +136,24 @@ void SubtaskTrainer::Batch() {
     SequentialBatch();
 }
 
+TrialStart SubtaskTrainer::StartOf(int trial) const {
+  TrialStart start;
+  // The first trial of each batch, and every other one, from the entry itself.
+  start.x0 = starts_.empty() || trial % 2 == 0 ? entry_ : starts_[trial % starts_.size()];
+  start.exploration_seed = exploration_seeds_.empty() ? 0 : exploration_seeds_[trial % exploration_seeds_.size()];
+  // td.exploration.alternate: only the odd trials (those from random starts, where
+  // there are any) explore; the even ones follow Eq. 7 as the greedy rollouts do.
+  start.explore = !config_.td.exploration.alternate || trial % 2 == 1;
+  return start;
+}
+
 void SubtaskTrainer::SequentialBatch() {
   for (int j = 0; j < config_.trainer.trials && !Halted(); ++j, ++out_.trials) {
-    // The first trial of each batch, and every other one, from the entry itself.
-    const bool from_entry = starts_.empty() || out_.trials % 2 == 0;
-    const Vector& x0 = from_entry ? entry_ : starts_[out_.trials % starts_.size()];
+    const TrialStart start = StartOf(out_.trials);
     TrialOptions options = learn_;
-    options.exploration_seed = ExplorationSeed(out_.trials);
-    options.explore = Explores(out_.trials);
-    const TrialResult r = RunTrial(plant_, value_, goal_, x0, config_, options);
+    options.exploration_seed = start.exploration_seed;
+    options.explore = start.explore;
+    const TrialResult r = RunTrial(plant_, value_, goal_, start.x0, config_, options);
     Learned(r);
     Account(r, true);
   }
@@ -152,18 +161,11 @@ void SubtaskTrainer::SequentialBatch() {
 
 void SubtaskTrainer::ParallelBatch() {
   if (Halted()) return;
-  std::vector<Vector> x0s;
-  std::vector<std::uint64_t> seeds;
-  std::vector<bool> explores;
-  for (int j = 0; j < config_.trainer.trials; ++j) {
-    const int k = out_.trials + j;
-    x0s.push_back(starts_.empty() || k % 2 == 0 ? entry_ : starts_[k % starts_.size()]);
-    seeds.push_back(ExplorationSeed(k));
-    explores.push_back(Explores(k));
-  }
+  std::vector<TrialStart> starts;
+  for (int j = 0; j < config_.trainer.trials; ++j) starts.push_back(StartOf(out_.trials + j));
   std::vector<std::vector<TrajectoryPoint>> records;
   const std::vector<BatchTrial> batch =
-      RunBatch(plant_, value_, goal_, x0s, config_, learn_, threads_, on_trial_ ? &records : nullptr, &seeds, &explores);
+      RunBatch(plant_, value_, goal_, starts, config_, learn_, threads_, on_trial_ ? &records : nullptr);
   // In trial order, whatever order the trials finished in: the same sums for any
   // thread count. The budget ends the batch where the sequential loop would.
   const Vector w0 = value_.weights();

@@ -78,12 +78,9 @@ class SubtaskTrainer {
   TrainingWatch watch_;
   std::vector<Vector> starts_;  // random_starts: uniform states reachable from the entry
   std::vector<std::uint64_t> exploration_seeds_;  // per learning trial (td.exploration.sigma > 0)
-  std::uint64_t ExplorationSeed(int trial) const {
-    return exploration_seeds_.empty() ? 0 : exploration_seeds_[trial % exploration_seeds_.size()];
-  }
-  // td.exploration.alternate: only the odd trials (those from random starts, where
-  // there are any) explore; the even ones follow Eq. 7 as the greedy rollouts do.
-  bool Explores(int trial) const { return !config_.td.exploration.alternate || trial % 2 == 1; }
+  // Learning trial `trial` (0-based, over the subtask): its start state, noise seed and
+  // whether it explores; the same in a sequential and a parallel batch.
+  TrialStart StartOf(int trial) const;
   TrialOptions learn_, greedy_;
   std::vector<TrajectoryPoint> recorded_;
   TrainingResult out_;

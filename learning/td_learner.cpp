@@ -126,12 +126,16 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   return result;
 }
 
+std::vector<TrialStart> StartsAt(const std::vector<Vector>& states) {
+  std::vector<TrialStart> starts(states.size());
+  for (std::size_t j = 0; j < states.size(); ++j) starts[j].x0 = states[j];
+  return starts;
+}
+
 std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, const SubtaskGoal& goal,
-                                 const std::vector<Vector>& starts, const LearnerConfig& config,
+                                 const std::vector<TrialStart>& starts, const LearnerConfig& config,
                                  const TrialOptions& options, int threads,
-                                 std::vector<std::vector<TrajectoryPoint>>* records,
-                                 const std::vector<std::uint64_t>* exploration_seeds,
-                                 const std::vector<bool>* explores) {
+                                 std::vector<std::vector<TrajectoryPoint>>* records) {
   const int n = static_cast<int>(starts.size());
   std::vector<BatchTrial> out(n);
   if (records) records->assign(n, {});
@@ -147,9 +151,9 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
       if (separate && !fresh) throw std::logic_error("Plant::Fresh returned no plant after it had returned one");
       TrialOptions o = options;
       o.record = records ? &(*records)[j] : nullptr;
-      if (exploration_seeds) o.exploration_seed = (*exploration_seeds)[j];
-      if (explores) o.explore = (*explores)[j];
-      out[j].result = RunTrial(fresh ? *fresh : plant, own, goal, starts[j], config, o);
+      o.exploration_seed = starts[j].exploration_seed;
+      o.explore = starts[j].explore;
+      out[j].result = RunTrial(fresh ? *fresh : plant, own, goal, starts[j].x0, config, o);
       out[j].weights = std::move(own.weights());
       out[j].own_plant = fresh != nullptr;
       if (fresh && fresh->Physics()) out[j].physics_steps = fresh->Physics()->PhysicsSteps();

@@ -3,6 +3,7 @@
 // Doya 2000): Euler-discretised TD error (Eq. 5), residual-gradient weight update
 // (Eq. 6), value-gradient policy (Eq. 7). Runs on any sim::Plant.
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -102,13 +103,22 @@ struct TrainingResult {
 // Alg. 2's schedule around these trials (validation, refit, batches, restore) is
 // learning/subtask_trainer.h.
 
+// Where and how one learning trial of a batch starts: its start state, and what of
+// TrialOptions differs from trial to trial (the exploration noise's seed and whether it
+// explores at all, td.exploration.alternate).
+struct TrialStart {
+  Vector x0;
+  std::uint64_t exploration_seed = 0;
+  bool explore = true;
+};
+// Starts at each of `states`, with TrialStart's defaults for the rest.
+std::vector<TrialStart> StartsAt(const std::vector<Vector>& states);
+
 // One batch of config.trainer.batches = parallel: trial j of `starts` learns from `value`'s
 // weights on a plant of its own (plant.Fresh(), or `plant` itself where that is null,
-// in order), `threads` at a time. Returns each trial's result and final weights, in the
-// order of `starts`; `value` is not changed. `records`, where not null, receives each
-// trial's trajectory (resized to starts.size()). `exploration_seeds`, where not null,
-// gives trial j its exploration seed (one per start); `explores`, where not null,
-// whether trial j explores at all (TrialOptions::explore).
+// in order), `threads` at a time, with `options` and its own TrialStart. Returns each
+// trial's result and final weights, in the order of `starts`; `value` is not changed.
+// `records`, where not null, receives each trial's trajectory (resized to starts.size()).
 struct BatchTrial {
   TrialResult result;
   Vector weights;
@@ -116,10 +126,8 @@ struct BatchTrial {
   long physics_steps = 0;   // that plant's fixed physics steps (0 without physics)
 };
 std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, const SubtaskGoal& goal,
-                                 const std::vector<Vector>& starts, const LearnerConfig& config,
+                                 const std::vector<TrialStart>& starts, const LearnerConfig& config,
                                  const TrialOptions& options, int threads,
-                                 std::vector<std::vector<TrajectoryPoint>>* records = nullptr,
-                                 const std::vector<std::uint64_t>* exploration_seeds = nullptr,
-                                 const std::vector<bool>* explores = nullptr);
+                                 std::vector<std::vector<TrajectoryPoint>>* records = nullptr);
 
 }  // namespace anticipate::learning

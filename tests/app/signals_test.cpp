@@ -205,7 +205,9 @@ TEST(Signals, BenchSignalledTwiceAtRandomMomentsKeepsWholeRecordsAndNoLock) {
       ++records;
     }
     EXPECT_LE(records, 3);
-    if (code == 0) EXPECT_EQ(records, 3) << text;
+    if (code == 0) {
+      EXPECT_EQ(records, 3) << text;
+    }
   }
   EXPECT_LT(worst, 4.0) << "slowest stop";  // generous: the suite runs two tests at once
   // What a stopped sweep recorded, --resume completes.

@@ -225,10 +225,10 @@ TEST_P(ParallelBatches, BatchTrialsIgnoreWhatThePlantRanBefore) {
   ValueFunction v_other(scene.automaton, other.location, config);
   v_other.SetTarget(other.target);
   for (int k = 0; k < 3; ++k) RunTrial(*used, v_other, other.goal, other.entry, config, learn);
-  RunBatch(*used, value, s.goal, starts, config, learn, 2);  // and a batch of its own before
+  RunBatch(*used, value, s.goal, StartsAt(starts), config, learn, 2);  // and a batch of its own before
 
-  const std::vector<BatchTrial> a = RunBatch(*fresh, value, s.goal, starts, config, learn, 1);
-  const std::vector<BatchTrial> b = RunBatch(*used, value, s.goal, starts, config, learn, 3);
+  const std::vector<BatchTrial> a = RunBatch(*fresh, value, s.goal, StartsAt(starts), config, learn, 1);
+  const std::vector<BatchTrial> b = RunBatch(*used, value, s.goal, StartsAt(starts), config, learn, 3);
   ASSERT_EQ(a.size(), starts.size());
   ASSERT_EQ(b.size(), starts.size());
   for (std::size_t j = 0; j < starts.size(); ++j) {
@@ -280,7 +280,7 @@ TEST_P(ParallelBatches, BatchEndsWithTheSumOfTheTrialsChangesInOrder) {
   learn.max_seconds = config.trainer.trial_seconds;
   auto plant = sim::MakePlant(backend, scene.automaton, scene.world);
   const std::vector<BatchTrial> batch =
-      RunBatch(*plant, value, s.goal, std::vector<Vector>(config.trainer.trials, s.entry), config, learn, 1);
+      RunBatch(*plant, value, s.goal, StartsAt(std::vector<Vector>(config.trainer.trials, s.entry)), config, learn, 1);
   Vector w = value.weights();
   const Vector w0 = w;
   for (const BatchTrial& t : batch) w += t.weights - w0;
