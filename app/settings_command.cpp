@@ -10,7 +10,7 @@ namespace anticipate::app {
 int RunSettings(const std::vector<std::string>& args) {
   for (const auto& a : args) {
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: anticipate settings\nPrints every learner setting with its value in each preset (paper, paper_literal, default) "
+      std::cout << "usage: anticipate settings\nPrints every learner setting with its value in each preset (paper, paper_literal, default, learning) "
                    "(a markdown table, as in docs/deviations.md).\n";
       return 0;
     }

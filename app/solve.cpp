@@ -54,10 +54,13 @@ std::string FormatScale(double scale) {
 int RunSolve(const std::vector<std::string>& args) {
   InstallStopHandlers();
   po::options_description options("options");
+  std::string config_help = "learner configuration:";
+  for (const std::string& name : learning::PresetNames())
+    config_help += (name == learning::PresetNames().front() ? " " : " | ") + name;
   options.add_options()("backend", po::value<std::string>()->default_value("bullet"),
                         ("plant: " + sim::PlantNameList()).c_str())(
       "seed", po::value<long long>()->default_value(1), "random seed (>= 0) of the run")(
-      "config", po::value<std::string>()->default_value("default"), "learner configuration: paper | paper_literal | default")(
+      "config", po::value<std::string>()->default_value("default"), config_help.c_str())(
       "planner", po::value<std::string>(), "upper layer: value_iteration (the paper's) | random | dirl")(
       "set", po::value<std::vector<std::string>>()->composing(),
       "learner setting NAME=VALUE over the configuration (repeatable, each NAME once; `anticipate settings` lists them)")(

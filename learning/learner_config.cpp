@@ -353,7 +353,7 @@ LearnerConfig PaperConfig() {
 }
 
 const std::vector<std::string>& PresetNames() {
-  static const std::vector<std::string> names = {"paper", "paper_literal", "default"};
+  static const std::vector<std::string> names = {"paper", "paper_literal", "default", "learning"};
   return names;
 }
 
@@ -361,6 +361,7 @@ LearnerConfig PresetConfig(const std::string& name) {
   if (name == "paper") return PaperConfig();
   if (name == "paper_literal") return PaperLiteralConfig();
   if (name == "default") return DefaultConfig();
+  if (name == "learning") return LearningConfig();
   throw std::invalid_argument("unknown configuration '" + name + "' (expected one of: " + Join(PresetNames()) + ")");
 }
 
@@ -401,6 +402,23 @@ LearnerConfig DefaultConfig() {
   // TD samples (docs/deviations.md), and samples to solve is what the tables report.
   // subgoals.eq9.skip_unreachable is off: it acts only under the Eq. 9 policies, and
   // under the sequence policy with upper.routes = model_feasible no path reached it.
+  return c;
+}
+
+LearnerConfig LearningConfig() {
+  LearnerConfig c = DefaultConfig();
+  c.name = "learning";
+  // No model: V is the paper's grid of Gaussians from zero over the whole state, and
+  // no refit identifies the plant; the hierarchy around TD stays the default's.
+  c.value.model_prior = ValueSettings::ModelPrior{};
+  c.trainer.model_refit = false;
+  // The default's finer grid serves the few coordinates the model leaves to TD; over
+  // the whole state it learns slower (docs/deviations.md#the-learning-preset).
+  c.value.rbf.budget = 0;
+  // A trial that has stopped approaching its subgoal ends, and a subtask may take
+  // many of these cheap trials (docs/deviations.md#stall_seconds).
+  c.trainer.stall_seconds = 0.5;
+  c.trainer.max_trials = 3000;
   return c;
 }
 

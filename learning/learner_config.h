@@ -148,8 +148,12 @@ LearnerConfig PaperConfig();
 // solve the paper's task (docs/deviations.md says why, measured).
 LearnerConfig PaperLiteralConfig();
 LearnerConfig DefaultConfig();
+// Learning only: the default's hierarchy with TD from zero and no model of the plant
+// (no model prior, no refit), with the TD settings chosen for that on the families'
+// train splits (docs/deviations.md, "The learning preset").
+LearnerConfig LearningConfig();
 
-// Every scene has these presets, by name ("paper", "paper_literal", "default").
+// Every scene has these presets, by name ("paper", "paper_literal", "default", "learning").
 const std::vector<std::string>& PresetNames();
 // Throws std::invalid_argument naming the known presets for an unknown name.
 LearnerConfig PresetConfig(const std::string& name);

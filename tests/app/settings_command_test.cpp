@@ -18,7 +18,7 @@ TEST(SettingsCommand, DeviationsDocHasTheTableVerbatim) {
   while (fgets(buffer.data(), buffer.size(), pipe)) table += buffer.data();
   const int status = pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << table;
-  ASSERT_NE(table.find("| setting | flat name | paper | paper_literal | default | what |"), std::string::npos) << table;
+  ASSERT_NE(table.find("| setting | flat name | paper | paper_literal | default | learning | what |"), std::string::npos) << table;
   ASSERT_NE(table.find("| `td.eta` | `eta` |"), std::string::npos) << table;
 
   std::ifstream in(std::string(ANTICIPATE_SOURCE_DIR) + "/docs/deviations.md");

@@ -201,6 +201,30 @@ TEST(LearnerSettings, PlannerNamesAreWhatValidateAccepts) {
   EXPECT_THROW(c.Validate(), std::invalid_argument);
 }
 
+// `learning` is `default` without the model (no prior, no refit) and with its own
+// TD choices; every other setting that acts is the default's.
+TEST(LearnerSettings, LearningPresetIsTheDefaultWithoutTheModel) {
+  const LearnerConfig learning = PresetConfig("learning");
+  EXPECT_EQ(learning.name, "learning");
+  EXPECT_FALSE(learning.value.model_prior.enabled);
+  EXPECT_FALSE(learning.trainer.model_refit);
+  EXPECT_TRUE(learning.trainer.td_learning);
+  EXPECT_NO_THROW(learning.Validate());
+  const std::set<std::string> own = {"value.rbf.budget", "trainer.stall_seconds", "trainer.max_trials",
+                                     "trainer.model_refit", "value.model_prior.enabled"};
+  const auto a = Settings(learning), d = Settings(DefaultConfig());
+  ASSERT_EQ(a.size(), d.size());
+  std::set<std::string> differ;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].value != d[i].value && a[i].name.rfind("value.model_prior.", 0) != 0) differ.insert(a[i].name);
+  differ.insert("value.model_prior.enabled");
+  EXPECT_EQ(differ, own);
+  // What the model prior's own leaves say does not act: they are left at their unset values.
+  EXPECT_FALSE(learning.value.model_prior.deviation_td);
+  EXPECT_FALSE(learning.value.model_prior.moving_targets);
+  EXPECT_EQ(std::count(PresetNames().begin(), PresetNames().end(), "learning"), 1);
+}
+
 TEST(LearnerSettings, MarkdownTableHasOneRowPerSetting) {
   const std::string table = SettingsMarkdownTable({PaperConfig(), PaperLiteralConfig(), DefaultConfig()});
   std::istringstream in(table);

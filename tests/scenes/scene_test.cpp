@@ -26,12 +26,12 @@ TEST(Scene, ConfigByNameAndUnknownNames) {
   const auto scene = Compile(ChainSceneSpec(2), "chain2");
   EXPECT_EQ(scene->Config("paper").name, "paper");
   EXPECT_EQ(scene->Config("default").trainer.trials, learning::DefaultConfig().trainer.trials);
-  EXPECT_EQ(scene->ConfigNames(), (std::vector<std::string>{"default", "paper", "paper_literal"}));
+  EXPECT_EQ(scene->ConfigNames(), (std::vector<std::string>{"default", "learning", "paper", "paper_literal"}));
   try {
     scene->Config("fancy");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "unknown configuration 'fancy' (expected one of: default, paper, paper_literal)");
+    EXPECT_EQ(std::string(e.what()), "unknown configuration 'fancy' (expected one of: default, learning, paper, paper_literal)");
   }
 }
 
