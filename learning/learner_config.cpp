@@ -415,9 +415,10 @@ LearnerConfig LearningConfig() {
   // The default's finer grid serves the few coordinates the model leaves to TD; over
   // the whole state it learns slower (docs/deviations.md#the-learning-preset).
   c.value.rbf.budget = 0;
-  // A trial that has stopped approaching its subgoal ends, and a subtask may take
-  // many of these cheap trials (docs/deviations.md#stall_seconds).
-  c.trainer.stall_seconds = 0.5;
+  // A trial that has gone 2 s without approaching its subgoal ends (long enough for a
+  // double integrator to brake), and a subtask may take many of these cheap trials
+  // (docs/deviations.md#the-learning-preset).
+  c.trainer.stall_seconds = 2.0;
   c.trainer.max_trials = 3000;
   return c;
 }
