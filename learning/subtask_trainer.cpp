@@ -150,10 +150,7 @@ TrialStart SubtaskTrainer::StartOf(int trial) const {
 void SubtaskTrainer::SequentialBatch() {
   for (int j = 0; j < config_.trainer.trials && !Halted(); ++j, ++out_.trials) {
     const TrialStart start = StartOf(out_.trials);
-    TrialOptions options = learn_;
-    options.exploration_seed = start.exploration_seed;
-    options.explore = start.explore;
-    const TrialResult r = RunTrial(plant_, value_, goal_, start.x0, config_, options);
+    const TrialResult r = RunTrial(plant_, value_, goal_, start.x0, config_, ForTrial(learn_, start));
     Learned(r);
     Account(r, true);
   }

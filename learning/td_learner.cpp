@@ -132,6 +132,12 @@ std::vector<TrialStart> StartsAt(const std::vector<Vector>& states) {
   return starts;
 }
 
+TrialOptions ForTrial(TrialOptions options, const TrialStart& start) {
+  options.exploration_seed = start.exploration_seed;
+  options.explore = start.explore;
+  return options;
+}
+
 std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, const SubtaskGoal& goal,
                                  const std::vector<TrialStart>& starts, const LearnerConfig& config,
                                  const TrialOptions& options, int threads,
@@ -149,10 +155,8 @@ std::vector<BatchTrial> RunBatch(sim::Plant& plant, const ValueFunction& value, 
       std::unique_ptr<sim::Plant> fresh = j == 0 ? std::move(first) : separate ? plant.Fresh() : nullptr;
       // Stepping the caller's plant beside other workers would be a race, not a fallback.
       if (separate && !fresh) throw std::logic_error("Plant::Fresh returned no plant after it had returned one");
-      TrialOptions o = options;
+      TrialOptions o = ForTrial(options, starts[j]);
       o.record = records ? &(*records)[j] : nullptr;
-      o.exploration_seed = starts[j].exploration_seed;
-      o.explore = starts[j].explore;
       out[j].result = RunTrial(fresh ? *fresh : plant, own, goal, starts[j].x0, config, o);
       out[j].weights = std::move(own.weights());
       out[j].own_plant = fresh != nullptr;

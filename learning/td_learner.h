@@ -113,6 +113,8 @@ struct TrialStart {
 };
 // Starts at each of `states`, with TrialStart's defaults for the rest.
 std::vector<TrialStart> StartsAt(const std::vector<Vector>& states);
+// `options` with `start`'s per-trial fields (its noise seed, whether it explores).
+TrialOptions ForTrial(TrialOptions options, const TrialStart& start);
 
 // One batch of config.trainer.batches = parallel: trial j of `starts` learns from `value`'s
 // weights on a plant of its own (plant.Fresh(), or `plant` itself where that is null,
