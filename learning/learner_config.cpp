@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "learning/td_update.h"
+#include "learning/value_function.h"
 #include "sim/names.h"
 
 namespace anticipate::learning {
@@ -44,6 +45,11 @@ void LearnerConfig::Validate() const {
   RequireSetting(trainer.trial_seconds / td.time_step <= kMaxStepsPerTrial, "trainer.trial_seconds", trainer.trial_seconds,
                  "at most 1e6 control steps of td.time_step per trial");
   RequireSetting(td.tau > td.time_step, "td.tau", td.tau, "td.time_step < tau <= 1e6 s");
+  // The model prior and the subtask layout split the quadratic reward's part that the
+  // location cannot move off exactly; a distance has no such split.
+  if (td.reward != "quadratic" && (value.model_prior.enabled || value.rbf.layout != "invariant"))
+    throw SettingError("td.reward", "learner setting 'td.reward' = " + td.reward +
+                                        " needs 'value.model_prior.enabled' = false and 'value.rbf.layout' = invariant");
 }
 
 void BudgetSettings::Validate() const {
@@ -57,6 +63,7 @@ void TdSettings::Validate() const {
   RequireSetting(In(eta, 0, 10) && eta > 0, "td.eta", eta, "0 < eta <= 10");
   RequireSetting(In(nu, 0, 1e6) && nu > 0, "td.nu", nu, "0 < nu <= 1e6");
   RequireChoice("td.update", update, TdUpdateNames());
+  RequireChoice("td.reward", reward, RewardNames());
   RequireSetting(In(trace.time_constant, 1e-4, 1e3), "td.trace.time_constant", trace.time_constant, "1e-4..1e3 s");
   RequireSetting(In(trace.eta, 0, 1) && trace.eta > 0, "td.trace.eta", trace.eta, "0 < eta <= 1");
   RequireSetting(In(exploration.sigma, 0, 100), "td.exploration.sigma", exploration.sigma, "0 <= sigma <= 100");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include <cmath>
@@ -210,10 +211,19 @@ class SequencePolicy : public ReachablePolicy {
       const sim::Location& z = ha_.locations[e.location];
       const auto drift = [&](const Vector& x) { return (z.A * x + z.c).lpNorm<Eigen::Infinity>(); };
       const double plan_drift = drift(best);
+      // A candidate keeps the measured margins where the plan's own point keeps them:
+      // Plan's fallback without them is for a route that cannot have them, not for a
+      // candidate that would give them up (a grasp 5 mrad off a ball that lags 4.6 mrad
+      // once carried leaves the next invariant in its first step).
+      std::optional<bool> plan_keeps_margins;
       for (const auto& [value, c] : ranked) {
         if (value <= at_plan) break;
         if (drift(candidates[c]) > plan_drift + 1e-3) continue;
-        if (plan_.Rest(index, entry, candidates[c]).feasible) {
+        if (!plan_keeps_margins) plan_keeps_margins = KeepsMeasuredMargins(index, entry, best);
+        strict_ = *plan_keeps_margins;
+        const bool feasible = plan_.Rest(index, entry, candidates[c]).feasible;
+        strict_ = false;
+        if (feasible) {
           best = candidates[c];
           break;
         }
@@ -257,10 +267,20 @@ class SequencePolicy : public ReachablePolicy {
   SequenceLpResult Plan(const std::vector<SequenceStep>& steps, const Vector& entry,
                         const std::optional<Vector>& first_end, const std::optional<Vector>& last_end) const {
     SequenceLpResult plan = PlanSequenceLp(ha_, steps, entry, options_, first_end, last_end);
-    if (plan.feasible || options_.invariant_deviation.empty()) return plan;
+    if (plan.feasible || options_.invariant_deviation.empty() || strict_) return plan;
     SequenceLpOptions plain = options_;
     plain.invariant_deviation.clear();
     return PlanSequenceLp(ha_, steps, entry, plain, first_end, last_end);
+  }
+
+  // Whether the rest from steps()[index] ending that step at `end` has a plan with the
+  // measured margins (none measured: any plan keeps them).
+  bool KeepsMeasuredMargins(int index, const Vector& entry, const Vector& end) {
+    if (options_.invariant_deviation.empty()) return true;
+    strict_ = true;
+    const bool keeps = plan_.Rest(index, entry, end).feasible;
+    strict_ = false;
+    return keeps;
   }
 
   // The route check's plan of `edges` from `entry` where it is the LP Begin would solve:
@@ -288,6 +308,7 @@ class SequencePolicy : public ReachablePolicy {
   const LocationModels* models_ = nullptr;  // the run's (UseLocationModels)
   long drift_seen_ = 0;                     // models_->DriftVersion() options_ holds
   RecedingPlan plan_;       // the sequence LP of edges_, from each actual entry
+  bool strict_ = false;     // Plan without its fallback (no plan without the measured margins)
   std::vector<int> edges_;  // the sequence plan_ plans
   std::shared_ptr<const FeasibilityReport> routes_;  // the run's route check, if any
   std::map<std::vector<int>, int> route_of_;         // its feasible routes by SGA states

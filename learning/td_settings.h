@@ -13,6 +13,10 @@ struct TdSettings {
   double tau = 5.0;
   double eta = 0.02;
   double nu = 0.01;
+  // The state part of the reward l(x, u): quadratic, -|x - x_s|^2 (the paper's
+  // example), or distance, -|x - x_s| (Euclidean), whose gradient does not vanish at
+  // x_s, so Eq. 7's law stays proportional there instead of stalling where V flattens.
+  std::string reward = "quadratic";
   // How a TD step changes the weights (learning/td_update.h): residual_gradient (Eq. 6,
   // the paper) or trace (Doya's (2000) eligibility trace, TD(lambda) in continuous time).
   std::string update = "residual_gradient";
@@ -50,6 +54,7 @@ struct TdSettings {
     v.Visit("tau", tau, "discount time constant, s", "tau");
     v.Visit("eta", eta, "learning rate: fraction of the TD error removed per step (Eq. 6 normalised by the squared gradient; td.update = residual_gradient)", "eta");
     v.Visit("nu", nu, "control cost (Sec. 5)", "nu");
+    v.Visit("reward", reward, "the state part of the reward: quadratic, -|x - x_s|^2 (the paper's example), or distance, -|x - x_s| (Euclidean: its gradient does not vanish at the subgoal; needs value.model_prior off and value.rbf.layout = invariant)", "reward");
     v.Visit("update", update, "how a TD step changes V's weights: residual_gradient (Eq. 6, the paper) or trace (Doya's (2000) eligibility trace, continuous-time TD(lambda), semi-gradient; learning/td_update.h)", "td_update");
     v.Group("trace", trace, "update", {"trace"});
     v.Group("exploration", exploration);

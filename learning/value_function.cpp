@@ -277,7 +277,7 @@ void ValueFunction::UpdateDriveOffset() {
   }
 }
 
-double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& limits, double nu) {
+double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& limits, double nu, bool distance) {
   double control_cost = 0;
   for (int i = 0; i < u.size(); ++i) {
     // int_0^u nu tan(a v) dv = -nu ln(cos(a u)) / a, a = pi / (2 umax).
@@ -285,11 +285,16 @@ double Reward(const Vector& x, const Vector& u, const Vector& target, const Vect
     const double c = std::cos(std::min(std::abs(u[i]) * a, 0.5 * std::numbers::pi - 1e-9));
     control_cost += -nu * std::log(c) / a;
   }
-  return -(x - target).squaredNorm() - control_cost;
+  return -(distance ? (x - target).norm() : (x - target).squaredNorm()) - control_cost;
 }
 
 double ValueFunction::Reward(const Vector& x, const Vector& u) const {
-  return learning::Reward(x, u, target_, limits_, config_.td.nu);
+  return learning::Reward(x, u, target_, limits_, config_.td.nu, config_.td.reward == "distance");
+}
+
+const std::vector<std::string>& RewardNames() {
+  static const std::vector<std::string> names = {"quadratic", "distance"};
+  return names;
 }
 
 const std::vector<std::string>& ApproximatorNames() {

@@ -31,7 +31,11 @@ namespace anticipate::learning {
 // The paper's reward r(x, u) above (Sec. 5, Eq. 4) for target x_s, input limits umax
 // (input units, > 0) and control cost weight nu: per second, in state units squared.
 // ValueFunction::Reward is this; the Python environments (python/) reward with it too.
-double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& input_limits, double nu);
+// What td.reward may name: quadratic, distance.
+const std::vector<std::string>& RewardNames();
+// r(x, u): -|x - target|^2 (or with distance = true, -|x - target|) less Eq. 7's control cost.
+double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& input_limits, double nu,
+              bool distance = false);
 
 class ValueFunction {
  public:

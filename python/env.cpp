@@ -36,6 +36,7 @@ Env::Env(std::shared_ptr<const scenes::Scene> scene, const EnvOptions& options)
   plant_ = sim::MakePlant(options_.backend, ha, scene_->world);
   limits_ = ha.InputLimits();
   nu_ = config.td.nu;
+  distance_reward_ = config.td.reward == "distance";
   dt_ = options_.time_step > 0 ? options_.time_step : config.td.time_step;
   if (!(options_.time_step >= 0) || !std::isfinite(options_.time_step))
     throw std::invalid_argument("Env: time_step must be > 0 s, got " + std::to_string(options_.time_step));
@@ -194,7 +195,7 @@ StepResult Env::Step(const Vector& action) {
   }
   const Vector x = plant_->State();
   const int z = plant_->Location();
-  r.reward = dt_ * learning::Reward(x, u, target_, limits_, nu_);  // the integral of r over the step
+  r.reward = dt_ * learning::Reward(x, u, target_, limits_, nu_, distance_reward_);  // the integral of r over the step
   plant_->Step(u, dt_);
   ++steps_;
   r.x = plant_->State();

@@ -95,6 +95,7 @@ class Env {
   std::unique_ptr<sim::Plant> plant_;
   Vector limits_, target_, state_lo_, state_hi_;
   double nu_ = 0, dt_ = 0, time_limit_ = 0;
+  bool distance_reward_ = false;  // config td.reward = distance
   long max_steps_ = 0, steps_ = 0;
   int transition_ = -1;  // subtask: the guard to reach
   bool random_start_ = false;

@@ -34,7 +34,7 @@ TEST(LearnerSettings, EverySettingOnceWithTypeAndDoc) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
     EXPECT_TRUE(s.type == "bool" || s.type == "int" || s.type == "double" || s.type == "string") << s.name;
   }
-  EXPECT_EQ(settings.size(), 53u);
+  EXPECT_EQ(settings.size(), 54u);
   EXPECT_TRUE(names.count("td.eta") && names.count("upper.planner") && names.count("trainer.early_stopping"));
   // Every leaf sits in one of the components' groups, and every flat name is one leaf's.
   std::set<std::string> aliases;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "learning/linear_model.h"
+#include "learning/location_models.h"
 #include "learning/subgoal_selection.h"
 #include "tests/learning/small_automata.h"
 #include "tests/paper_scenes.h"
@@ -150,6 +151,51 @@ TEST(SubgoalPolicy, ReachableBackwardPassSetsEveryTargetBeforeExecution) {
   ValueStore untouched(s.ha, s.sga, s.config);
   MakeSubgoalPolicy("whole_guard", s.ha, s.sga, s.config)->BeginSequence(s.edges, s.ha.task.initial_state, untouched, rng);
   EXPECT_EQ(untouched.Size(), 0);  // the paper's rule has no backward pass
+}
+
+// The sequence policy's Eq. 9 among plans: V_next of the carry (toward l = 0.8) ranks
+// grasps off the ball's centre, on the near side, above the plan's own point. Once the
+// carried ball was measured to lag in z2, a candidate that leaves less room in z2's
+// band |l - l_B| <= 0.01 than twice the lag is not taken, where the plan's point keeps
+// that room (the LP's fallback without the measured margins is for a route that cannot
+// keep them, not for a candidate that gives them up).
+TEST(SubgoalPolicy, SequenceCandidatesKeepTheMeasuredMarginsThePlansPointKeeps) {
+  Problem s = MakeProblem("arm2dof");
+  // A learned V_next with no model prior (the learning preset's): the target feature
+  // alone, -|x - x_s|^2, so that it ranks by distance to the carry's subgoal and does
+  // not know that z2 cannot remove an offset of l - l_B.
+  s.config.value.model_prior = ValueSettings::ModelPrior{};
+  s.config.value.target_feature = true;
+  const int carry = s.sga.edges[s.edges[1]].location;
+  const sim::Location& z2 = s.ha.locations[carry];
+  int band = -1;
+  for (std::size_t k = 0; k < z2.invariant_constraints.size(); ++k)
+    if (z2.invariant_constraints[k].a[0] != 0 && z2.invariant_constraints[k].a[2] != 0) band = static_cast<int>(k);
+  ASSERT_GE(band, 0);
+  const double lag = 0.0046;
+  LocationModels measured(s.ha);
+  std::vector<double> drift(z2.invariant_constraints.size(), 0.0);
+  drift[band] = lag;
+  ASSERT_TRUE(measured.ObserveDrift(carry, drift));
+  LocationModels none(s.ha);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const auto grasp_offset = [&](const LocationModels& models) {
+      auto policy = MakeSubgoalPolicy("sequence", s.ha, s.sga, s.config);
+      policy->UseLocationModels(&models);
+      ValueStore values(s.ha, s.sga, s.config);
+      sim::Rng rng(seed);
+      const Vector& entry = s.ha.task.initial_state;
+      policy->BeginSequence(s.edges, entry, values, rng);
+      ValueFunction& carry_value = values.ValueFor(s.edges[1]);
+      carry_value.weights()[carry_value.weights().size() - 1] = 1.0;
+      const SubgoalDecision d = policy->Choose(s.edges, 0, entry, values, rng);
+      EXPECT_TRUE(d.found);
+      return std::abs(d.target[0] - d.target[2]);
+    };
+    const double free = grasp_offset(none), kept = grasp_offset(measured);
+    EXPECT_GT(free, 0.01 - 2 * lag) << "seed " << seed << ": V_next does not prefer an off-centre grasp here";
+    EXPECT_LE(kept, 0.01 - 2 * lag + 1e-6) << "seed " << seed;
+  }
 }
 
 TEST(SubgoalPolicy, RegistryAndConfigSelection) {

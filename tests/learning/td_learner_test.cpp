@@ -55,6 +55,36 @@ TEST(Reward, IsTheQuadraticErrorPlusTheTanIntegral) {
   EXPECT_NEAR(v.Reward(Vector::Constant(1, 0.5), Vector::Constant(1, u)), -0.09 - integral, 1e-9);
 }
 
+// td.reward = distance: -|x - x_s| (Euclidean) beside the same control cost, and only
+// where V has no split of the quadratic error (no model prior, the invariant layout).
+TEST(Reward, DistanceIsTheEuclideanErrorPlusTheSameControlCost) {
+  const auto ha = Line();
+  LearnerConfig config = PaperLiteralConfig();
+  ValueFunction quadratic(ha, 0, config);
+  SetSetting(config, "reward", "distance");
+  config.Validate();
+  ValueFunction distance(ha, 0, config);
+  for (ValueFunction* v : {&quadratic, &distance}) v->SetTarget(Vector::Constant(1, 0.8));
+  const Vector x = Vector::Constant(1, 0.5), u = Vector::Constant(1, 0.3);
+  const double control = -quadratic.Reward(x, u) - 0.09;
+  EXPECT_GT(control, 0);
+  EXPECT_NEAR(distance.Reward(x, u), -0.3 - control, 1e-12);
+  // Near the subgoal the distance's slope stays 1 where the square's vanishes.
+  const Vector rest = Vector::Zero(1);
+  const double h = 1e-6;
+  const auto slope = [&](const ValueFunction& v, double at) {
+    return (v.Reward(Vector::Constant(1, at + h), rest) - v.Reward(Vector::Constant(1, at - h), rest)) / (2 * h);
+  };
+  EXPECT_NEAR(slope(distance, 0.79), 1.0, 1e-6);
+  EXPECT_NEAR(slope(quadratic, 0.79), 0.02, 1e-6);
+
+  LearnerConfig prior = DefaultConfig();
+  EXPECT_THROW(SetSetting(prior, "reward", "distance"), SettingError);
+  LearnerConfig subtask = PaperConfig();
+  EXPECT_THROW(SetSetting(subtask, "reward", "distance"), SettingError);
+  EXPECT_THROW(SetSetting(config, "reward", "cubic"), SettingError);
+}
+
 TEST(TdLearner, UpdateLowersTheTdErrorOnAFixedTrajectory) {
   // x' = 0: whatever the weights, the trajectory stays at x = 0.1, so the TD error
   // before and after learning is measured on the same states.
