@@ -219,11 +219,9 @@ class SequencePolicy : public ReachablePolicy {
       for (const auto& [value, c] : ranked) {
         if (value <= at_plan) break;
         if (drift(candidates[c]) > plan_drift + 1e-3) continue;
-        if (!plan_keeps_margins) plan_keeps_margins = KeepsMeasuredMargins(index, entry, best);
-        strict_ = *plan_keeps_margins;
-        const bool feasible = plan_.Rest(index, entry, candidates[c]).feasible;
-        strict_ = false;
-        if (feasible) {
+        if (!plan_keeps_margins)
+          plan_keeps_margins = options_.invariant_deviation.empty() || RestFeasible(index, entry, best, true);
+        if (RestFeasible(index, entry, candidates[c], *plan_keeps_margins)) {
           best = candidates[c];
           break;
         }
@@ -273,14 +271,15 @@ class SequencePolicy : public ReachablePolicy {
     return PlanSequenceLp(ha_, steps, entry, plain, first_end, last_end);
   }
 
-  // Whether the rest from steps()[index] ending that step at `end` has a plan with the
-  // measured margins (none measured: any plan keeps them).
-  bool KeepsMeasuredMargins(int index, const Vector& entry, const Vector& end) {
-    if (options_.invariant_deviation.empty()) return true;
-    strict_ = true;
-    const bool keeps = plan_.Rest(index, entry, end).feasible;
-    strict_ = false;
-    return keeps;
+  // Whether the rest from steps()[index], that step ending at `end`, has a plan; with
+  // `strict`, one with the measured margins (Plan without its fallback).
+  bool RestFeasible(int index, const Vector& entry, const Vector& end, bool strict) {
+    struct Restore {
+      bool& flag;
+      ~Restore() { flag = false; }  // also where the LP throws (a stop request)
+    } restore{strict_};
+    strict_ = strict;
+    return plan_.Rest(index, entry, end).feasible;
   }
 
   // The route check's plan of `edges` from `entry` where it is the LP Begin would solve:

@@ -21,6 +21,8 @@
 // settling short of it. A target the model can hold gets u_ff only.
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "learning/learner_config.h"
 #include "learning/rbf.h"
@@ -29,13 +31,14 @@
 namespace anticipate::learning {
 
 // The paper's reward r(x, u) above (Sec. 5, Eq. 4) for target x_s, input limits umax
-// (input units, > 0) and control cost weight nu: per second, in state units squared.
-// ValueFunction::Reward is this; the Python environments (python/) reward with it too.
-// What td.reward may name: quadratic, distance.
-const std::vector<std::string>& RewardNames();
-// r(x, u): -|x - target|^2 (or with distance = true, -|x - target|) less Eq. 7's control cost.
+// (input units, > 0) and control cost weight nu, per second: -|x - x_s|^2 (state units
+// squared) or, with distance (td.reward = distance), -|x - x_s| (state units), less the
+// control cost. ValueFunction::Reward is this; the Python environments (python/) reward
+// with it too.
 double Reward(const Vector& x, const Vector& u, const Vector& target, const Vector& input_limits, double nu,
               bool distance = false);
+// What td.reward may name: quadratic, distance.
+const std::vector<std::string>& RewardNames();
 
 class ValueFunction {
  public:
