@@ -64,7 +64,8 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
       learned_dims_(RbfDimensions(ha.locations.at(location), config, ha.StateDimension())),
       weights_(Vector::Zero(RbfSize())),
       limits_(ha.InputLimits()),
-      constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask") {
+      constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask"),
+      distance_reward_(config.td.reward == "distance") {
   const int n = ha.StateDimension();
   prior_ = Matrix::Zero(n, n);
   prior_stuck_ = Matrix::Zero(n, n);
@@ -289,7 +290,7 @@ double Reward(const Vector& x, const Vector& u, const Vector& target, const Vect
 }
 
 double ValueFunction::Reward(const Vector& x, const Vector& u) const {
-  return learning::Reward(x, u, target_, limits_, config_.td.nu, config_.td.reward == "distance");
+  return learning::Reward(x, u, target_, limits_, config_.td.nu, distance_reward_);
 }
 
 const std::vector<std::string>& RewardNames() {

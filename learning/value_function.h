@@ -118,6 +118,7 @@ class ValueFunction {
   Matrix stuck_;        // projector onto the directions the location cannot move
   Vector limits_;
   bool constant_cost_;  // ConstantCost(), fixed by the config: read on every TD step
+  bool distance_reward_;  // td.reward = distance, fixed by the config: read on every TD step
   double input_scale_ = 1.0;
   void UpdateDriveOffset();  // drive_offset_ from feedforward_ at the scaled bound
   Vector target_;
