@@ -42,3 +42,6 @@ for family in "${families[@]}"; do
   done
 done
 aggregate_records "$out" "${runs[@]}"
+# Success against TD samples, the preset's curve beside learning only's per family and backend.
+python3 bench/learning_curves.py "${CURVES:-bench/results/learning/curves/preset}" "$out"/*_learning/runs.jsonl \
+  "$out"/*_learning_only/runs.jsonl
