@@ -9,7 +9,9 @@
 // (learning/rbf.h, cost (active centres per dimension)^d per evaluation) and random
 // Fourier features (learning/random_features.h, cost features x d), whose cost does
 // not grow exponentially with the state dimension. With value.rbf.budget_coarse the
-// grid is two summed (RbfSum: a coarse one beside a finer one).
+// grid is two summed (RbfSum: a coarse one beside a finer one). `auto` picks per
+// location: the grid where it has at most value.auto.grid_limit Gaussians, the
+// features beyond.
 #include <vector>
 
 #include "sim/polytope.h"

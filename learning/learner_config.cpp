@@ -432,6 +432,10 @@ LearnerConfig LearningConfig() {
   // train split: the same successes, relocate2dof's TD samples on Bullet 495k ->
   // 201k; docs/deviations.md#the-learning-preset).
   c.td.nu = 0.1;
+  // The grid over the whole state has 8^d Gaussians: over the 6-D families' state,
+  // 262,144, and a run does not finish in minutes; there random features take its place
+  // (docs/deviations.md#the-learning-preset).
+  c.value.approximator = "auto";
   return c;
 }
 

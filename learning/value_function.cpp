@@ -39,8 +39,12 @@ std::shared_ptr<const Approximator> MakeApproximator(const sim::HybridAutomaton&
                                                      const LearnerConfig& config, std::uint64_t seed) {
   const sim::Location& z = ha.locations.at(location);
   std::vector<int> dims = RbfDimensions(z, config, ha.StateDimension());
-  if (config.value.approximator == "rbf_grid") {
-    const RbfGridConfig grid = GridOf(config, dims.size());
+  const RbfGridConfig grid = GridOf(config, dims.size());
+  // auto: the grid's cost grows as centres^d, the features' as d; the limit says where
+  // the grid stops paying for its resolution.
+  const bool grid_fits = std::pow(static_cast<double>(grid.centres), static_cast<double>(dims.size())) <=
+                         static_cast<double>(config.value.auto_choice.grid_limit);
+  if (config.value.approximator == "rbf_grid" || (config.value.approximator == "auto" && grid_fits)) {
     if (!config.value.rbf.budget_coarse || grid.centres == config.value.rbf.centres)
       return std::make_shared<const RbfNetwork>(z.invariant, std::move(dims), grid);
     RbfGridConfig coarse = grid;
@@ -299,7 +303,7 @@ const std::vector<std::string>& RewardNames() {
 }
 
 const std::vector<std::string>& ApproximatorNames() {
-  static const std::vector<std::string> names = {"rbf_grid", "random_features"};
+  static const std::vector<std::string> names = {"rbf_grid", "random_features", "auto"};
   return names;
 }
 
@@ -325,6 +329,8 @@ void ValueSettings::Validate() const {
                  random_features.count, "1..65536");
   RequireSetting(in(random_features.length_scale, 1e-3, 1e3), "value.random_features.length_scale",
                  random_features.length_scale, "1e-3..1e3 invariant extents");
+  RequireSetting(auto_choice.grid_limit >= 1 && auto_choice.grid_limit <= 1 << 24, "value.auto.grid_limit",
+                 auto_choice.grid_limit, "1..16777216 Gaussians");
   if (approximator != "rbf_grid" && rbf.layout != "invariant")
     throw SettingError("value.rbf.layout", "learner setting 'value.rbf.layout' = " + rbf.layout +
                                                " lays a grid of Gaussians: it needs 'value.approximator' = rbf_grid, not " +

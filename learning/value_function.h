@@ -10,7 +10,8 @@
 // Without the prior, V is the RBF over all coordinates, as in the paper.
 // config.value.approximator picks what the learned part is made of: the paper's grid
 // of Gaussians (rbf_grid) or random Fourier features (random_features,
-// learning/random_features.h), over the same coordinates.
+// learning/random_features.h), over the same coordinates; auto picks the grid where it
+// has at most value.auto.grid_limit Gaussians, the features beyond.
 //
 // With config.value.model_prior.moving_targets, a target the model cannot hold at rest (its drift
 // A x_s + B u + c stays non-zero for every admissible u, as for a subgoal with a
@@ -43,7 +44,7 @@ const std::vector<std::string>& RewardNames();
 class ValueFunction {
  public:
   // Keeps a reference to `automaton`, which must outlive this object. `seed` draws
-  // the random features (approximator = random_features; the store derives it from
+  // the random features (approximator = random_features or auto; the store derives it from
   // the run's seed); the grid of Gaussians draws nothing.
   ValueFunction(const sim::HybridAutomaton& automaton, int location, const LearnerConfig& config,
                 std::uint64_t seed = 0);

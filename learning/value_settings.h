@@ -10,7 +10,7 @@ namespace anticipate::learning {
 
 // The RBF layouts rbf.layout may name.
 const std::vector<std::string>& RbfLayoutNames();
-// What value.approximator may name: rbf_grid, random_features.
+// What value.approximator may name: rbf_grid, random_features, auto.
 const std::vector<std::string>& ApproximatorNames();
 
 struct ValueSettings {
@@ -52,6 +52,15 @@ struct ValueSettings {
     }
   } random_features;
 
+  // approximator = auto: per location, the grid where it stays small enough.
+  struct AutoChoice {
+    int grid_limit = 32768;
+    template <class V>
+    void Serialize(V& v) {
+      v.Visit("grid_limit", grid_limit, "the most Gaussians a location's grid may have (centres per dimension to the power of the coordinates it covers) before random features take its place", "grid_limit");
+    }
+  } auto_choice;
+
   struct ModelPrior {
     bool enabled = false;
     double unremovable_weight = 1.0;
@@ -69,10 +78,11 @@ struct ValueSettings {
   template <class V>
   void Serialize(V& v) {
     v.Visit("per_edge", per_edge, "V and x_s per SGA edge (predecessor, state) rather than per state", "per_edge");
-    v.Visit("approximator", approximator, "what V's learned part is made of: rbf_grid (the paper's Gaussians on a grid, cost exponential in the coordinates) or random_features (random Fourier features over the invariant, cost linear in them; learning/random_features.h)", "approximator");
+    v.Visit("approximator", approximator, "what V's learned part is made of: rbf_grid (the paper's Gaussians on a grid, cost exponential in the coordinates) or random_features (random Fourier features over the invariant, cost linear in them; learning/random_features.h), or auto (per location: rbf_grid where its grid has at most auto.grid_limit Gaussians, random_features beyond)", "approximator");
     v.Visit("target_feature", target_feature, "one more learned feature beside the approximator's: the subgoal's squared distance -|x - x_s|^2 over the learned coordinates (the reward's own shape, no dynamics), its weight from 0 like the others, so V can peak at x_s however coarse the approximator", "target_feature");
     v.Group("rbf", rbf);
-    v.Group("random_features", random_features, "approximator", {"random_features"});
+    v.Group("random_features", random_features, "approximator", {"random_features", "auto"});
+    v.Group("auto", auto_choice, "approximator", {"auto"});
     v.Group("model_prior", model_prior, "model_prior.enabled", {"true"});
   }
   void Validate() const;  // learning/value_function.cpp

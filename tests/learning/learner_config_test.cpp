@@ -34,7 +34,7 @@ TEST(LearnerSettings, EverySettingOnceWithTypeAndDoc) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
     EXPECT_TRUE(s.type == "bool" || s.type == "int" || s.type == "double" || s.type == "string") << s.name;
   }
-  EXPECT_EQ(settings.size(), 54u);
+  EXPECT_EQ(settings.size(), 55u);
   EXPECT_TRUE(names.count("td.eta") && names.count("upper.planner") && names.count("trainer.early_stopping"));
   // Every leaf sits in one of the components' groups, and every flat name is one leaf's.
   std::set<std::string> aliases;
@@ -211,7 +211,8 @@ TEST(LearnerSettings, LearningPresetIsTheDefaultWithoutTheModel) {
   EXPECT_TRUE(learning.trainer.td_learning);
   EXPECT_NO_THROW(learning.Validate());
   const std::set<std::string> own = {"value.rbf.budget", "trainer.stall_seconds", "trainer.max_trials",
-                                     "trainer.model_refit", "value.model_prior.enabled", "td.nu"};
+                                     "trainer.model_refit", "value.model_prior.enabled", "td.nu",
+                                     "value.approximator"};
   const auto a = Settings(learning), d = Settings(DefaultConfig());
   ASSERT_EQ(a.size(), d.size());
   std::set<std::string> differ;
@@ -304,7 +305,7 @@ TEST(SettingDependencies, WritingAnInvalidCombinationIsRefusedNamingBoth) {
     EXPECT_EQ(dep.setting.rfind(dep.needs.substr(0, dep.needs.rfind('.') + 1), 0), 0u)
         << dep.setting << " does not live inside " << dep.needs << "'s group";
   }
-  EXPECT_EQ(SettingDependencies().size(), 10u);  // eq9: 1, sequence: 2, model_prior: 3, random_features: 2, trace: 2
+  EXPECT_EQ(SettingDependencies().size(), 11u);  // eq9: 1, sequence: 2, model_prior: 3, random_features: 2, auto: 1, trace: 2
 }
 
 }  // namespace

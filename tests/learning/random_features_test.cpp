@@ -109,6 +109,43 @@ TEST(RandomFeatures, AStoresFeaturesFollowItsSeedAndTheKeyNotTheOrderOfUse) {
   }
 }
 
+// approximator = auto is, per location, the grid where it has at most grid_limit
+// Gaussians and the random features beyond: the same weights count and the same values
+// as naming either (the 2-DOF arm's grid over its 4 coordinates: 8^4 = 4096).
+TEST(RandomFeatures, AutoIsTheGridWhereItFitsAndTheFeaturesBeyond) {
+  const auto& scene = CachedArm2dof();
+  const auto sga = BuildSubgoalAutomaton(scene.automaton);
+  LearnerConfig grid = FeaturesConfig(), features = FeaturesConfig();
+  grid.value.approximator = "rbf_grid";
+  grid.value.rbf.centres = 8;
+  features.value.rbf.centres = 8;
+  LearnerConfig fits = grid, beyond = grid;
+  fits.value.approximator = beyond.value.approximator = "auto";
+  fits.value.auto_choice.grid_limit = 4096;
+  beyond.value.auto_choice.grid_limit = 4095;
+  for (const LearnerConfig* c : {&grid, &features, &fits, &beyond}) EXPECT_NO_THROW(c->Validate());
+  ValueStore g(scene.automaton, sga, grid, 5), f(scene.automaton, sga, features, 5), a(scene.automaton, sga, fits, 5),
+      b(scene.automaton, sga, beyond, 5);
+  const Vector x = V({0.7, 0.3, 0.9, -0.2});
+  for (int e = 0; e < static_cast<int>(sga.edges.size()); ++e) {
+    ValueFunction* vs[] = {&g.ValueFor(e), &f.ValueFor(e), &a.ValueFor(e), &b.ValueFor(e)};
+    for (ValueFunction* v : vs) v->weights().setLinSpaced(-1.0, 1.0);
+    EXPECT_EQ(vs[0]->RbfSize(), 4096) << "edge " << e;
+    EXPECT_EQ(vs[2]->RbfSize(), vs[0]->RbfSize()) << "edge " << e;
+    EXPECT_EQ(vs[2]->Value(x), vs[0]->Value(x)) << "edge " << e;
+    EXPECT_EQ(vs[3]->RbfSize(), features.value.random_features.count + 1) << "edge " << e;
+    EXPECT_EQ(vs[3]->Value(x), vs[1]->Value(x)) << "edge " << e;
+  }
+  LearnerConfig bad = fits;
+  bad.value.auto_choice.grid_limit = 0;
+  try {
+    bad.Validate();
+    FAIL() << "grid_limit 0 was accepted";
+  } catch (const SettingError& e) {
+    EXPECT_EQ(e.setting(), "value.auto.grid_limit");
+  }
+}
+
 // TD from zero learns with random features as with the grid: z1's reach from l = 0.6
 // to 1.0 under learning only (the default trainer: random starts, trials until the
 // greedy rollout reaches; no model prior, no refit). V = 0 commands nothing, so the
