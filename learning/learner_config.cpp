@@ -427,6 +427,10 @@ LearnerConfig LearningConfig() {
   // (docs/deviations.md#the-learning-preset).
   c.trainer.stall_seconds = 2.0;
   c.trainer.max_trials = 3000;
+  // A greedy rollout after every 10 trials rather than 20: a subtask stops training
+  // sooner once it reaches (the train split: the same successes in every family, half
+  // the TD samples; docs/deviations.md#the-learning-preset).
+  c.trainer.trials = 10;
   // A control cost ten times the paper's: Eq. 7 leaves its saturation nearer the
   // subgoal, so an arm slows before it and a carried ball lagging it arrives too (the
   // train split: the same successes, relocate2dof's TD samples on Bullet 495k ->

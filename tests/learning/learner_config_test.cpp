@@ -212,7 +212,7 @@ TEST(LearnerSettings, LearningPresetIsTheDefaultWithoutTheModel) {
   EXPECT_NO_THROW(learning.Validate());
   const std::set<std::string> own = {"value.rbf.budget", "trainer.stall_seconds", "trainer.max_trials",
                                      "trainer.model_refit", "value.model_prior.enabled", "td.nu",
-                                     "value.approximator"};
+                                     "value.approximator", "trainer.trials"};
   const auto a = Settings(learning), d = Settings(DefaultConfig());
   ASSERT_EQ(a.size(), d.size());
   std::set<std::string> differ;
