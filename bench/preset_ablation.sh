@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Regenerates bench/results/learning/preset_ablation/: what each of the `learning`
+# preset's choices adds, one at a time. Each variant is `--config learning` with one
+# setting put back to `default`'s value (or the switch turned off), on the test split's
+# instances and seed of bench/learning_preset.sh, so each run pairs with the preset's
+# own committed record (bench/results/learning/preset/F_B_learning/). Beside them, the
+# same instances under `default` with the model: model only and model + refit (the
+# modes of `bench --ablation`), so the preset's learning is paired with what the model
+# alone does. bench/preset_ablation.py prints the table docs/deviations.md reads.
+#   bench/preset_ablation.sh [FAMILY ...]   (default: relocate2dof carriage1dof physics2dof)
+#   VARIANTS="nu=0.01 trials=20" INSTANCES=20 THREADS=2 bench/preset_ablation.sh
+# About 70 minutes on a 2-core machine with THREADS=2 for the three families.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source bench/lib.sh
+instances=${INSTANCES:-20}
+seeds=${SEEDS:-1}
+threads=${THREADS:-2}
+backends=${BACKENDS:-analytic,bullet}
+bin=${ANTICIPATE:-build/app/anticipate}
+out=${OUT:-bench/results/learning/preset_ablation}
+# One setting each, put back to `default`'s value: the preset's own six choices but
+# `approximator` (below six coordinates `auto` is the grid, the same trace), then the
+# TD switches it shares with `default`, turned off.
+variants=(${VARIANTS:-exploration_sigma=0 random_starts=false train_until_reached=false early_stopping=false
+  keep_best=false nu=0.01 trials=20 max_trials=200 stall_seconds=0 rbf_budget=32768})
+families=("$@")
+[ ${#families[@]} -gt 0 ] || families=(relocate2dof carriage1dof physics2dof)
+mkdir -p "$out"
+for family in "${families[@]}"; do
+  for backend in ${backends//,/ }; do
+    common=(--family "$family" --split test --instances "$instances" --seeds "$seeds" --planners value_iteration
+            --backends "$backend" --threads "$threads" --no-scaling -q)
+    echo "== $family $backend: default, model only and model + refit" >&2
+    bench_records "$out/${family}_${backend}_model" "$out/${family}_${backend}_model.txt" -- \
+      "${common[@]}" --configs default --ablation model-only,model+refit
+    for v in "${variants[@]}"; do
+      echo "== $family $backend: learning, $v" >&2
+      bench_records "$out/${family}_${backend}_${v//[^A-Za-z0-9_.]/_}" \
+        "$out/${family}_${backend}_${v//[^A-Za-z0-9_.]/_}.txt" -- \
+        "${common[@]}" --configs learning --set "$v" --variant "$v"
+    done
+  done
+done
+python3 bench/preset_ablation.py bench/results/learning/preset "$out" | tee "$out/preset_ablation.md"
