@@ -23,9 +23,13 @@ def read_runs(path):
     runs = {}
     if not path.exists():
         return runs
-    for line in path.read_text().splitlines():
-        row = json.loads(line)
-        spec = row["spec"]
+    for number, line in enumerate(path.read_text().splitlines(), 1):
+        try:
+            row = json.loads(line)
+            spec = row["spec"]
+            spec["scene"], spec["seed"], row["solved"], row["td_samples"]
+        except (ValueError, KeyError, TypeError) as error:
+            sys.exit(f"{path}:{number}: not a run record ({error!r})")
         if str(spec.get("variant", "")).startswith("threads="):
             continue
         runs[(spec["scene"], spec["seed"], spec.get("variant", ""))] = row
@@ -52,7 +56,12 @@ def cell(runs, base=None):
 
 
 def main():
+    if len(sys.argv) != 3:
+        sys.exit("usage: preset_ablation.py PRESET_DIR ABLATION_DIR")
     preset_dir, ablation_dir = (pathlib.Path(a) for a in sys.argv[1:3])
+    for d in (preset_dir, ablation_dir):
+        if not d.is_dir():
+            sys.exit(f"preset_ablation.py: {d}: no such folder of run records")
     variants = []  # in the order they were run
     for path in sorted(ablation_dir.glob("*/runs.jsonl"), key=lambda p: p.stat().st_mtime):
         for row in read_runs(path).values():

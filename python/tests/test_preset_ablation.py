@@ -1,0 +1,65 @@
+"""bench/preset_ablation.py: the learning preset's one-at-a-time ablation table."""
+import json
+import subprocess
+import sys
+
+from conftest import SOURCE_DIR
+
+SCRIPT = SOURCE_DIR / "bench" / "preset_ablation.py"
+
+
+def record(instance, solved, samples, config="learning", variant="-", seed=1):
+    return {"spec": {"scene": f"relocate2dof:test:{instance}", "seed": seed, "backend": "bullet", "config": config,
+                     "variant": variant},
+            "solved": solved, "td_samples": samples}
+
+
+def write(path, rows):
+    path.mkdir(parents=True)
+    (path / "runs.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+
+
+def table(tmp_path):
+    run = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "preset"), str(tmp_path / "ablation")],
+                         capture_output=True, text=True, check=True)
+    rows = [[cell.strip() for cell in line.strip().strip("|").split("|")] for line in run.stdout.splitlines()]
+    return {cells[0]: cells for cells in rows if cells[0] != "---"}
+
+
+def test_pairs_each_variant_with_the_presets_run_on_the_same_instance(tmp_path):
+    # The preset solves 0 and 1; the variant solves 1 and 2: it gains 2 and loses 0.
+    write(tmp_path / "preset" / "relocate2dof_bullet_learning",
+          [record(0, True, 100_000), record(1, True, 300_000), record(2, False, 2_000_000),
+           record(0, True, 0, variant="threads=2")])  # bench's thread-scaling rows are timing: left out
+    write(tmp_path / "ablation" / "relocate2dof_bullet_nu_0.01",
+          [record(0, False, 900_000, variant="nu=0.01"), record(1, True, 40_000, variant="nu=0.01"),
+           record(2, True, 60_000, variant="nu=0.01")])
+    write(tmp_path / "ablation" / "relocate2dof_bullet_model",
+          [record(i, True, 0, config="default", variant="learning=model-only") for i in range(3)]
+          + [record(i, i == 0, 0, config="default", variant="learning=model+refit") for i in range(3)])
+    rows = table(tmp_path)
+    columns = rows["variant"]
+    bullet = columns.index("relocate2dof bullet")
+    assert rows["`--config learning`"][bullet] == "2/3, 200k"
+    assert rows["`nu=0.01`"][bullet] == "2/3, 50k (+1 -1)"
+    assert rows["model only (`default`)"][bullet] == "3/3 (+1 -0)"
+    assert rows["model + refit (`default`)"][bullet] == "1/3 (+0 -1)"
+    assert rows["`nu=0.01`"][columns.index("carriage1dof analytic")] == "not run"
+    assert rows["`nu=0.01`"][-1] == "2/3"
+
+
+def test_a_broken_record_is_named_with_its_line(tmp_path):
+    write(tmp_path / "preset" / "relocate2dof_bullet_learning", [record(0, True, 1)])
+    (tmp_path / "ablation").mkdir()
+    with open(tmp_path / "preset" / "relocate2dof_bullet_learning" / "runs.jsonl", "a") as f:
+        f.write('{"spec": {}}\n')
+    run = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "preset"), str(tmp_path / "ablation")],
+                         capture_output=True, text=True)
+    assert run.returncode != 0
+    assert "relocate2dof_bullet_learning/runs.jsonl:2: not a run record" in run.stderr
+
+
+def test_a_missing_folder_is_named(tmp_path):
+    run = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "nowhere"), str(tmp_path)],
+                         capture_output=True, text=True)
+    assert run.returncode != 0 and "nowhere: no such folder" in run.stderr
