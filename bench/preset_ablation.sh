@@ -6,7 +6,8 @@
 # own committed record (bench/results/learning/preset/F_B_learning/). Beside them, the
 # same instances under `default` with the model: model only and model + refit (the
 # modes of `bench --ablation`), so the preset's learning is paired with what the model
-# alone does. bench/preset_ablation.py prints the table docs/deviations.md reads.
+# alone does. bench/preset_ablation.py prints the table docs/deviations.md reads, and
+# bench/learning_curves.py draws the curves (bench/results/learning/curves/preset_ablation/).
 #   bench/preset_ablation.sh [FAMILY ...]   (default: relocate2dof carriage1dof physics2dof)
 #   VARIANTS="nu=0.01 trials=20" INSTANCES=20 THREADS=2 bench/preset_ablation.sh
 # About 70 minutes on a 2-core machine with THREADS=2 for the three families.
@@ -43,3 +44,5 @@ for family in "${families[@]}"; do
   done
 done
 python3 bench/preset_ablation.py bench/results/learning/preset "$out" | tee "$out/preset_ablation.md"
+# Success against TD samples, one curve per family, backend and variant.
+python3 bench/learning_curves.py "${CURVES:-bench/results/learning/curves/preset_ablation}" "$out"/*_*/runs.jsonl
