@@ -10,7 +10,7 @@
 # bench/learning_curves.py draws the curves (bench/results/learning/curves/preset_ablation/).
 #   bench/preset_ablation.sh [FAMILY ...]   (default: relocate2dof carriage1dof physics2dof)
 #   VARIANTS="nu=0.01 trials=20" INSTANCES=20 THREADS=2 bench/preset_ablation.sh
-# About 70 minutes on a 2-core machine with THREADS=2 for the three families.
+# About 80 minutes on a 2-core machine with THREADS=2 for the three families (measured).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source bench/lib.sh
