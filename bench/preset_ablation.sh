@@ -44,5 +44,9 @@ for family in "${families[@]}"; do
   done
 done
 python3 bench/preset_ablation.py bench/results/learning/preset "$out" | tee "$out/preset_ablation.md"
-# Success against TD samples, one curve per family, backend and variant.
-python3 bench/learning_curves.py "${CURVES:-bench/results/learning/curves/preset_ablation}" "$out"/*_*/runs.jsonl
+# Success against TD samples: per family and backend one plot, a line per variant, the
+# preset's own runs and the model's.
+curves=${CURVES:-bench/results/learning/curves/preset_ablation}
+rm -rf "${curves:?}"
+python3 bench/learning_curves.py --overlay "$curves" bench/results/learning/preset/*_learning/runs.jsonl \
+  "$out"/*_*/runs.jsonl

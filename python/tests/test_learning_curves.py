@@ -79,3 +79,39 @@ def test_a_run_two_sweeps_both_hold_counts_once(tmp_path):
     table = {(r["mode"], int(r["td_samples_budget"])): (int(r["solved"]), int(r["runs"]))
              for r in csv.DictReader(open(out / "curves.csv"))}
     assert table[("model only", 0)] == (1, 2)
+
+
+def test_overlay_puts_a_familys_variants_and_modes_in_one_table_and_plot(tmp_path):
+    # Without --overlay each sweep variant is a curve of its own; with it, one family and
+    # backend share a table (and a plot), one line per configuration, variant and mode.
+    def learning(instance, solved, samples, variant):
+        r = record(instance, solved, samples, prior=False, refit=False, variant=variant)
+        r["spec"]["config"] = "learning"
+        return r
+
+    runs = tmp_path / "runs.jsonl"
+    rows = [learning(0, True, 20_000, "-"), learning(1, False, 900_000, "-"),
+            learning(0, True, 200_000, "nu=0.01"), learning(1, True, 400_000, "nu=0.01"),
+            record(0, True, 0, td=False, refit=False, variant="learning=model-only")]
+    runs.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    script = str(SOURCE_DIR / "bench" / "learning_curves.py")
+    apart, together = tmp_path / "apart", tmp_path / "together"
+    subprocess.run([sys.executable, script, str(apart), str(runs)], check=True)
+    subprocess.run([sys.executable, script, "--overlay", str(together), str(runs)], check=True)
+
+    def table(out):
+        return {(r["family"], r["mode"], int(r["td_samples_budget"])): (int(r["solved"]), int(r["runs"]))
+                for r in csv.DictReader(open(out / "curves.csv"))}
+
+    assert {family for family, _, _ in table(apart)} == {"fam", "fam [--config learning]",
+                                                        "fam (nu=0.01) [--config learning]"}
+    lines = table(together)
+    assert {family for family, _, _ in lines} == {"fam"}
+    assert lines[("fam", "--config learning, learning only", 100_000)] == (1, 2)
+    assert lines[("fam", "--config learning, nu=0.01, learning only", 300_000)] == (1, 2)
+    assert lines[("fam", "--config learning, nu=0.01, learning only", 1_000_000)] == (2, 2)
+    assert lines[("fam", "model only", 0)] == (1, 1)
+    markdown = (together / "curves.md").read_text()
+    assert markdown.count("## fam, bullet") == 1
+    # The learning modes first, the labelled lines after.
+    assert markdown.index("| model only |") < markdown.index("| --config learning, learning only |")
