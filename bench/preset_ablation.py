@@ -9,6 +9,7 @@ model's (F_B_model/runs.jsonl: model only and model + refit under `default`). Ea
 is solved runs of the instances, the median TD samples of the solved ones, and for a
 variant the runs it gains and loses against the preset on the same instance and seed.
 """
+import functools
 import json
 import pathlib
 import statistics
@@ -18,8 +19,9 @@ FAMILIES = ["relocate2dof", "carriage1dof", "physics2dof"]
 BACKENDS = ["analytic", "bullet"]
 
 
+@functools.lru_cache(maxsize=None)  # the preset's records pair with every row: read each file once
 def read_runs(path):
-    """Runs keyed by (scene, seed); the bench's extra thread-count rows are left out."""
+    """Runs keyed by (scene, seed, variant); the bench's extra thread-count rows are left out."""
     runs = {}
     if not path.exists():
         return runs
