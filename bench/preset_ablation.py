@@ -5,7 +5,8 @@
 
 PRESET_DIR holds the preset's own records (F_B_learning/runs.jsonl, by
 bench/learning_preset.sh), ABLATION_DIR the variants' (F_B_VARIANT/runs.jsonl) and the
-model's (F_B_model/runs.jsonl: model only and model + refit under `default`). Each cell
+model's (F_B_model/runs.jsonl: model only and model + refit under `default`; their
+rows are left out where no such folder is there). Each cell
 is solved runs of the instances, the median TD samples of the solved ones, and for a
 variant the runs it gains and loses against the preset on the same instance and seed.
 """
@@ -95,6 +96,8 @@ def main():
             return runs, preset(f, b)[0]
 
         row(f"`{v}`", variant)
+    if not any((ablation_dir / f"{f}_{b}_model").is_dir() for f, b in columns):
+        return  # no model runs beside these variants (bench/gain_actor.sh)
     for mode, label in (("learning=model-only", "model only (`default`)"),
                         ("learning=model+refit", "model + refit (`default`)")):
         def model(f, b, mode=mode):

@@ -11,6 +11,7 @@ add_library(anticipate_learning
   td_learner.cpp
   td_deviation.cpp
   td_update.cpp
+  gain_actor.cpp
   subtask_trainer.cpp
   model_refit.cpp
   subgoal_selection.cpp

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "learning/gain_actor.h"
+#include "learning/td_learner.h"
 #include "learning/td_update.h"
 #include "learning/value_function.h"
 #include "sim/names.h"
@@ -69,6 +71,10 @@ void TdSettings::Validate() const {
   RequireSetting(In(exploration.sigma, 0, 100), "td.exploration.sigma", exploration.sigma, "0 <= sigma <= 100");
   RequireSetting(In(exploration.time_constant, 0, 1e3) && exploration.time_constant > 0, "td.exploration.time_constant",
                  exploration.time_constant, "0 < time_constant <= 1e3 s");
+  RequireChoice("td.policy", policy, PolicyNames());
+  RequireChoice("td.exit", exit, ExitValueNames());
+  RequireSetting(In(actor.eta, 0, 1e3), "td.actor.eta", actor.eta, "0 <= eta <= 1e3");
+  RequireSetting(In(actor.sigma, 0, 10), "td.actor.sigma", actor.sigma, "0 <= sigma <= 10");
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "learning/gain_actor.h"
 #include "learning/linear_model.h"
 #include "learning/td_deviation.h"
 #include "learning/td_update.h"
@@ -23,6 +24,30 @@ double SubtaskGoal::Distance(const Vector& x) const {
   const double d = ((x - target).cwiseAbs().array() / tolerance.array().max(1e-300)).maxCoeff();
   return std::isfinite(d) ? d : INFINITY;
 }
+
+const std::vector<std::string>& ExitValueNames() {
+  static const std::vector<std::string> names = {"stay", "worst"};
+  return names;
+}
+
+namespace {
+
+// td.exit = worst: where V is taken to stay after a step that leaves the invariant, the
+// invariant box's corner farthest from x_s (per coordinate, the bound farther from it);
+// empty where a bound is not finite (then the exit itself, td.exit = stay).
+Vector WorstCorner(const ValueFunction& value, const LearnerConfig& config) {
+  if (config.td.exit != "worst" || !value.HasTarget()) return {};
+  const sim::Box& box = value.automaton().locations[value.location()].invariant;
+  const Vector& x_s = value.target();
+  Vector corner(x_s.size());
+  for (int k = 0; k < x_s.size(); ++k) {
+    if (!std::isfinite(box.lo[k]) || !std::isfinite(box.hi[k])) return {};
+    corner[k] = std::abs(box.lo[k] - x_s[k]) > std::abs(box.hi[k] - x_s[k]) ? box.lo[k] : box.hi[k];
+  }
+  return corner;
+}
+
+}  // namespace
 
 TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal& goal, const Vector& x0,
                      const LearnerConfig& config, const TrialOptions& options) {
@@ -62,14 +87,29 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     for (int i = 0; i < noise.size(); ++i) noise[i] = normal(*noise_rng);  // at rest from the start
   }
 
-  // dV/dx for the policy; the learned part of V and dV/dw for TD; current weights.
+  // td.policy = gain_actor: Eq. 7 times the actor's learned gain (learning/gain_actor.h),
+  // which learns on the trials that explore.
+  std::optional<GainActor> actor;
+  if (config.td.policy == "gain_actor")
+    actor.emplace(config.td, value.automaton().InputDimension(), value.FeatureCount(), value.ActorOffset(),
+                  options.learn && options.explore, options.exploration_seed);
+  const Vector bounds = value.InputBounds();
+  const Vector worst = WorstCorner(value, config);
+  // dV/dx for the policy; the learned part of V and dV/dw for TD (and the actor);
+  // current weights.
   const auto control = [&](const Vector& x) {
     meter.See(x);
-    value.Value(x, &gradient, options.learn ? &prev_features : nullptr, &v_prev);
-    if (!exploring) return value.ControlFromGradient(gradient);  // Eq. 7
-    exploration = explore.sigma * noise;
-    for (int i = 0; i < noise.size(); ++i) noise[i] = hold * noise[i] + fresh * normal(*noise_rng);
-    return value.ControlFromGradient(gradient, &exploration);
+    value.Value(x, &gradient, options.learn || actor ? &prev_features : nullptr, &v_prev);
+    Vector u;
+    if (!exploring) {
+      u = value.ControlFromGradient(gradient);  // Eq. 7
+    } else {
+      exploration = explore.sigma * noise;
+      for (int i = 0; i < noise.size(); ++i) noise[i] = hold * noise[i] + fresh * normal(*noise_rng);
+      u = value.ControlFromGradient(gradient, &exploration);
+    }
+    if (actor) actor->Apply(value.weights(), prev_features, bounds, u);
+    return u;
   };
   const auto reached = [&](const Vector& x) { return goal.Reached(x); };
   // value.model_prior.deviation_td: TD on the plant's deviation from the model.
@@ -85,8 +125,9 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     const double r = value.LearnedReward(x, u);
     double v_next = 0;  // V = 0 at the subgoal
     if (left) {
-      // Stuck at the boundary: the discounted cost of staying there.
-      v_next = config.td.tau * value.LearnedReward(next, Vector::Zero(u.size()));
+      // Stuck at the boundary: the discounted cost of staying there (td.exit = stay),
+      // or at the invariant's worst corner (worst).
+      v_next = config.td.tau * value.LearnedReward(worst.size() ? worst : next, Vector::Zero(u.size()));
     } else if (!at_goal) {
       v_next = value.LearnedValue(next, want);
     }
@@ -95,6 +136,8 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
     td_sum += std::abs(delta);
     if (options.learn) {
       const bool terminal = at_goal || left;
+      // The actor first: its rule reads phi(x(t - dt)), which a critic's step leaves as it is.
+      if (actor) actor->Learn(value.weights(), delta, prev_features);
       update->Step(value.weights(), delta, prev_features, terminal ? nullptr : &features);  // Eq. 6 or a trace
     }
     if (stall_steps == 0) return true;

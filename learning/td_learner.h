@@ -30,6 +30,9 @@ struct SubtaskGoal {
 
 using sim::TrajectoryPoint;
 
+// What td.exit may name: stay, worst.
+const std::vector<std::string>& ExitValueNames();
+
 struct TrialResult {
   sim::RolloutEnd end = sim::RolloutEnd::kTimeOut;  // a trial ends as the rollout it is
   double seconds = 0;  // simulated

@@ -48,6 +48,27 @@ struct TdSettings {
     }
   } exploration;
 
+  // What a step that leaves the invariant is worth after it (the trial ends there):
+  // stay, the discounted cost of staying at the exit for ever (tau r(x_exit, 0)), or
+  // worst, that of staying at the invariant box's corner farthest from x_s, the least the
+  // location's reward can give (Doya (2000) ends a cart that leaves its track with a
+  // penalty).
+  std::string exit = "stay";
+  // What turns V into an input (Eq. 3): value_gradient (Eq. 7, the paper's law) or
+  // gain_actor (learning/gain_actor.h: Eq. 7 times a learned per-input gain, the
+  // actor-critic architecture the paper names beside Eq. 7, trained by Doya's (2000)
+  // actor rule).
+  std::string policy = "value_gradient";
+  struct Actor {
+    double eta = 1.0;    // the actor's step: w_A += eta delta dt m phi
+    double sigma = 0.5;  // exploration of the log-gain, sigma m(t) (m as the exploration noise, unit variance)
+    template <class V>
+    void Serialize(V& v) {
+      v.Visit("eta", eta, "the gain actor's step: per input, w_A += eta delta dt m phi(x), m the log-gain's realised exploration, delta the TD error (Eq. 5), phi V's features", "actor_eta");
+      v.Visit("sigma", sigma, "the gain actor's exploration: the log-gain A(x) + sigma m(t), m low-pass filtered Gaussian noise of unit variance (td.exploration.time_constant), on the learning trials that explore (td.exploration.alternate); 0: the actor does not learn", "actor_sigma");
+    }
+  } actor;
+
   template <class V>
   void Serialize(V& v) {
     v.Visit("time_step", time_step, "dt: Euler TD step and control step, s", "time_step");
@@ -58,6 +79,9 @@ struct TdSettings {
     v.Visit("update", update, "how a TD step changes V's weights: residual_gradient (Eq. 6, the paper) or trace (Doya's (2000) eligibility trace, continuous-time TD(lambda), semi-gradient; learning/td_update.h)", "td_update");
     v.Group("trace", trace, "update", {"trace"});
     v.Group("exploration", exploration);
+    v.Visit("exit", exit, "what a step that leaves the invariant is worth after it: stay (the discounted cost of staying at the exit, tau r(x_exit, 0)) or worst (that of staying at the invariant box's corner farthest from x_s, the least the reward can give; where the box is unbounded, stay)", "exit_value");
+    v.Visit("policy", policy, "what turns V into an input: value_gradient (Eq. 7, the paper's law) or gain_actor (Eq. 7 times a learned per-input gain exp(A(x)), within the bound: an actor-critic, A on V's features from 0, trained by Doya's (2000) actor rule; learning/gain_actor.h)", "td_policy");
+    v.Group("actor", actor, "policy", {"gain_actor"});
   }
   void Validate() const;  // learning/td_learner.cpp
 };

@@ -66,7 +66,7 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
       config_(config),
       approximator_(MakeApproximator(ha, location, config, seed)),
       learned_dims_(RbfDimensions(ha.locations.at(location), config, ha.StateDimension())),
-      weights_(Vector::Zero(RbfSize())),
+      weights_(Vector::Zero(RbfSize() + ActorSize())),
       limits_(ha.InputLimits()),
       constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask"),
       distance_reward_(config.td.reward == "distance") {
@@ -160,12 +160,24 @@ void ValueFunction::LayOver(const Vector& entry) {
   if (dims.empty()) return;
   auto laid = std::make_shared<const RbfNetwork>(dims, origin, spacing, count, GridOf(config_, dims.size()));
   if (grid->SameGrid(*laid)) return;
-  Vector w(laid->Size() + (RbfSize() - grid->Size()));
+  const int extra = RbfSize() - grid->Size();  // the target feature's weight
+  const int inputs = ActorSize() / grid->Size();
+  Vector w(laid->Size() + extra + inputs * laid->Size());
   for (int k = 0; k < laid->Size(); ++k)
     w[k] = grid->Evaluate(weights_, laid->CentrePoint(k, target_), nullptr, nullptr);
-  w.tail(RbfSize() - grid->Size()) = weights_.tail(RbfSize() - grid->Size());  // the target feature's weight
+  w.segment(laid->Size(), extra) = weights_.segment(grid->Size(), extra);
+  // The actor's log-gains carry over as V does: each new weight is A_i at its centre.
+  for (int i = 0; i < inputs; ++i) {
+    const Vector old = weights_.segment(grid->Size() + extra + i * grid->Size(), grid->Size());
+    for (int k = 0; k < laid->Size(); ++k)
+      w[laid->Size() + extra + i * laid->Size() + k] = grid->Evaluate(old, laid->CentrePoint(k, target_), nullptr, nullptr);
+  }
   approximator_ = std::move(laid);
   weights_ = std::move(w);
+}
+
+int ValueFunction::ActorSize() const {
+  return config_.td.policy == "gain_actor" ? automaton_.InputDimension() * approximator_->Size() : 0;
 }
 
 Vector ValueFunction::AimPoint(const Vector& x) const {

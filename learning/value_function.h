@@ -64,6 +64,14 @@ class ValueFunction {
   // Number of learned weights: the approximator's, then (config.value.target_feature) the
   // target feature's.
   int RbfSize() const { return approximator_->Size() + (config_.value.target_feature ? 1 : 0); }
+  // td.policy = gain_actor (learning/gain_actor.h): the actor's weights follow V's in
+  // weights(), from ActorOffset() = RbfSize(), per input a block of FeatureCount() (the
+  // approximator's size); 0 of them otherwise.
+  int ActorOffset() const { return RbfSize(); }
+  int ActorSize() const;
+  int FeatureCount() const { return approximator_->Size(); }
+  // Eq. 7's bound per input (input units): the scene's, times InputScale().
+  Vector InputBounds() const { return input_scale_ * limits_; }
 
   // V(x); dV/dx, the RBF features (dV/dw) and LearnedValue(x) where asked for, all
   // from one evaluation of the RBF.
@@ -100,6 +108,7 @@ class ValueFunction {
   // error e costs -tau |e|^2 (the discounted integral of the reward's -|e|^2).
   bool ConstantCost() const { return constant_cost_; }
 
+  // V's learned weights (RbfSize()), then the actor's (ActorSize()).
   Vector& weights() { return weights_; }
   const Vector& weights() const { return weights_; }
 

@@ -63,3 +63,14 @@ def test_a_missing_folder_is_named(tmp_path):
     run = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "nowhere"), str(tmp_path)],
                          capture_output=True, text=True)
     assert run.returncode != 0 and "nowhere: no such folder" in run.stderr
+
+
+def test_without_model_runs_the_table_has_no_model_rows(tmp_path):
+    # bench/gain_actor.sh runs a variant alone: no F_B_model/ folder beside it.
+    write(tmp_path / "preset" / "relocate2dof_bullet_learning", [record(0, False, 100_000)])
+    write(tmp_path / "ablation" / "relocate2dof_bullet_gain_actor", [record(0, True, 50_000, variant="gain_actor")])
+    rows = table(tmp_path)
+    bullet = rows["variant"].index("relocate2dof bullet")
+    assert rows["`gain_actor`"][bullet] == "1/1, 50k (+1 -0)"
+    assert "model only (`default`)" not in rows
+    assert "model + refit (`default`)" not in rows

@@ -34,7 +34,7 @@ TEST(LearnerSettings, EverySettingOnceWithTypeAndDoc) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
     EXPECT_TRUE(s.type == "bool" || s.type == "int" || s.type == "double" || s.type == "string") << s.name;
   }
-  EXPECT_EQ(settings.size(), 55u);
+  EXPECT_EQ(settings.size(), 59u);
   EXPECT_TRUE(names.count("td.eta") && names.count("upper.planner") && names.count("trainer.early_stopping"));
   // Every leaf sits in one of the components' groups, and every flat name is one leaf's.
   std::set<std::string> aliases;
@@ -305,7 +305,7 @@ TEST(SettingDependencies, WritingAnInvalidCombinationIsRefusedNamingBoth) {
     EXPECT_EQ(dep.setting.rfind(dep.needs.substr(0, dep.needs.rfind('.') + 1), 0), 0u)
         << dep.setting << " does not live inside " << dep.needs << "'s group";
   }
-  EXPECT_EQ(SettingDependencies().size(), 11u);  // eq9: 1, sequence: 2, model_prior: 3, random_features: 2, auto: 1, trace: 2
+  EXPECT_EQ(SettingDependencies().size(), 13u);  // eq9: 1, sequence: 2, model_prior: 3, random_features: 2, auto: 1, trace: 2, actor: 2
 }
 
 }  // namespace

@@ -8,32 +8,12 @@
 #include "learning/td_learner.h"
 #include "learning/value_function.h"
 #include "sim/analytic_plant.h"
+#include "tests/learning/small_automata.h"
 
 namespace anticipate::learning {
 namespace {
 
-// A hand x and the object it carries y: the model moves both with u (x' = y' = u,
-// |u| <= 1 m/s) and holds x - y in [-0.01, 0.01] m. `gain` and `lag` make the truth:
-// x' = gain u, and y trails x as a first-order lag, y' = (x - y) / lag, so at a
-// steady speed w the object trails by lag * w.
-sim::HybridAutomaton Carry(double gain = 1, double lag = 0) {
-  sim::HybridAutomaton ha;
-  ha.name = "carry";
-  ha.variables = {{"x", "m"}, {"y", "m"}};
-  ha.inputs = {{"u", "m/s", 1.0}};
-  Matrix A = Matrix::Zero(2, 2);
-  Matrix B = (Matrix(2, 1) << 1, 1).finished();
-  if (lag > 0) {
-    A << 0, 0, 1 / lag, -1 / lag;
-    B << gain, 0;
-  }
-  const sim::Box box{Vector::Zero(2), Vector::Constant(2, 2.0)};
-  ha.locations = {{"carry", A, B, Vector::Zero(2), box, {{(Vector(2) << 1, -1).finished(), -0.01, 0.01}}}};
-  ha.task = {0, (Vector(2) << 0.2, 0.2).finished(), 0,
-             {(Vector(2) << 1.49, 1.48).finished(), (Vector(2) << 1.51, 1.52).finished()}};
-  sim::Validate(ha);
-  return ha;
-}
+using testing::Carry;
 
 SubtaskGoal CarryGoal() {
   const auto model = Carry();

@@ -113,6 +113,32 @@ TEST(TdLearner, UpdateLowersTheTdErrorOnAFixedTrajectory) {
 // trainer.stall_seconds: a learning trial that has not come a tolerance closer to its
 // subgoal for that long ends there (kStalled); one that approaches runs on; a greedy
 // rollout is never cut.
+// td.exit: a trial that leaves the invariant ends with V after it the discounted cost
+// of staying at the exit (stay), or at the invariant's corner farthest from x_s (worst).
+TEST(ExitValue, WorstChargesLeavingAsStayingAtTheFarthestCorner) {
+  auto ha = Line();
+  ha.locations[0].c = Vector::Constant(1, 1.0);  // a drift of 1 m/s carries the state out at x = 1
+  const SubtaskGoal goal = GoalAt(0.8, 0.01);
+  std::vector<double> learned;
+  for (const char* exit : {"stay", "worst"}) {
+    LearnerConfig config = PaperLiteralConfig();
+    SetSetting(config, "exit_value", exit);
+    ValueFunction v(ha, 0, config);
+    v.SetTarget(goal.target);
+    sim::AnalyticPlant plant(ha);
+    TrialOptions options;
+    const TrialResult r = RunTrial(plant, v, goal, Vector::Constant(1, 0.9), config, options);
+    ASSERT_EQ(r.end, sim::RolloutEnd::kLeftInvariant);
+    learned.push_back(v.LearnedValue(Vector::Constant(1, 0.99)));
+  }
+  // The corner farthest from 0.8 in [0, 1] is 0: staying there costs 0.64 a second
+  // against the exit's 0.04, so the state before the exit learns a lower value.
+  EXPECT_LT(learned[1], learned[0] - 1e-3);
+  EXPECT_LT(learned[0], 0.0);
+  LearnerConfig bad = PaperLiteralConfig();
+  EXPECT_THROW(SetSetting(bad, "exit_value", "penalty"), SettingError);
+}
+
 TEST(TdLearner, ALearningTrialThatStopsApproachingEndsStalled) {
   const auto ha = Line();
   LearnerConfig config = DefaultConfig();
