@@ -31,6 +31,10 @@ class Approximator {
  public:
   virtual ~Approximator() = default;
   virtual int Size() const = 0;  // number of weights
+  // Each feature is non-zero only near its centre (the grid of Gaussians), so a weight
+  // changes V near one state; false for features that span the whole invariant (random
+  // Fourier features).
+  virtual bool Local() const = 0;
   // V(x) = sum_k w_k phi_k(x) for weights `w` (Size() of them) at state `x` (the full
   // state, in its units). Writes dV/dx (full state dimension) into `gradient` and the
   // active features into `features` where they are not null. Safe to call from

@@ -47,6 +47,11 @@ void LearnerConfig::Validate() const {
   RequireSetting(trainer.trial_seconds / td.time_step <= kMaxStepsPerTrial, "trainer.trial_seconds", trainer.trial_seconds,
                  "at most 1e6 control steps of td.time_step per trial");
   RequireSetting(td.tau > td.time_step, "td.tau", td.tau, "td.time_step < tau <= 1e6 s");
+  // The gain actor needs local features (ValueFunction::ActorSize); under auto it acts
+  // where the location's approximator is the grid.
+  if (td.policy == "gain_actor" && value.approximator == "random_features")
+    throw SettingError("td.policy", "learner setting 'td.policy' = gain_actor learns on local features: it needs "
+                                    "'value.approximator' = rbf_grid or auto, not random_features");
   // The model prior and the subtask layout split the quadratic reward's part that the
   // location cannot move off exactly; a distance has no such split.
   if (td.reward != "quadratic" && (value.model_prior.enabled || value.rbf.layout != "invariant"))

@@ -24,6 +24,7 @@ class RandomFeatures : public Approximator {
   RandomFeatures(const sim::Box& box, std::vector<int> dims, int count, double length_scale, std::uint64_t seed);
 
   int Size() const override { return count_ + 1; }
+  bool Local() const override { return false; }
   double Evaluate(const Vector& w, const Vector& x, Vector* gradient, RbfFeatures* features) const override;
 
  private:

@@ -24,6 +24,7 @@ class RbfNetwork : public Approximator {
   RbfNetwork(const sim::Box& box, std::vector<int> dims, const RbfGridConfig& config);
 
   int Size() const override { return size_; }
+  bool Local() const override { return true; }
   const std::vector<int>& dims() const { return dims_; }
 
   // V(x) = sum_k w_k phi_k(x). Writes dV/dx (full state dimension) into `gradient`
@@ -63,6 +64,7 @@ class RbfSum : public Approximator {
  public:
   explicit RbfSum(std::vector<std::shared_ptr<const RbfNetwork>> grids);
   int Size() const override { return size_; }
+  bool Local() const override { return true; }
   double Evaluate(const Vector& weights, const Vector& x, Vector* gradient, RbfFeatures* features) const override;
 
  private:

@@ -90,7 +90,7 @@ TrialResult RunTrial(sim::Plant& plant, ValueFunction& value, const SubtaskGoal&
   // td.policy = gain_actor: Eq. 7 times the actor's learned gain (learning/gain_actor.h),
   // which learns on the trials that explore.
   std::optional<GainActor> actor;
-  if (config.td.policy == "gain_actor")
+  if (value.ActorSize() > 0)
     actor.emplace(config.td, value.automaton().InputDimension(), value.FeatureCount(), value.ActorOffset(),
                   options.learn && options.explore, options.exploration_seed);
   const Vector bounds = value.InputBounds();

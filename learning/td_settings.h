@@ -80,7 +80,7 @@ struct TdSettings {
     v.Group("trace", trace, "update", {"trace"});
     v.Group("exploration", exploration);
     v.Visit("exit", exit, "what a step that leaves the invariant is worth after it: stay (the discounted cost of staying at the exit, tau r(x_exit, 0)) or worst (that of staying at the invariant box's corner farthest from x_s, the least the reward can give; where the box is unbounded, stay)", "exit_value");
-    v.Visit("policy", policy, "what turns V into an input: value_gradient (Eq. 7, the paper's law) or gain_actor (Eq. 7 times a learned per-input gain exp(A(x)), within the bound: an actor-critic, A on V's features from 0, trained by Doya's (2000) actor rule; learning/gain_actor.h)", "td_policy");
+    v.Visit("policy", policy, "what turns V into an input: value_gradient (Eq. 7, the paper's law) or gain_actor (Eq. 7 times a learned per-input gain exp(A(x)), within the bound: an actor-critic, A on V's features from 0, trained by Doya's (2000) actor rule; learning/gain_actor.h; acts where V is a grid of Gaussians, refused with value.approximator = random_features)", "td_policy");
     v.Group("actor", actor, "policy", {"gain_actor"});
   }
   void Validate() const;  // learning/td_learner.cpp

@@ -177,7 +177,11 @@ void ValueFunction::LayOver(const Vector& entry) {
 }
 
 int ValueFunction::ActorSize() const {
-  return config_.td.policy == "gain_actor" ? automaton_.InputDimension() * approximator_->Size() : 0;
+  // The actor needs local features: on features that span the invariant, every step's
+  // credit moves the gain everywhere (measured: arm3dof's test 0-9 on random features,
+  // 0/10 with the actor against 10/10 without), so it stays off there.
+  const bool acts = config_.td.policy == "gain_actor" && approximator_->Local();
+  return acts ? automaton_.InputDimension() * approximator_->Size() : 0;
 }
 
 Vector ValueFunction::AimPoint(const Vector& x) const {

@@ -66,7 +66,8 @@ class ValueFunction {
   int RbfSize() const { return approximator_->Size() + (config_.value.target_feature ? 1 : 0); }
   // td.policy = gain_actor (learning/gain_actor.h): the actor's weights follow V's in
   // weights(), from ActorOffset() = RbfSize(), per input a block of FeatureCount() (the
-  // approximator's size); 0 of them otherwise.
+  // approximator's size) where the approximator's features are local (the grid); 0 of
+  // them otherwise.
   int ActorOffset() const { return RbfSize(); }
   int ActorSize() const;
   int FeatureCount() const { return approximator_->Size(); }

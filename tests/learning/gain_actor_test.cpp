@@ -102,6 +102,13 @@ TEST(GainActor, HasWeightsOfItsOwnBesideVsAndIsRefusedUnderAnotherName) {
   LearnerConfig on = LearningConfig();
   SetSetting(on, "td_policy", "gain_actor");
   EXPECT_THROW(SetSetting(on, "actor_sigma", "-1"), SettingError);
+  // It learns on local features: refused on random features, off where auto picks them.
+  EXPECT_THROW(SetSetting(on, "approximator", "random_features"), SettingError);
+  LearnerConfig features = LearningConfig();
+  SetSettings(features, {{"td_policy", "gain_actor"}, {"approximator", "auto"}, {"grid_limit", "1"}});
+  ValueFunction global(model, 0, features);
+  EXPECT_EQ(global.ActorSize(), 0);
+  EXPECT_EQ(global.weights().size(), global.RbfSize());
   EXPECT_THROW(SetSetting(on, "actor_eta", "nan"), SettingError);
 }
 
