@@ -335,6 +335,28 @@ TEST_P(ParallelBatches, ExploringTrialsAreTheSameForOneTwoAndThreeThreads) {
   ExpectSameTraining(sequential.result, Train(backend, s, config, 3).result);
 }
 
+// The gain actor (td.policy = gain_actor): its weights follow V's, its noise comes
+// from each trial's own seed, so the weights it learns are the same for any thread
+// count, sequential or parallel.
+TEST_P(ParallelBatches, GainActorTrainsTheSameForOneTwoAndThreeThreads) {
+  const auto& [backend, location] = GetParam();
+  const Subtask s = MakeSubtask(location);
+  LearnerConfig config = BatchConfig(true);
+  config.trainer.keep_best = false;
+  SetSettings(config, {{"td_policy", "gain_actor"}, {"exit_value", "worst"}});
+  const Trained one = Train(backend, s, config, 1);
+  ASSERT_GT(one.result.trials, 0);
+  const auto& ha = CachedArm2dof().automaton;
+  ValueFunction shape(ha, s.location, config);
+  ASSERT_GT(shape.ActorSize(), 0);
+  ASSERT_EQ(one.weights.size(), shape.RbfSize() + shape.ActorSize());
+  EXPECT_GT(one.weights.tail(shape.ActorSize()).norm(), 0.0);  // the actor learned
+  ExpectSameWithTwoAndThreeThreads(one, backend, s, config);
+  config.trainer.batches = "sequential";
+  const Trained sequential = Train(backend, s, config, 1);
+  EXPECT_TRUE(Same(sequential.weights, Train(backend, s, config, 3).weights));
+}
+
 INSTANTIATE_TEST_SUITE_P(Plants, ParallelBatches,
                          ::testing::Combine(::testing::Values("analytic", "bullet"), ::testing::Values(0, 2)),
                          [](const auto& info) {
