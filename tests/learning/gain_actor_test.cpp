@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "learning/subtask_trainer.h"
@@ -110,6 +111,44 @@ TEST(GainActor, HasWeightsOfItsOwnBesideVsAndIsRefusedUnderAnotherName) {
   EXPECT_EQ(global.ActorSize(), 0);
   EXPECT_EQ(global.weights().size(), global.RbfSize());
   EXPECT_THROW(SetSetting(on, "actor_eta", "nan"), SettingError);
+}
+
+// A grid laid anew over a subtask (value.rbf.layout = subtask) carries the actor's
+// log-gain as it carries V: each new weight is the old A at its centre, and the actor's
+// block follows V's at the new size.
+TEST(GainActor, ItsLogGainCarriesToAGridLaidAnew) {
+  const auto model = Carry();
+  LearnerConfig config = PaperConfig();
+  ASSERT_EQ(config.value.rbf.layout, "subtask");
+  SetSetting(config, "td_policy", "gain_actor");
+  ValueFunction v(model, 0, config);
+  const int n = v.FeatureCount();
+  ASSERT_EQ(v.ActorSize(), n);
+  // A smooth log-gain over the invariant: each weight -0.5 x at its centre (x in [0, 2]).
+  const int per = config.value.rbf.centres;
+  for (int k = 0; k < n; ++k) v.weights()[v.ActorOffset() + k] = -0.5 * 2.0 * (k / per) / (per - 1);
+  const auto gain_at = [&](double x) {
+    RbfFeatures phi;
+    v.Value((Vector(2) << x, x).finished(), nullptr, &phi);
+    GainActor greedy(config.td, 1, v.FeatureCount(), v.ActorOffset(), false, 0);
+    return greedy.LogGain(v.weights(), phi, 0);
+  };
+  v.SetTarget((Vector(2) << 1.5, 1.5).finished());
+  std::vector<double> before;
+  for (double x = 0.6; x <= 1.41; x += 0.2) before.push_back(gain_at(x));
+  v.LayOver(model.task.initial_state);
+  EXPECT_EQ(v.ActorSize(), v.FeatureCount());
+  EXPECT_EQ(v.weights().size(), v.RbfSize() + v.ActorSize());
+  int i = 0;
+  double last = INFINITY, moved = 0;
+  for (double x = 0.6; x <= 1.41; x += 0.2, ++i) {
+    const double after = gain_at(x);
+    EXPECT_NEAR(after, before[i], 0.1) << x;  // smoothed once more, the same shape
+    EXPECT_LT(after, last) << x;              // still falling with x
+    last = after;
+    moved = std::max(moved, std::abs(after - before[i]));
+  }
+  EXPECT_GT(moved, 1e-6);  // the grid was laid anew over the subtask's box (not kept)
 }
 
 // The refit's own case (model_refit_test.cpp), for learning alone: a drive 1.6 times
