@@ -10,6 +10,10 @@ const std::vector<std::string>& PolicyNames() {
   return names;
 }
 
+bool GainActorOn(const TdSettings& td) { return td.policy == "gain_actor"; }
+
+bool GainActorExplores(const TdSettings& td) { return GainActorOn(td) && td.actor.sigma > 0; }
+
 GainActor::GainActor(const TdSettings& td, int inputs, int features, int offset, bool explore, std::uint64_t seed)
     : eta_(td.actor.eta),
       sigma_(td.actor.sigma),
@@ -19,7 +23,7 @@ GainActor::GainActor(const TdSettings& td, int inputs, int features, int offset,
       inputs_(inputs),
       features_(features),
       offset_(offset),
-      explore_(explore && td.actor.sigma > 0),
+      explore_(explore && GainActorExplores(td)),
       // A stream of its own beside Eq. 7's exploration noise (seeded from the same
       // trial seed), so that turning the actor on leaves that noise as it was.
       rng_(seed ^ 0x9e3779b97f4a7c15ULL),

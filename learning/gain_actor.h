@@ -24,6 +24,10 @@ namespace anticipate::learning {
 
 // What td.policy may name: value_gradient, gain_actor.
 const std::vector<std::string>& PolicyNames();
+// td.policy = gain_actor: the actor drives (where V's features are local).
+bool GainActorOn(const TdSettings& td);
+// ... and its learning trials explore the gain, so each needs a noise seed.
+bool GainActorExplores(const TdSettings& td);
 
 // One trial's actor: its noise and what the last input realised of it. The weights
 // live in the value function's weight vector (ValueFunction::ActorOffset(): per input a

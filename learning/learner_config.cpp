@@ -49,7 +49,7 @@ void LearnerConfig::Validate() const {
   RequireSetting(td.tau > td.time_step, "td.tau", td.tau, "td.time_step < tau <= 1e6 s");
   // The gain actor needs local features (ValueFunction::ActorSize); under auto it acts
   // where the location's approximator is the grid.
-  if (td.policy == "gain_actor" && value.approximator == "random_features")
+  if (GainActorOn(td) && value.approximator == "random_features")
     throw SettingError("td.policy", "learner setting 'td.policy' = gain_actor learns on local features: it needs "
                                     "'value.approximator' = rbf_grid or auto, not random_features");
   // The model prior and the subtask layout split the quadratic reward's part that the

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "learning/gain_actor.h"
 #include "learning/linear_model.h"
 
 namespace anticipate::learning {
@@ -45,7 +46,7 @@ SubtaskTrainer::SubtaskTrainer(sim::Plant& plant, ValueFunction& value, const Su
     starts_ = sim::SampleUniform(z.InvariantSet(), entry, ReachableBasis(z), config.trainer.max_trials, rng);
   // One exploration seed per learning trial, drawn here in trial order: the same
   // noise for a trial whichever thread runs it (none drawn where nothing explores).
-  if (config.td.exploration.sigma > 0 || (config.td.policy == "gain_actor" && config.td.actor.sigma > 0))
+  if (config.td.exploration.sigma > 0 || GainActorExplores(config.td))
     for (int k = 0; k < std::max(config.trainer.trials, config.trainer.max_trials); ++k) exploration_seeds_.push_back(rng());
   learn_.max_seconds = config.trainer.trial_seconds;
   learn_.stop = watch_.stop;

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "learning/gain_actor.h"
 #include "learning/linear_model.h"
 #include "learning/random_features.h"
 
@@ -180,7 +181,7 @@ int ValueFunction::ActorSize() const {
   // The actor needs local features: on features that span the invariant, every step's
   // credit moves the gain everywhere (measured: arm3dof's test 0-9 on random features,
   // 0/10 with the actor against 10/10 without), so it stays off there.
-  const bool acts = config_.td.policy == "gain_actor" && approximator_->Local();
+  const bool acts = GainActorOn(config_.td) && approximator_->Local();
   return acts ? automaton_.InputDimension() * approximator_->Size() : 0;
 }
 
