@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """The table of bench/preset_ablation.sh: the `learning` preset with one choice undone.
 
-    python3 bench/preset_ablation.py PRESET_DIR ABLATION_DIR
+    python3 bench/preset_ablation.py PRESET_DIR ABLATION_DIR [MODEL_DIR]
 
 PRESET_DIR holds the preset's own records (F_B_learning/runs.jsonl, by
-bench/learning_preset.sh), ABLATION_DIR the variants' (F_B_VARIANT/runs.jsonl) and the
-model's (F_B_model/runs.jsonl: model only and model + refit under `default`; their
-rows are left out where no such folder is there). Each cell
+bench/learning_preset.sh), ABLATION_DIR the variants' (F_B_VARIANT/runs.jsonl) and
+MODEL_DIR (ABLATION_DIR unless given) the model's (F_B_model/runs.jsonl: model only and
+model + refit under `default`; their rows are left out where no such folder is there). Each cell
 is solved runs of the instances, the median TD samples of the solved ones, and for a
 variant the runs it gains and loses against the preset on the same instance and seed.
 """
@@ -59,10 +59,11 @@ def cell(runs, base=None):
 
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit("usage: preset_ablation.py PRESET_DIR ABLATION_DIR")
+    if len(sys.argv) not in (3, 4):
+        sys.exit("usage: preset_ablation.py PRESET_DIR ABLATION_DIR [MODEL_DIR]")
     preset_dir, ablation_dir = (pathlib.Path(a) for a in sys.argv[1:3])
-    for d in (preset_dir, ablation_dir):
+    model_dir = pathlib.Path(sys.argv[3]) if len(sys.argv) == 4 else ablation_dir
+    for d in (preset_dir, ablation_dir, model_dir):
         if not d.is_dir():
             sys.exit(f"preset_ablation.py: {d}: no such folder of run records")
     variants = []  # in the order they were run
@@ -96,12 +97,12 @@ def main():
             return runs, preset(f, b)[0]
 
         row(f"`{v}`", variant)
-    if not any((ablation_dir / f"{f}_{b}_model").is_dir() for f, b in columns):
-        return  # no model runs beside these variants (bench/gain_actor.sh)
+    if not any((model_dir / f"{f}_{b}_model").is_dir() for f, b in columns):
+        return  # no model runs for these variants
     for mode, label in (("learning=model-only", "model only (`default`)"),
                         ("learning=model+refit", "model + refit (`default`)")):
         def model(f, b, mode=mode):
-            runs = by_instance(read_runs(ablation_dir / f"{f}_{b}_model" / "runs.jsonl"), mode)
+            runs = by_instance(read_runs(model_dir / f"{f}_{b}_model" / "runs.jsonl"), mode)
             return runs, preset(f, b)[0]
 
         row(label, model)

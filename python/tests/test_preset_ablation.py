@@ -74,3 +74,22 @@ def test_without_model_runs_the_table_has_no_model_rows(tmp_path):
     assert rows["`gain_actor`"][bullet] == "1/1, 50k (+1 -0)"
     assert "model only (`default`)" not in rows
     assert "model + refit (`default`)" not in rows
+
+
+def test_model_runs_are_read_from_a_folder_of_their_own(tmp_path):
+    # bench/gain_actor.sh: the variant's runs in one folder, the model's committed runs in another.
+    write(tmp_path / "preset" / "relocate2dof_bullet_learning", [record(0, False, 100_000), record(1, True, 1)])
+    write(tmp_path / "ablation" / "relocate2dof_bullet_gain_actor",
+          [record(0, True, 50_000, variant="gain_actor"), record(1, True, 2, variant="gain_actor")])
+    write(tmp_path / "models" / "relocate2dof_bullet_model",
+          [record(i, True, 0, config="default", variant="learning=model+refit") for i in range(2)])
+    run = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "preset"), str(tmp_path / "ablation"),
+                          str(tmp_path / "models")], capture_output=True, text=True, check=True)
+    rows = {cells[0]: cells for cells in
+            ([c.strip() for c in line.strip().strip("|").split("|")] for line in run.stdout.splitlines())}
+    bullet = rows["variant"].index("relocate2dof bullet")
+    assert rows["`gain_actor`"][bullet] == "2/2, 25k (+1 -0)"
+    assert rows["model + refit (`default`)"][bullet] == "2/2 (+1 -0)"
+    missing = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "preset"), str(tmp_path / "ablation"),
+                              str(tmp_path / "nowhere")], capture_output=True, text=True)
+    assert missing.returncode != 0 and "nowhere: no such folder" in missing.stderr
