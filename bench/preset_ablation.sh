@@ -26,11 +26,11 @@ out=${OUT:-bench/results/learning/preset_ablation}
 model_runs=${MODEL_RUNS:-1}
 model_dir=${MODEL_DIR:-$out}
 table=${TABLE:-preset_ablation.md}
-# One setting each, put back to `default`'s value: the preset's own six choices but
+# One setting each, put back to `default`'s value: the preset's own seven choices but
 # `approximator` (below six coordinates `auto` is the grid, the same trace), then the
 # TD switches it shares with `default`, turned off.
 variants=(${VARIANTS:-exploration_sigma=0 random_starts=false train_until_reached=false early_stopping=false
-  keep_best=false nu=0.01 trials=20 max_trials=200 stall_seconds=0 rbf_budget=32768})
+  keep_best=false nu=0.01 trials=20 max_trials=200 stall_seconds=0 rbf_budget=32768 input_hold=0})
 families=("$@")
 [ ${#families[@]} -gt 0 ] || families=(relocate2dof carriage1dof physics2dof)
 mkdir -p "$out"

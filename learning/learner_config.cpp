@@ -52,6 +52,15 @@ void LearnerConfig::Validate() const {
   if (GainActorOn(td) && value.approximator == "random_features")
     throw SettingError("td.policy", "learner setting 'td.policy' = gain_actor learns on local features: it needs "
                                     "'value.approximator' = rbf_grid or auto, not random_features");
+  // The prior's V is the model's own LQR value: Eq. 7 on it is already the model's
+  // optimal law, which a held input's map would bend.
+  if (td.input_hold > 0 && value.model_prior.enabled)
+  {
+    std::ostringstream text;
+    text << "learner setting 'td.input_hold' = " << td.input_hold
+         << " reads Eq. 7 for a V learned from zero: it needs 'value.model_prior.enabled' = false";
+    throw SettingError("td.input_hold", text.str());
+  }
   // The model prior and the subtask layout split the quadratic reward's part that the
   // location cannot move off exactly; a distance has no such split.
   if (td.reward != "quadratic" && (value.model_prior.enabled || value.rbf.layout != "invariant"))
@@ -78,6 +87,7 @@ void TdSettings::Validate() const {
                  exploration.time_constant, "0 < time_constant <= 1e3 s");
   RequireChoice("td.policy", policy, PolicyNames());
   RequireChoice("td.exit", exit, ExitValueNames());
+  RequireSetting(In(input_hold, 0, 100), "td.input_hold", input_hold, "0..100 rate times");
   RequireSetting(In(actor.eta, 0, 1e3), "td.actor.eta", actor.eta, "0 <= eta <= 1e3");
   RequireSetting(In(actor.sigma, 0, 10), "td.actor.sigma", actor.sigma, "0 <= sigma <= 10");
 }
@@ -447,6 +457,12 @@ LearnerConfig LearningConfig() {
   // train split: the same successes, relocate2dof's TD samples on Bullet 495k ->
   // 201k; docs/deviations.md#the-learning-preset).
   c.td.nu = 0.1;
+  // Eq. 7 reads df/du as an input held for a tenth of the location's rate time: under
+  // a force, V's slope along the position drives from the first trials, before TD has
+  // learned its slope along the velocity (the train split: the double integrators'
+  // median TD samples cut 1.5-6x, tilted1dof on Bullet 7/10 -> 10/10;
+  // docs/deviations.md#input_hold). B itself in the first-order families.
+  c.td.input_hold = 0.1;
   // The grid over the whole state has 8^d Gaussians: over the 6-D families' state,
   // 262,144, and a run does not finish in minutes; there random features take its place
   // (docs/deviations.md#the-learning-preset).

@@ -46,6 +46,35 @@ Vector HoldingInput(const sim::Location& z, const Vector& x, const Vector& limit
   return u;
 }
 
+double RateTime(const sim::Location& z, const Vector& limits) {
+  double least = 0;
+  for (int k = 0; k < z.A.cols(); ++k) {
+    double drive = 0;  // |d x_k / dt| the inputs give at their bounds
+    for (int i = 0; i < z.B.cols(); ++i) drive += std::abs(z.B(k, i)) * limits[i];
+    bool rate = false;
+    for (int j = 0; j < z.A.rows(); ++j) rate = rate || (j != k && z.A(j, k) != 0);
+    const double range = z.invariant.hi[k] - z.invariant.lo[k];
+    if (!rate || !(drive > 0) || !std::isfinite(range)) continue;
+    const double t = range / drive;
+    least = least > 0 ? std::min(least, t) : t;
+  }
+  return least;
+}
+
+Matrix HeldInputMap(const sim::Location& z, const Vector& limits, double hold) {
+  const double h = hold * RateTime(z, limits);
+  if (!(h > 0)) return z.B;
+  // sum_j (A h)^j B / (j + 1)!: exact in n terms for the nilpotent A of a chain of
+  // integrators, and B itself where A B = 0 (the products are exact zeros).
+  Matrix sum = z.B, term = z.B;
+  for (int j = 1; j <= 60; ++j) {
+    term = (h / (j + 1)) * (z.A * term);
+    sum += term;
+    if (term.norm() <= 1e-17 * sum.norm()) break;
+  }
+  return sum;
+}
+
 namespace {
 
 // Solves Ac' P + P Ac + M = 0 by the Kronecker form (n is small here).

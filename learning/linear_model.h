@@ -27,6 +27,18 @@ std::vector<int> MovableCoordinates(const sim::Location& location);
 // then the motion of x the inputs cannot stop: zero for a state the location can hold.
 Vector HoldingInput(const sim::Location& location, const Vector& x, const Vector& limits);
 
+// The location's rate time, s: over the coordinates the inputs accelerate directly
+// and that drive another coordinate (a velocity under a force: B's row non-zero, an
+// off-diagonal entry in A's column), the least time the inputs at their bounds
+// `limits` take to sweep that coordinate across its invariant range; 0 where there is
+// none (every input moves the state directly, as in a first-order arm).
+double RateTime(const sim::Location& location, const Vector& limits);
+
+// td.input_hold: what an input held for h seconds does to the state, per second,
+// (1/h) int_0^h e^{As} ds B (n x m), with h = hold x RateTime. Where A B = 0 (or h = 0)
+// it is B exactly, so Eq. 7 read through it is Eq. 7 as written.
+Matrix HeldInputMap(const sim::Location& location, const Vector& limits, double hold);
+
 // P of the discounted LQR: maximise -int e^{-t/tau} (x'Qx + u'Ru) dt subject to
 // xdot = A x + B u, so V(x) = -x'Px. Solved by integrating the Riccati equation of
 // (A - I/(2 tau), B) to its steady state; uncontrollable modes get their discounted

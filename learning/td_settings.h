@@ -54,6 +54,13 @@ struct TdSettings {
   // location's reward can give (Doya (2000) ends a cart that leaves its track with a
   // penalty).
   std::string exit = "stay";
+  // How Eq. 7 reads df/du: 0, B (Eq. 7 as written); h > 0, what an input held for
+  // h x the location's rate time does to the state per second (learning/linear_model.h
+  // HeldInputMap). Under a force the input moves a position only through its velocity,
+  // so with B alone a V learned from zero, whose slope along the position comes first,
+  // drives nothing until its slope along the velocity is learned too. B itself where
+  // the inputs move the state directly.
+  double input_hold = 0.0;
   // What turns V into an input (Eq. 3): value_gradient (Eq. 7, the paper's law) or
   // gain_actor (learning/gain_actor.h: Eq. 7 times a learned per-input gain, the
   // actor-critic architecture the paper names beside Eq. 7, trained by Doya's (2000)
@@ -80,6 +87,7 @@ struct TdSettings {
     v.Group("trace", trace, "update", {"trace"});
     v.Group("exploration", exploration);
     v.Visit("exit", exit, "what a step that leaves the invariant is worth after it: stay (the discounted cost of staying at the exit, tau r(x_exit, 0)) or worst (that of staying at the invariant box's corner farthest from x_s, the least the reward can give; where the box is unbounded, stay)", "exit_value");
+    v.Visit("input_hold", input_hold, "how Eq. 7 reads df/du: 0, B (the paper); h > 0, (1/h) int_0^h e^{As} ds B, what an input held for h = input_hold x the location's rate time (the least time the inputs at their bounds take to sweep a velocity across its invariant range) does to the state, so V's slope along a position drives a force too; B itself where the inputs move the state directly (A B = 0); needs value.model_prior off (learning/linear_model.h)", "input_hold");
     v.Visit("policy", policy, "what turns V into an input: value_gradient (Eq. 7, the paper's law) or gain_actor (Eq. 7 times a learned per-input gain exp(A(x)), within the bound: an actor-critic, A on V's features from 0, trained by Doya's (2000) actor rule; learning/gain_actor.h; acts where V is a grid of Gaussians, refused with value.approximator = random_features)", "td_policy");
     v.Group("actor", actor, "policy", {"gain_actor"});
   }

@@ -70,7 +70,8 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
       weights_(Vector::Zero(RbfSize() + ActorSize())),
       limits_(ha.InputLimits()),
       constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask"),
-      distance_reward_(config.td.reward == "distance") {
+      distance_reward_(config.td.reward == "distance"),
+      input_map_(HeldInputMap(ha.locations.at(location), ha.InputLimits(), config.td.input_hold)) {
   const int n = ha.StateDimension();
   prior_ = Matrix::Zero(n, n);
   prior_stuck_ = Matrix::Zero(n, n);
@@ -272,7 +273,7 @@ Vector ValueFunction::Control(const Vector& x) const {
 }
 
 Vector ValueFunction::ControlFromGradient(const Vector& gradient, const Vector* exploration) const {
-  const Vector drive = automaton_.locations[location_].B.transpose() * gradient;
+  const Vector drive = input_map_.transpose() * gradient;
   Vector u(drive.size());
   for (int i = 0; i < u.size(); ++i) {
     const double offset = drive_offset_.size() ? drive_offset_[i] : 0.0;  // u = u_ff where dV/dx = 0

@@ -3,6 +3,8 @@
 // paper's reward (Sec. 5) and its value-gradient control law (Eq. 7):
 //   r(x, u) = -|x - x_s|^2 - sum_i int_0^{u_i} nu tan(pi/2 v/umax_i) dv
 //   u_i     = (2/pi) umax_i arctan((1/nu) (B^T dV/dx)_i)
+// (with td.input_hold, B read as what an input held for a while does to the state:
+// learning/linear_model.h HeldInputMap; B itself for a first-order location)
 // V = V_model + RBF. V_model (only with config.value.model_prior.enabled) is the discounted LQR
 // value of the location's linear model, -(x - x_s)' P (x - x_s), with the cost of
 // error the location cannot remove scaled by config.value.model_prior.unremovable_weight; the RBF is
@@ -130,6 +132,7 @@ class ValueFunction {
   Vector limits_;
   bool constant_cost_;  // ConstantCost(), fixed by the config: read on every TD step
   bool distance_reward_;  // td.reward = distance, fixed by the config: read on every TD step
+  Matrix input_map_;      // what Eq. 7 reads as df/du: B, or with td.input_hold the held input's map
   double input_scale_ = 1.0;
   void UpdateDriveOffset();  // drive_offset_ from feedforward_ at the scaled bound
   Vector target_;

@@ -34,7 +34,7 @@ TEST(LearnerSettings, EverySettingOnceWithTypeAndDoc) {
     EXPECT_FALSE(s.doc.empty()) << s.name;
     EXPECT_TRUE(s.type == "bool" || s.type == "int" || s.type == "double" || s.type == "string") << s.name;
   }
-  EXPECT_EQ(settings.size(), 59u);
+  EXPECT_EQ(settings.size(), 60u);
   EXPECT_TRUE(names.count("td.eta") && names.count("upper.planner") && names.count("trainer.early_stopping"));
   // Every leaf sits in one of the components' groups, and every flat name is one leaf's.
   std::set<std::string> aliases;
@@ -212,7 +212,7 @@ TEST(LearnerSettings, LearningPresetIsTheDefaultWithoutTheModel) {
   EXPECT_NO_THROW(learning.Validate());
   const std::set<std::string> own = {"value.rbf.budget", "trainer.stall_seconds", "trainer.max_trials",
                                      "trainer.model_refit", "value.model_prior.enabled", "td.nu",
-                                     "value.approximator", "trainer.trials"};
+                                     "value.approximator", "trainer.trials", "td.input_hold"};
   const auto a = Settings(learning), d = Settings(DefaultConfig());
   ASSERT_EQ(a.size(), d.size());
   std::set<std::string> differ;
