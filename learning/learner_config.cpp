@@ -460,7 +460,7 @@ LearnerConfig LearningConfig() {
   // Eq. 7 reads df/du as an input held for a tenth of the location's rate time: under
   // a force, V's slope along the position drives from the first trials, before TD has
   // learned its slope along the velocity (the train split: the double integrators'
-  // median TD samples cut 1.5-6x, tilted1dof on Bullet 7/10 -> 10/10;
+  // median TD samples cut 1.4-6.7x, tilted1dof on Bullet 7/10 -> 10/10;
   // docs/deviations.md#input_hold). B itself in the first-order families.
   c.td.input_hold = 0.1;
   // The grid over the whole state has 8^d Gaussians: over the 6-D families' state,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 namespace anticipate::learning {
 
 Matrix ReachableBasis(const sim::Location& z) {
@@ -47,32 +49,43 @@ Vector HoldingInput(const sim::Location& z, const Vector& x, const Vector& limit
 }
 
 double RateTime(const sim::Location& z, const Vector& limits) {
-  double least = 0;
+  double least = INFINITY;
   for (int k = 0; k < z.A.cols(); ++k) {
     double drive = 0;  // |d x_k / dt| the inputs give at their bounds
     for (int i = 0; i < z.B.cols(); ++i) drive += std::abs(z.B(k, i)) * limits[i];
     bool rate = false;
     for (int j = 0; j < z.A.rows(); ++j) rate = rate || (j != k && z.A(j, k) != 0);
-    const double range = z.invariant.hi[k] - z.invariant.lo[k];
-    if (!rate || !(drive > 0) || !std::isfinite(range)) continue;
-    const double t = range / drive;
-    least = least > 0 ? std::min(least, t) : t;
+    const double t = (z.invariant.hi[k] - z.invariant.lo[k]) / drive;
+    // A coordinate without a finite, positive sweep time (unbounded, of no width, or
+    // not driven) sets no time scale.
+    if (rate && std::isfinite(t) && t > 0) least = std::min(least, t);
   }
-  return least;
+  return std::isfinite(least) ? least : 0.0;
 }
 
 Matrix HeldInputMap(const sim::Location& z, const Vector& limits, double hold) {
   const double h = hold * RateTime(z, limits);
   if (!(h > 0)) return z.B;
-  // sum_j (A h)^j B / (j + 1)!: exact in n terms for the nilpotent A of a chain of
-  // integrators, and B itself where A B = 0 (the products are exact zeros).
-  Matrix sum = z.B, term = z.B;
-  for (int j = 1; j <= 60; ++j) {
-    term = (h / (j + 1)) * (z.A * term);
-    sum += term;
-    if (term.norm() <= 1e-17 * sum.norm()) break;
+  const int n = static_cast<int>(z.A.rows()), m = static_cast<int>(z.B.cols());
+  // A nilpotent A (a chain of integrators, every double integrator here): the series
+  // sum_j (A h)^j B / (j + 1)! ends after n terms, exactly, and is B itself where
+  // A B = 0 (its products are exact zeros).
+  Matrix power = z.A;
+  for (int k = 1; k < n; ++k) power = power * z.A;
+  if (n == 0 || power.cwiseAbs().maxCoeff() == 0.0) {
+    Matrix sum = z.B, term = z.B;
+    for (int j = 1; j < n; ++j) {
+      term = (h / (j + 1)) * (z.A * term);
+      sum += term;
+    }
+    return sum;
   }
-  return sum;
+  // Otherwise the integral from the exponential of [A B; 0 0] h (Van Loan), stable where
+  // the series cancels (a stiff lag, a damped velocity).
+  Matrix aug = Matrix::Zero(n + m, n + m);
+  aug.topLeftCorner(n, n) = z.A * h;
+  aug.topRightCorner(n, m) = z.B * h;
+  return Matrix(aug.exp()).topRightCorner(n, m) / h;
 }
 
 namespace {

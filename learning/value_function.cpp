@@ -72,6 +72,10 @@ ValueFunction::ValueFunction(const sim::HybridAutomaton& ha, int location, const
       constant_cost_(!config.value.model_prior.enabled && config.value.rbf.layout == "subtask"),
       distance_reward_(config.td.reward == "distance"),
       input_map_(HeldInputMap(ha.locations.at(location), ha.InputLimits(), config.td.input_hold)) {
+  if (!input_map_.allFinite())  // an unstable flow held past what a double holds
+    throw SettingError("td.input_hold", "learner setting 'td.input_hold' = " + std::to_string(config.td.input_hold) +
+                                            " holds location " + ha.locations.at(location).name +
+                                            "'s input so long that its effect overflows");
   const int n = ha.StateDimension();
   prior_ = Matrix::Zero(n, n);
   prior_stuck_ = Matrix::Zero(n, n);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "learning/linear_model.h"
@@ -30,13 +31,18 @@ TEST(InputHold, IsBItselfWhereTheInputsMoveTheStateDirectly) {
   EXPECT_EQ(RateTime(z, ha.InputLimits()), 0.0);
   const Matrix map = HeldInputMap(z, ha.InputLimits(), 0.25);
   EXPECT_EQ(map, z.B);  // exactly: a first-order location's Eq. 7 and traces do not change
-  // Where what the input moves drives another coordinate (an object trailing the hand
-  // with a lag of 0.5 s), the held input moves that one too; the hand's own entry stays B's.
-  const sim::HybridAutomaton carry = testing::Carry(1.0, 0.5);
-  const Matrix lagging = HeldInputMap(carry.locations[0], carry.InputLimits(), 0.25);
-  EXPECT_EQ(lagging(0, 0), 1.0);
-  EXPECT_GT(lagging(1, 0), 0.0);
-  EXPECT_LT(lagging(1, 0), 1.0);
+  // Where what the input moves drives another coordinate (an object y trailing the
+  // hand x with a lag L, y' = (x - y) / L), the held input moves that one too: over h,
+  // y(h) = h - L + L e^{-h/L} from rest. Not nilpotent: the exponential's integral,
+  // also where the series would cancel (L = 0.05 s against h = 2 s).
+  for (const auto& [lag, hold] : {std::pair{0.5, 0.25}, std::pair{0.05, 1.0}}) {
+    const sim::HybridAutomaton carry = testing::Carry(1.0, lag);
+    const double h = hold * RateTime(carry.locations[0], carry.InputLimits());
+    EXPECT_DOUBLE_EQ(h, hold * 2.0);  // the hand's range 2 m at 1 m/s
+    const Matrix lagging = HeldInputMap(carry.locations[0], carry.InputLimits(), hold);
+    EXPECT_NEAR(lagging(0, 0), 1.0, 1e-12) << lag;
+    EXPECT_NEAR(lagging(1, 0), 1.0 - lag / h * (1.0 - std::exp(-h / lag)), 1e-12) << lag;
+  }
 }
 
 TEST(InputHold, UnderAForceAddsWhatTheHeldInputDoesToThePosition) {
@@ -94,8 +100,8 @@ TEST(InputHold, IsRefusedWithTheModelPriorAndOutOfRange) {
 // The behaviour it is for: rest-to-rest moves of a double integrator learned from
 // zero (the `learning` preset's TD, no model), 25 of them across the invariant. Eq. 7
 // with B waits for V's slope along v; the held input follows V's slope along x from
-// the first trials. Measured at this commit: Eq. 7 reaches 24 with a median of 48k TD
-// samples, the held input (the preset's 0.1) all 25 with 10k.
+// the first trials. Measured at this commit: Eq. 7 reaches 24, with a median over the
+// 25 of 48k TD samples; the held input (the preset's 0.1) all 25, with 10k.
 TEST(InputHold, LearnsRestToRestMovesOfADoubleIntegratorOnFewerSamples) {
   std::vector<long> samples[2];
   int reached[2] = {0, 0};
@@ -117,9 +123,9 @@ TEST(InputHold, LearnsRestToRestMovesOfADoubleIntegratorOnFewerSamples) {
       }
     std::sort(samples[with].begin(), samples[with].end());
   }
-  EXPECT_GE(reached[1], reached[0]);
-  EXPECT_GE(reached[1], 24);
-  const long eq7 = samples[0][12], held = samples[1][12];  // medians of 25
+  EXPECT_EQ(reached[0], 24);
+  EXPECT_EQ(reached[1], 25);
+  const long eq7 = samples[0][12], held = samples[1][12];  // medians over the 25
   EXPECT_LT(2 * held, eq7) << "held " << held << " against Eq. 7's " << eq7;
 }
 
