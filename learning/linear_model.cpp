@@ -66,7 +66,7 @@ double RateTime(const sim::Location& z, const Vector& limits) {
 Matrix HeldInputMap(const sim::Location& z, const Vector& limits, double hold) {
   const double h = hold * RateTime(z, limits);
   if (!(h > 0)) return z.B;
-  const int n = static_cast<int>(z.A.rows()), m = static_cast<int>(z.B.cols());
+  const int n = static_cast<int>(z.A.rows());
   // A nilpotent A (a chain of integrators, every double integrator here): the series
   // sum_j (A h)^j B / (j + 1)! ends after n terms, exactly, and is B itself where
   // A B = 0 (its products are exact zeros).
@@ -80,12 +80,24 @@ Matrix HeldInputMap(const sim::Location& z, const Vector& limits, double hold) {
     }
     return sum;
   }
-  // Otherwise the integral from the exponential of [A B; 0 0] h (Van Loan), stable where
-  // the series cancels (a stiff lag, a damped velocity).
-  Matrix aug = Matrix::Zero(n + m, n + m);
-  aug.topLeftCorner(n, n) = z.A * h;
-  aug.topRightCorner(n, m) = z.B * h;
-  return Matrix(aug.exp()).topRightCorner(n, m) / h;
+  // Otherwise the zero-order hold's input matrix, int_0^h e^{As} ds B, from the
+  // exponential (stable where the series cancels: a stiff lag, a damped velocity).
+  Matrix phi, gamma;
+  Vector drift;
+  Discretise(z, h, phi, gamma, drift);
+  return gamma / h;
+}
+
+void Discretise(const sim::Location& z, double dt, Matrix& phi, Matrix& gamma, Vector& drift) {
+  const int n = static_cast<int>(z.A.rows()), m = static_cast<int>(z.B.cols());
+  Matrix aug = Matrix::Zero(n + m + 1, n + m + 1);
+  aug.topLeftCorner(n, n) = z.A;
+  aug.block(0, n, n, m) = z.B;
+  aug.block(0, n + m, n, 1) = z.c;
+  const Matrix e = (aug * dt).exp();
+  phi = e.topLeftCorner(n, n);
+  gamma = e.block(0, n, n, m);
+  drift = e.block(0, n + m, n, 1);
 }
 
 namespace {

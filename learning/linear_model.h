@@ -39,6 +39,10 @@ double RateTime(const sim::Location& location, const Vector& limits);
 // it is B exactly, so Eq. 7 read through it is Eq. 7 as written.
 Matrix HeldInputMap(const sim::Location& location, const Vector& limits, double hold);
 
+// The location's flow under a zero-order hold over dt (s): x+ = phi x + gamma u + drift,
+// from the exponential of [A B c; 0 0 0] dt.
+void Discretise(const sim::Location& location, double dt, Matrix& phi, Matrix& gamma, Vector& drift);
+
 // P of the discounted LQR: maximise -int e^{-t/tau} (x'Qx + u'Ru) dt subject to
 // xdot = A x + B u, so V(x) = -x'Px. Solved by integrating the Riccati equation of
 // (A - I/(2 tau), B) to its steady state; uncontrollable modes get their discounted

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 #include <stdexcept>
-#include <unsupported/Eigen/MatrixFunctions>
 
+#include "learning/linear_model.h"
 #include "sim/simulator.h"
 
 namespace anticipate::learning {
@@ -174,19 +174,6 @@ int AddSlab(Lp& lp, const Vector& a, const AffineState& x, double lo, double hi,
 }
 
 bool IsZero(const Matrix& m) { return m.size() == 0 || m.cwiseAbs().maxCoeff() == 0.0; }
-
-// Zero-order hold over dt: x+ = Phi x + Gamma u + gamma.
-void Discretise(const sim::Location& z, double dt, Matrix& phi, Matrix& gamma, Vector& drift) {
-  const int n = static_cast<int>(z.A.rows()), m = static_cast<int>(z.B.cols());
-  Matrix aug = Matrix::Zero(n + m + 1, n + m + 1);
-  aug.topLeftCorner(n, n) = z.A;
-  aug.block(0, n, n, m) = z.B;
-  aug.block(0, n + m, n, 1) = z.c;
-  const Matrix e = (aug * dt).exp();
-  phi = e.topLeftCorner(n, n);
-  gamma = e.block(0, n, n, m);
-  drift = e.block(0, n + m, n, 1);
-}
 
 struct Built {
   Lp lp;
